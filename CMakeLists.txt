@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.18)
+project(hopf VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release with -O3 unless told otherwise.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Dependencies: Debian packages only (see README "Dependencies").
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+set(HDF5_PREFER_PARALLEL TRUE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
+find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+add_library(metis_dep INTERFACE)
+target_include_directories(metis_dep INTERFACE ${METIS_INCLUDE_DIR})
+target_link_libraries(metis_dep INTERFACE ${METIS_LIBRARY})
+
+# Layers, each linking only downward: blocks <- mpi <- src <- io <- cases (the hopf executable).
+add_subdirectory(blocks)
+add_subdirectory(mpi)
+add_subdirectory(src)
+add_subdirectory(io)
+add_subdirectory(cases)
+
+option(HOPF_BUILD_TESTS "Build the test suite" ON)
+if(HOPF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)

@@ -1,0 +1,175 @@
+#include "blocks/airfoil.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "blocks/error.hpp"
+
+namespace hopf {
+namespace {
+
+// Natural cubic spline through (t_k, v_k); evaluation by the standard tridiagonal second derivatives.
+struct Spline {
+  std::vector<double> t, v, m;
+  Spline(std::vector<double> t_, std::vector<double> v_) : t(std::move(t_)), v(std::move(v_)) {
+    const size_t n = t.size();
+    m.assign(n, 0.0);
+    if (n < 3) return;
+    std::vector<double> c(n, 0.0), d(n, 0.0);
+    for (size_t k = 1; k + 1 < n; ++k) {
+      const double h0 = t[k] - t[k - 1], h1 = t[k + 1] - t[k];
+      const double rhs = 6.0 * ((v[k + 1] - v[k]) / h1 - (v[k] - v[k - 1]) / h0);
+      const double diag = 2.0 * (h0 + h1) - h0 * c[k - 1];
+      c[k] = h1 / diag;
+      d[k] = (rhs - h0 * d[k - 1]) / diag;
+    }
+    for (size_t k = n - 2; k >= 1; --k) m[k] = d[k] - c[k] * m[k + 1];
+  }
+  double operator()(double x) const {
+    size_t k = std::upper_bound(t.begin(), t.end(), x) - t.begin();
+    k = std::clamp<size_t>(k, 1, t.size() - 1);
+    const double h = t[k] - t[k - 1], a = (t[k] - x) / h, b = (x - t[k - 1]) / h;
+    return a * v[k - 1] + b * v[k] + ((a * a * a - a) * m[k - 1] + (b * b * b - b) * m[k]) * h * h / 6.0;
+  }
+};
+
+}  // namespace
+
+Airfoil::Side Airfoil::make_side(std::vector<Vec2> pts) {
+  Side c;
+  double s = 0.0;
+  for (size_t k = 0; k < pts.size(); ++k) {
+    if (k > 0) s += std::hypot(pts[k][0] - pts[k - 1][0], pts[k][1] - pts[k - 1][1]);
+    c.s.push_back(s);
+    c.x.push_back(pts[k][0]);
+    c.y.push_back(pts[k][1]);
+  }
+  return c;
+}
+
+Airfoil Airfoil::naca4(const std::string& name) {
+  std::string digits;
+  for (char ch : name)
+    if (std::isdigit(static_cast<unsigned char>(ch))) digits += ch;
+  std::string lower = name;
+  std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+  if (lower.rfind("naca", 0) != 0 || digits.size() != 4)
+    throw Error("airfoil '" + name + "': expected a NACA 4-digit name such as naca0012");
+  const double m = (digits[0] - '0') / 100.0, p = (digits[1] - '0') / 10.0;
+  const double t = std::stoi(digits.substr(2)) / 100.0;
+  if (t <= 0.0) throw Error("airfoil '" + name + "': thickness must be positive");
+  if (m > 0.0 && p <= 0.0) throw Error("airfoil '" + name + "': cambered section needs a camber position");
+  // Dense cosine-spaced sampling; the arc-length parametrisation interpolates it linearly, which on
+  // 8001 cosine points is accurate to about 1e-9 chord.
+  const int n = 8001;
+  std::vector<Vec2> up, lo;
+  for (int k = 0; k < n; ++k) {
+    const double beta = M_PI * k / (n - 1), x = 0.5 * (1.0 - std::cos(beta));
+    const double yt = 5.0 * t *
+        (0.2969 * std::sqrt(x) - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x - 0.1036 * x * x * x * x);
+    double yc = 0.0, dyc = 0.0;
+    if (m > 0.0) {
+      if (x < p) {
+        yc = m / (p * p) * (2 * p * x - x * x);
+        dyc = 2 * m / (p * p) * (p - x);
+      } else {
+        yc = m / ((1 - p) * (1 - p)) * ((1 - 2 * p) + 2 * p * x - x * x);
+        dyc = 2 * m / ((1 - p) * (1 - p)) * (p - x);
+      }
+    }
+    const double th = std::atan(dyc);
+    up.push_back({x - yt * std::sin(th), yc + yt * std::cos(th)});
+    lo.push_back({x + yt * std::sin(th), yc - yt * std::cos(th)});
+  }
+  Airfoil a;
+  a.name_ = lower;
+  a.upper_ = make_side(up);
+  a.lower_ = make_side(lo);
+  return a;
+}
+
+Airfoil Airfoil::from_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error("airfoil file '" + path + "': cannot open it");
+  std::vector<Vec2> pts;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    double x, y;
+    std::string rest;
+    if ((ls >> x >> y) && !(ls >> rest)) pts.push_back({x, y});
+  }
+  if (pts.size() < 10) throw Error("airfoil file '" + path + "': fewer than 10 coordinate lines");
+  // Split at the leading edge (smallest x). Selig: one loop TE->LE->TE. Lednicer: two runs LE->TE.
+  std::vector<Vec2> up, lo;
+  const size_t le = std::min_element(pts.begin(), pts.end(), [](auto& a, auto& b) { return a[0] < b[0]; }) -
+                    pts.begin();
+  if (le > 0 && le + 1 < pts.size() && pts.front()[0] > 0.5 && pts.back()[0] > 0.5) {
+    for (size_t k = le + 1; k-- > 0;) up.push_back(pts[k]);
+    for (size_t k = le; k < pts.size(); ++k) lo.push_back(pts[k]);
+  } else {
+    size_t split = 1;
+    while (split < pts.size() && pts[split][0] >= pts[split - 1][0]) ++split;
+    if (split >= pts.size()) throw Error("airfoil file '" + path + "': cannot find the leading edge");
+    up.assign(pts.begin(), pts.begin() + split);
+    lo.assign(pts.begin() + split, pts.end());
+  }
+  auto mean_y = [](const std::vector<Vec2>& c) {
+    double m = 0;
+    for (const Vec2& q : c) m += q[1];
+    return m / c.size();
+  };
+  if (mean_y(up) < mean_y(lo)) std::swap(up, lo);  // the side with the larger mean y is the upper
+  const double x0 = up.front()[0], chord = std::max(up.back()[0], lo.back()[0]) - x0;
+  if (chord <= 0.0) throw Error("airfoil file '" + path + "': zero chord");
+  // Scale to unit chord with the LE at the origin; close the trailing edge at its mean point.
+  auto norm = [&](std::vector<Vec2>& c) {
+    for (auto& q : c) q = {(q[0] - x0) / chord, (q[1] - up.front()[1]) / chord};
+  };
+  norm(up);
+  norm(lo);
+  const Vec2 te = {1.0, 0.5 * (up.back()[1] + lo.back()[1])};
+  up.back() = te;
+  lo.back() = te;
+  // Refine each side with a cubic spline in chord-length parameter.
+  auto refine = [](const std::vector<Vec2>& c) {
+    std::vector<double> t{0.0}, xs{c[0][0]}, ys{c[0][1]};
+    for (size_t k = 1; k < c.size(); ++k) {
+      const double d = std::hypot(c[k][0] - c[k - 1][0], c[k][1] - c[k - 1][1]);
+      if (d <= 0.0) continue;
+      t.push_back(t.back() + d);
+      xs.push_back(c[k][0]);
+      ys.push_back(c[k][1]);
+    }
+    Spline sx(t, xs), sy(t, ys);
+    std::vector<Vec2> out;
+    const int n = 4001;
+    for (int k = 0; k < n; ++k) {
+      const double tt = t.back() * 0.5 * (1.0 - std::cos(M_PI * k / (n - 1)));
+      out.push_back({sx(tt), sy(tt)});
+    }
+    return out;
+  };
+  Airfoil a;
+  a.name_ = path;
+  a.upper_ = make_side(refine(up));
+  a.lower_ = make_side(refine(lo));
+  return a;
+}
+
+double Airfoil::length(int side) const { return (side > 0 ? upper_ : lower_).s.back(); }
+
+Vec2 Airfoil::interp(const Side& c, double s) const {
+  s = std::clamp(s, 0.0, c.s.back());
+  size_t k = std::upper_bound(c.s.begin(), c.s.end(), s) - c.s.begin();
+  k = std::clamp<size_t>(k, 1, c.s.size() - 1);
+  const double w = (s - c.s[k - 1]) / (c.s[k] - c.s[k - 1]);
+  return {c.x[k - 1] + w * (c.x[k] - c.x[k - 1]), c.y[k - 1] + w * (c.y[k] - c.y[k - 1])};
+}
+
+Vec2 Airfoil::at(int side, double s) const { return interp(side > 0 ? upper_ : lower_, s); }
+
+}  // namespace hopf

@@ -1,0 +1,34 @@
+#pragma once
+// C-topology grid about an airfoil, split into the paper's three blocks (lower wake, airfoil wrap,
+// upper wake) with block faces normal to the trailing edge and along the wake cut (DESIGN.md s2).
+#include <string>
+#include <vector>
+
+#include "blocks/airfoil.hpp"
+#include "blocks/block.hpp"
+
+namespace hopf {
+
+// Fine-level sizes and spacings; every level is taken from the fine grid by skipping points.
+struct MeshParams {
+  int points_airfoil = 193;      // on the airfoil, TE (lower) -> LE -> TE (upper); 16k + 1
+  int points_wake = 33;          // on each wake line, TE included; 8k + 1
+  int points_normal = 65;        // wall to far field; 8k + 1
+  double farfield_radius = 15.0; // chords, from the trailing edge
+  double wake_length = 15.0;     // chords downstream of the trailing edge
+  double wall_spacing = 0.01;    // first normal spacing at the wall, chords
+  double le_spacing = 0.003;     // surface spacing at the leading edge
+  double te_spacing = 0.008;     // surface spacing at the trailing edge (and first wake spacing)
+};
+
+// Levels by name: fine = 1, medium = 2, coarse = 4, vcoarse = 8 (the stride through fine points).
+int level_stride(const std::string& level);  // throws hopf::Error naming the level if unknown
+extern const char* const kLevelNames;        // "vcoarse, coarse, medium, fine"
+
+// The three fine-level blocks: [0] lower wake, [1] airfoil wrap, [2] upper wake. In every block
+// j = 0 is the wall or the wake cut and j = nj - 1 the far field; i runs clockwise round the C.
+std::vector<Block> make_cmesh(const Airfoil& airfoil, const MeshParams& p);
+
+std::vector<Block> coarsen(const std::vector<Block>& fine, int stride);
+
+}  // namespace hopf

@@ -1,0 +1,5 @@
+add_executable(hopf app/main.cpp app/cmd_mesh.cpp)
+target_include_directories(hopf PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(hopf PRIVATE hopf_io)
+find_path(CLI11_DIR CLI/CLI.hpp REQUIRED)
+set_target_properties(hopf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

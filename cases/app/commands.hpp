@@ -1,0 +1,25 @@
+#pragma once
+// The hopf subcommands (DESIGN.md s10). Each takes the parsed options and returns the exit code.
+#include <optional>
+#include <string>
+
+#include "io/case_file.hpp"
+#include "mpi/comm.hpp"
+
+namespace hopf {
+
+struct Options {
+  std::string command, case_path, out;
+  std::optional<std::string> level, mach_list;
+  std::optional<double> mach, alpha_deg, ubar;
+  std::optional<int> cycles, count;
+  std::optional<std::string> bracket;
+  bool restart = false;
+};
+
+// Reads the case file and applies the command-line overrides; throws hopf::Error.
+Case load_case(const Options& o);
+
+int run_mesh(const Options& o, const Comm& comm);
+
+}  // namespace hopf

@@ -1,0 +1,108 @@
+// hopf: direct flutter (Hopf bifurcation) analysis of a pitch-plunge airfoil in Euler flow.
+// Command-line contract: DESIGN.md section 10. Exit codes: 0 done, 1 a solve failed, 2 bad input,
+// 3 command not built yet.
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include "blocks/error.hpp"
+#include "cases/app/commands.hpp"
+#include "src/hopf/sweep_params.hpp"
+
+namespace hopf {
+
+Case load_case(const Options& o) {
+  Case c = read_case(o.case_path);
+  if (o.level) c.level = *o.level;
+  if (o.mach) c.flow.mach = *o.mach;
+  if (o.alpha_deg) c.flow.alpha_deg = *o.alpha_deg;
+  if (o.mach_list) c.sweep.mach = parse_mach_list(*o.mach_list);
+  try {
+    check_case(c);
+  } catch (const Error& e) {
+    throw Error(std::string("command line: ") + e.what());
+  }
+  return c;
+}
+
+}  // namespace hopf
+
+namespace {
+
+struct Command {
+  const char* name;
+  const char* help;
+  const char* issue;  // for commands not built yet: what will bring them
+};
+
+const Command kCommands[] = {
+    {"mesh", "Generate (or read) the C-mesh at a level, write grid.xyz (Plot3D) and its quality", nullptr},
+    {"steady", "Steady Euler solution at one Mach number and incidence", "issue 3 (steady Euler flow solver)"},
+    {"point", "Steady state, then the Hopf (flutter) point at one Mach number", "issue 4 (Hopf point)"},
+    {"sweep", "Flutter boundary over a Mach list, with continuation and checkpoints", "issue 5 (sweeps)"},
+    {"march", "Coupled time-marching response at a given Ubar (or a bisection on Ubar)", "issue 6 (time marching)"},
+    {"spectrum", "Eigenvalues of the coupled Jacobian nearest the imaginary axis", "issue 4 (Hopf point)"},
+    {"export", "Jacobians and the Hopf system as MatrixMarket files", "issue 4 (Hopf point)"},
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  hopf::MpiSession mpi(argc, argv);
+  const hopf::Comm comm;
+  CLI::App app{"hopf: flutter boundaries as Hopf bifurcation points of the coupled Euler / pitch-plunge system"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "hopf 0.1.0");
+  hopf::Options o;
+  std::map<std::string, CLI::App*> sub;
+  for (const Command& c : kCommands) {
+    CLI::App* s = app.add_subcommand(c.name, c.help);
+    sub[c.name] = s;
+    s->add_option("CASE", o.case_path, "case file (TOML), e.g. cases/naca0012_light.toml")->required();
+    s->add_option("--level", o.level, "grid level: vcoarse, coarse, medium, fine (default: the case file's)");
+    s->add_option("--out", o.out, "output folder (default: out/<case>_<command>)");
+  }
+  for (const char* n : {"steady", "point", "march", "spectrum", "export"})
+    sub[n]->add_option("--mach", o.mach, "free-stream Mach number (default: the case file's)");
+  sub["steady"]->add_option("--alpha", o.alpha_deg, "incidence in degrees (default: the case file's)");
+  sub["sweep"]->add_option("--mach", o.mach_list, "Mach list: 0.5:0.95:0.05 or 0.8,0.81,0.82");
+  sub["sweep"]->add_flag("--restart", o.restart, "continue after the last point of DIR/checkpoint.h5");
+  sub["march"]->add_option("--ubar", o.ubar, "reduced velocity Ubar")->required();
+  sub["march"]->add_option("--cycles", o.cycles, "pitch cycles to march (default 4)");
+  sub["march"]->add_option("--bracket", o.bracket, "LO,HI: bisect on Ubar for the flutter speed");
+  sub["spectrum"]->add_option("--ubar", o.ubar, "reduced velocity Ubar")->required();
+  sub["spectrum"]->add_option("--count", o.count, "eigenvalues to report (default 10)");
+  sub["export"]->add_option("--ubar", o.ubar, "reduced velocity Ubar (default: the converged Hopf point)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return comm.root() ? app.exit(e) : 0;
+  } catch (const CLI::CallForAllHelp& e) {
+    return comm.root() ? app.exit(e) : 0;
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return comm.root() ? app.exit(e) : 0;  // --version
+    if (comm.root()) std::cerr << "hopf: " << e.what() << " (hopf --help lists the commands and options)\n";
+    return 2;
+  }
+  for (const Command& c : kCommands)
+    if (sub[c.name]->parsed()) o.command = c.name;
+  if (o.out.empty())
+    o.out = "out/" + std::filesystem::path(o.case_path).stem().string() + "_" + o.command;
+  for (const Command& c : kCommands)
+    if (o.command == c.name && c.issue) {
+      if (comm.root())
+        std::cerr << "hopf " << c.name << ": not built yet; it arrives with " << c.issue
+                  << ". Available now: hopf mesh.\n";
+      return 3;
+    }
+  try {
+    if (o.command == "mesh") return hopf::run_mesh(o, comm);
+  } catch (const hopf::Error& e) {
+    // Input errors are found identically on every rank before any collective work: report once.
+    if (comm.root()) std::cerr << "hopf " << o.command << ": " << e.what() << "\n";
+    return 2;
+  }
+  return 3;
+}

@@ -1,0 +1,40 @@
+#pragma once
+// Case files (TOML). Each section fills the parameter struct of the module that owns it; every key
+// has a default there or is required here; unknown keys, wrong types and impossible values are
+// errors naming the file and the key.
+#include <string>
+
+#include "blocks/cmesh.hpp"
+#include "blocks/partition.hpp"
+#include "src/hopf/sweep_params.hpp"
+#include "src/physics/flow_params.hpp"
+#include "src/solvers/steady_params.hpp"
+#include "src/structure/structure_params.hpp"
+
+namespace hopf {
+
+struct Case {
+  std::string path;  // the case file as given
+  // [geometry]
+  std::string airfoil = "naca0012";  // NACA 4-digit name
+  std::string coordinates;           // airfoil coordinate file (relative to the case file); overrides airfoil
+  // [mesh]
+  std::string level = "medium";      // vcoarse | coarse | medium | fine
+  std::string plot3d;                // read this multiblock Plot3D grid (fine level) instead of generating
+  MeshParams mesh;
+  PartitionParams partition;
+  FlowParams flow;                   // [flow]
+  StructureParams structure;         // [structure]
+  SteadyParams solver;               // [solver]
+  SweepParams sweep;                 // [sweep]
+
+  std::string echo() const;  // the effective values, as TOML
+};
+
+// Required keys: flow.mach, structure.mu_s. Paths in the file are relative to the file's folder.
+Case read_case(const std::string& path);
+
+// Re-checks after command-line overrides; throws naming the option.
+void check_case(const Case& c);
+
+}  // namespace hopf

@@ -1,0 +1,25 @@
+#include "io/grid_setup.hpp"
+
+#include "blocks/airfoil.hpp"
+#include "blocks/cmesh.hpp"
+#include "blocks/error.hpp"
+#include "io/plot3d.hpp"
+
+namespace hopf {
+
+std::vector<Block> fine_grid(const Case& c) {
+  if (!c.plot3d.empty()) return read_plot3d(c.plot3d);
+  const Airfoil af = c.coordinates.empty() ? Airfoil::naca4(c.airfoil) : Airfoil::from_file(c.coordinates);
+  return make_cmesh(af, c.mesh);
+}
+
+std::vector<Block> case_grid(const Case& c) {
+  const std::vector<Block> fine = fine_grid(c);
+  try {
+    return coarsen(fine, level_stride(c.level));
+  } catch (const Error& e) {
+    throw Error("grid level '" + c.level + "': " + e.what());
+  }
+}
+
+}  // namespace hopf

@@ -1,0 +1,91 @@
+#include "io/output.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "blocks/error.hpp"
+
+namespace hopf {
+namespace fs = std::filesystem;
+
+void prepare_output_dir(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw Error("output folder '" + dir + "': cannot create it (" + ec.message() + ")");
+  const std::string probe = (fs::path(dir) / ".hopf-write-test").string();
+  std::ofstream t(probe);
+  if (!t) throw Error("output folder '" + dir + "': not writable");
+  t.close();
+  fs::remove(probe, ec);
+}
+
+void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error("cannot write '" + tmp + "'");
+    write(out);
+    out.flush();
+    if (!out) throw Error("writing '" + tmp + "' failed (disk full?)");
+  }
+  const int fd = ::open(tmp.c_str(), O_RDONLY);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error("cannot rename '" + tmp + "' to '" + path + "'");
+}
+
+void write_json(const std::string& path, const nlohmann::json& j) {
+  write_file_atomic(path, [&](std::ostream& o) { o << j.dump(2) << "\n"; });
+}
+
+bool plot_png(const std::string& png_path, const PlotSpec& spec) {
+  const std::string base = png_path.substr(0, png_path.size() - (png_path.size() > 4 ? 4 : 0));
+  const std::string data = base + ".plotdata", script = base + ".gp";
+  write_file_atomic(data, [&](std::ostream& o) {
+    o.precision(10);
+    for (const Series& s : spec.series) {
+      o << "# " << s.title << "\n";
+      for (size_t k = 0; k < s.x.size(); ++k) {
+        if (std::isnan(s.x[k])) o << "\n";  // NaN separates polylines
+        else o << s.x[k] << " " << s.y[k] << "\n";
+      }
+      o << "\n\n";
+    }
+  });
+  write_file_atomic(script, [&](std::ostream& o) {
+    o << "set terminal pngcairo size 1200,800 enhanced font 'sans,11'\n"
+      << "set output '" << png_path << "'\n"
+      << "set title '" << spec.title << "'\nset xlabel '" << spec.xlabel << "'\nset ylabel '" << spec.ylabel << "'\n"
+      << "set grid\nset key outside right\n";
+    if (spec.equal_axes) o << "set size ratio -1\n";
+    if (spec.xmin != 0 || spec.xmax != 0) o << "set xrange [" << spec.xmin << ":" << spec.xmax << "]\n";
+    if (spec.ymin != 0 || spec.ymax != 0) o << "set yrange [" << spec.ymin << ":" << spec.ymax << "]\n";
+    if (spec.reverse_y) o << "set yrange [*:*] reverse\n";
+    o << "plot ";
+    for (size_t k = 0; k < spec.series.size(); ++k)
+      o << (k ? ", " : "") << "'" << data << "' index " << k << " with " << spec.series[k].style << " title '"
+        << spec.series[k].title << "'";
+    o << "\n";
+  });
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    std::cerr << "hopf: warning: gnuplot not found, " << png_path << " not drawn (data in " << data << ")\n";
+    return false;
+  }
+  const std::string cmd = "gnuplot '" + script + "' 2>&1";
+  if (std::system(cmd.c_str()) != 0) {
+    std::cerr << "hopf: warning: gnuplot failed on " << script << "\n";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace hopf

@@ -1,0 +1,35 @@
+#pragma once
+// Result files: written to a new file, flushed and renamed over the old one, so an interrupted write
+// never leaves a half-written result; JSON summaries; plots through gnuplot.
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace hopf {
+
+// Creates the folder (and parents) if needed; throws naming the folder if it cannot be written.
+void prepare_output_dir(const std::string& dir);
+
+void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write);
+void write_json(const std::string& path, const nlohmann::json& j);
+
+// A line plot as PNG through gnuplot: series of (x, y) with a title each. Returns false (with a
+// warning on stderr) when gnuplot is not installed; the data files are written either way.
+struct Series {
+  std::string title;
+  std::vector<double> x, y;
+  std::string style = "lines";  // gnuplot style: lines, points, linespoints
+};
+struct PlotSpec {
+  std::string title, xlabel, ylabel;
+  std::vector<Series> series;
+  bool equal_axes = false;
+  double xmin = 0, xmax = 0, ymin = 0, ymax = 0;  // both of a pair zero: automatic
+  bool reverse_y = false;
+};
+bool plot_png(const std::string& png_path, const PlotSpec& spec);
+
+}  // namespace hopf

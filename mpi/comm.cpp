@@ -1,0 +1,67 @@
+#include "mpi/comm.hpp"
+
+#include <cstdio>
+
+namespace hopf {
+
+MpiSession::MpiSession(int& argc, char**& argv) {
+  int ok = 0;
+  MPI_Initialized(&ok);
+  if (!ok) MPI_Init(&argc, &argv);
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_ARE_FATAL);
+}
+
+MpiSession::~MpiSession() {
+  int done = 0;
+  MPI_Finalized(&done);
+  if (!done) MPI_Finalize();
+}
+
+Comm::Comm(MPI_Comm c) : comm_(c) {
+  MPI_Comm_rank(comm_, &rank_);
+  MPI_Comm_size(comm_, &size_);
+}
+
+double Comm::sum(double v) const {
+  double r = 0;
+  MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_SUM, comm_);
+  return r;
+}
+
+double Comm::max(double v) const {
+  double r = 0;
+  MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  return r;
+}
+
+long long Comm::sum(long long v) const {
+  long long r = 0;
+  MPI_Allreduce(&v, &r, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+  return r;
+}
+
+void Comm::sum(std::vector<double>& v) const {
+  MPI_Allreduce(MPI_IN_PLACE, v.data(), int(v.size()), MPI_DOUBLE, MPI_SUM, comm_);
+}
+
+void Comm::barrier() const { MPI_Barrier(comm_); }
+
+void Comm::broadcast(std::vector<double>& v, int root) const {
+  MPI_Bcast(v.data(), int(v.size()), MPI_DOUBLE, root, comm_);
+}
+
+bool Comm::any(bool flag) const {
+  int in = flag ? 1 : 0, out = 0;
+  MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MAX, comm_);
+  return out != 0;
+}
+
+void Comm::abort(const std::string& message, int code) const {
+  if (size_ > 1) std::fprintf(stderr, "hopf: rank %d: %s\n", rank_, message.c_str());
+  else std::fprintf(stderr, "hopf: %s\n", message.c_str());
+  std::fflush(stderr);
+  MPI_Abort(comm_, code);
+  std::_Exit(code);  // not reached
+}
+
+}  // namespace hopf

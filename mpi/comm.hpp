@@ -1,0 +1,44 @@
+#pragma once
+// The communicator the rest of the code sees: rank, size, reductions, and a prompt whole-job abort.
+#include <mpi.h>
+
+#include <string>
+#include <vector>
+
+namespace hopf {
+
+// MPI_Init / MPI_Finalize for main(); MPI errors abort the job with the message.
+class MpiSession {
+ public:
+  MpiSession(int& argc, char**& argv);
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+};
+
+class Comm {
+ public:
+  explicit Comm(MPI_Comm c = MPI_COMM_WORLD);
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  bool root() const { return rank_ == 0; }
+  MPI_Comm raw() const { return comm_; }
+
+  double sum(double v) const;
+  double max(double v) const;
+  long long sum(long long v) const;
+  void sum(std::vector<double>& v) const;  // element-wise, in place
+  void barrier() const;
+  void broadcast(std::vector<double>& v, int root = 0) const;
+  // True on every rank when any rank passes true (to agree on a failure before acting on it).
+  bool any(bool flag) const;
+
+  // Ends the whole job from any one rank, with "rank R: message" on stderr.
+  [[noreturn]] void abort(const std::string& message, int code = 1) const;
+
+ private:
+  MPI_Comm comm_;
+  int rank_ = 0, size_ = 1;
+};
+
+}  // namespace hopf

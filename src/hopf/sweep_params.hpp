@@ -1,0 +1,21 @@
+#pragma once
+// Mach sweep settings (case file section [sweep]) and the Mach list syntax shared with --mach.
+#include <string>
+#include <vector>
+
+namespace hopf {
+
+struct SweepParams {
+  std::vector<double> mach;      // the Mach list; "0.5:0.95:0.05" or "0.5,0.55" or a TOML array
+  double max_ubar_jump = 0.15;   // relative Ubar change between points that triggers a step halving
+  double min_mach_step = 0.0025; // halving stops here; the point is then recorded as failed
+};
+
+// "0.5:0.95:0.05" (first:last:step, last included), "0.8,0.81,0.82" or a single number.
+// Throws hopf::Error with the text for malformed, empty, non-increasing or out-of-(0,1) lists.
+std::vector<double> parse_mach_list(const std::string& text);
+void check_mach_list(const std::vector<double>& mach);  // increasing, each in (0, 1)
+
+void check(const SweepParams& p);
+
+}  // namespace hopf

@@ -1,0 +1,21 @@
+#pragma once
+// Implicit pseudo-time steady solver settings (case file section [solver]).
+#include <string>
+
+namespace hopf {
+
+struct SteadyParams {
+  double cfl_start = 5.0;         // first pseudo-time CFL number
+  double cfl_max = 1e6;           // ceiling of the switched-evolution-relaxation ramp
+  double residual_drop = 10.0;    // orders of magnitude to converge the residual by
+  int max_steps = 300;            // nonlinear steps at most
+  std::string krylov = "tfqmr";   // tfqmr | gmres | cgs
+  double linear_tolerance = 0.1;  // relative residual of each linear solve
+  int max_linear_iterations = 200;
+  double muscl_kappa = 0.0;       // 0 (Fromm) or 1/3 (third-order upwind-biased)
+  int first_order_steps = 0;      // steps with first-order fluxes before MUSCL is switched on
+};
+
+void check(const SteadyParams& p);
+
+}  // namespace hopf

@@ -1,0 +1,31 @@
+find_package(GTest REQUIRED)
+find_program(MPIEXEC_EXE NAMES mpiexec mpirun REQUIRED)
+
+# One test executable per layer; MPI tests run under mpiexec with a given rank count.
+# Root and oversubscription are allowed through the environment, so ctest works as root on 2 cores.
+set(HOPF_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+
+add_library(hopf_gtest_mpi_main STATIC gtest_mpi_main.cpp)
+target_link_libraries(hopf_gtest_mpi_main PUBLIC GTest::gtest MPI::MPI_CXX)
+
+function(hopf_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;RANKS;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} hopf_gtest_mpi_main)
+  foreach(np ${T_RANKS})
+    add_test(NAME ${name}_np${np}
+             COMMAND ${MPIEXEC_EXE} -n ${np} $<TARGET_FILE:${name}>
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(${name}_np${np} PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV}" PROCESSORS ${np} TIMEOUT 600)
+  endforeach()
+endfunction()
+
+hopf_test(test_blocks SOURCES test_airfoil.cpp test_cmesh.cpp test_connectivity.cpp test_partition.cpp
+          RANKS 1 LIBS hopf_blocks)
+hopf_test(test_halo SOURCES test_halo.cpp RANKS 1 2 3 LIBS hopf_mpi hopf_io)
+hopf_test(test_io SOURCES test_case_file.cpp test_plot3d.cpp RANKS 1 LIBS hopf_io)
+
+# The command line: bad input gives one clear line and a non-zero exit; good input writes results.
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:hopf> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=${MPIEXEC_EXE}" TIMEOUT 600)

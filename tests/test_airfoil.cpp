@@ -1,0 +1,103 @@
+// Airfoil geometry and point distributions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "blocks/airfoil.hpp"
+#include "blocks/error.hpp"
+#include "blocks/stretching.hpp"
+
+using namespace hopf;
+
+TEST(Airfoil, Naca0012ThicknessAndClosedTrailingEdge) {
+  const Airfoil a = Airfoil::naca4("naca0012");
+  // Maximum half-thickness 0.06 chord near x = 0.3; TE closed at (1, 0); LE at the origin.
+  double ymax = 0, xmax = 0;
+  for (int k = 0; k <= 2000; ++k) {
+    const Vec2 p = a.at(1, a.length(1) * k / 2000.0);
+    if (p[1] > ymax) ymax = p[1], xmax = p[0];
+  }
+  EXPECT_NEAR(ymax, 0.06, 2e-4);
+  EXPECT_NEAR(xmax, 0.30, 0.01);
+  const Vec2 te = a.at(1, a.length(1)), le = a.at(-1, 0.0);
+  EXPECT_NEAR(te[0], 1.0, 1e-12);
+  EXPECT_NEAR(te[1], 0.0, 1e-12);
+  EXPECT_NEAR(le[0], 0.0, 1e-12);
+  // Half the perimeter, integrated here independently on 200001 cosine-spaced points of the formula.
+  double half = 0, px = 0, py = 0;
+  for (int k = 0; k <= 200000; ++k) {
+    const double x = 0.5 * (1 - std::cos(M_PI * k / 200000));
+    const double y = 0.6 * (0.2969 * std::sqrt(x) - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x -
+                            0.1036 * x * x * x * x);
+    if (k) half += std::hypot(x - px, y - py);
+    px = x, py = y;
+  }
+  EXPECT_NEAR(a.length(1), half, 1e-7);
+  EXPECT_NEAR(a.length(1), 1.0198, 5e-4);  // NACA0012's perimeter is about 2.04 chords
+  EXPECT_NEAR(a.length(1), a.length(-1), 1e-12);
+  // Lower surface mirrors the upper.
+  const Vec2 u = a.at(1, 0.4), l = a.at(-1, 0.4);
+  EXPECT_NEAR(u[0], l[0], 1e-12);
+  EXPECT_NEAR(u[1], -l[1], 1e-12);
+}
+
+TEST(Airfoil, CamberedSectionLiesAboveSymmetricOne) {
+  const Airfoil a = Airfoil::naca4("NACA2412");
+  const Vec2 u = a.at(1, 0.5), l = a.at(-1, 0.5);
+  EXPECT_GT(u[1] + l[1], 0.01);  // mean line raised by about 0.02 near mid-chord
+}
+
+TEST(Airfoil, BadNamesAreErrors) {
+  EXPECT_THROW(Airfoil::naca4("naca00"), Error);
+  EXPECT_THROW(Airfoil::naca4("clarky"), Error);
+  EXPECT_THROW(Airfoil::naca4("naca0000"), Error);
+  EXPECT_THROW(Airfoil::from_file("/nonexistent/foil.dat"), Error);
+}
+
+TEST(Airfoil, CoordinateFileReproducesTheSection) {
+  // Write NACA0012 in Selig order (upper TE -> LE -> lower TE), 81 points, read it back.
+  const Airfoil ref = Airfoil::naca4("naca0012");
+  const std::string path = testing::TempDir() + "/naca0012_selig.dat";
+  {
+    std::ofstream f(path);
+    f << "NACA 0012 test section\n";
+    f.precision(12);
+    for (int k = 40; k >= 0; --k) {
+      const Vec2 p = ref.at(1, ref.length(1) * (1 - std::cos(M_PI * k / 40)) / 2);
+      f << p[0] << " " << p[1] << "\n";
+    }
+    for (int k = 1; k <= 40; ++k) {
+      const Vec2 p = ref.at(-1, ref.length(-1) * (1 - std::cos(M_PI * k / 40)) / 2);
+      f << p[0] << " " << p[1] << "\n";
+    }
+  }
+  const Airfoil a = Airfoil::from_file(path);
+  EXPECT_NEAR(a.length(1), ref.length(1), 2e-4);
+  for (double s : {0.05, 0.3, 0.7, 1.0}) {
+    const Vec2 p = a.at(1, s), q = ref.at(1, s);
+    EXPECT_NEAR(p[0], q[0], 1e-3) << s;
+    EXPECT_NEAR(p[1], q[1], 1e-3) << s;
+  }
+  std::remove(path.c_str());
+}
+
+TEST(Stretching, GeometricHitsFirstSpacingAndLength) {
+  const auto x = geometric_distribution(64, 0.01, 15.0);
+  ASSERT_EQ(x.size(), 65u);
+  EXPECT_NEAR(x[1] - x[0], 0.01, 1e-9);
+  EXPECT_NEAR(x.back(), 15.0, 1e-12);
+  const double r = (x[2] - x[1]) / (x[1] - x[0]);
+  for (int k = 2; k < 64; ++k) EXPECT_NEAR((x[k + 1] - x[k]) / (x[k] - x[k - 1]), r, 1e-9);
+}
+
+TEST(Stretching, TwoSidedHitsBothEndSpacings) {
+  for (auto [d0, d1] : {std::pair{0.003, 0.008}, std::pair{0.02, 0.001}, std::pair{0.015, 0.012}}) {
+    const auto s = two_sided_distribution(96, d0, d1, 1.0165);
+    EXPECT_NEAR(s[1] - s[0], d0, 1e-6 * d0 + 1e-12);
+    EXPECT_NEAR(s[96] - s[95], d1, 1e-6 * d1 + 1e-12);
+    for (int k = 1; k <= 96; ++k) EXPECT_GT(s[k], s[k - 1]);
+    EXPECT_NEAR(s.back(), 1.0165, 1e-12);
+  }
+}

@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# The hopf command line: good input writes results; each kind of bad input gives exactly one line on
+# stderr naming the problem, a non-zero exit, and leaves earlier results untouched.
+set -u
+hopf=$1; root=$2
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+fails=0; passes=0
+ok()   { passes=$((passes + 1)); }
+bad()  { echo "FAIL: $*"; fails=$((fails + 1)); }
+
+# expect_error NAME PATTERN COMMAND...: non-zero exit, one stderr line matching PATTERN
+expect_error() {
+  local name=$1 pattern=$2; shift 2
+  "$@" >"$work/out" 2>"$work/err"; local rc=$?
+  local lines; lines=$(grep -c . "$work/err")
+  if [ $rc -eq 0 ]; then bad "$name: exit 0"; return; fi
+  if [ "$lines" -ne 1 ]; then bad "$name: $lines stderr lines:"; cat "$work/err"; return; fi
+  if ! grep -q -- "$pattern" "$work/err"; then bad "$name: stderr lacks '$pattern':"; cat "$work/err"; return; fi
+  ok
+}
+
+# A good mesh run first: its files must survive every bad run below.
+"$hopf" mesh "$root/cases/naca0012_light.toml" --level coarse --out "$work/res" >"$work/log" 2>&1 \
+  || { bad "mesh run failed"; cat "$work/log"; }
+for f in grid.xyz summary.json; do [ -s "$work/res/$f" ] || bad "mesh did not write $f"; done
+grep -q '"cells": 1024' "$work/res/summary.json" && ok || bad "coarse grid cells != 1024"
+grep -q '"level": "coarse"' "$work/res/summary.json" && ok || bad "summary lacks level"
+sum_before=$(cd "$work/res" && sha256sum grid.xyz summary.json)
+
+printf '[flow\nmach = 0.5\n' >"$work/malformed.toml"
+printf '[flow]\nmach = 0.5\nspeed = 3\n[structure]\nmu_s = 10\n' >"$work/unknown.toml"
+printf '[flow]\nmach = "x"\n[structure]\nmu_s = 10\n' >"$work/type.toml"
+printf '[flow]\nmach = 0.5\n' >"$work/nomu.toml"
+printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 10\n[mesh]\nplot3d = "missing.xyz"\n' >"$work/noplot3d.toml"
+head -c 2000 "$work/res/grid.xyz" >"$work/trunc.xyz"
+printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 10\n[mesh]\nplot3d = "trunc.xyz"\nlevel = "fine"\n' >"$work/trunc.toml"
+
+expect_error "malformed TOML" "malformed TOML" "$hopf" mesh "$work/malformed.toml" --out "$work/res"
+expect_error "unknown key" "flow.speed: unknown key" "$hopf" mesh "$work/unknown.toml" --out "$work/res"
+expect_error "wrong type" "flow.mach: expected a number" "$hopf" mesh "$work/type.toml" --out "$work/res"
+expect_error "missing key" "structure.mu_s: required key is missing" "$hopf" mesh "$work/nomu.toml" --out "$work/res"
+expect_error "missing file" "no such file" "$hopf" mesh "$work/nothere.toml" --out "$work/res"
+expect_error "unknown level" "unknown grid level 'ultra'" "$hopf" mesh "$root/cases/naca0012_light.toml" --level ultra --out "$work/res"
+expect_error "missing Plot3D" "cannot open" "$hopf" mesh "$work/noplot3d.toml" --out "$work/res"
+expect_error "truncated Plot3D" "truncated" "$hopf" mesh "$work/trunc.toml" --out "$work/res"
+expect_error "unknown option" "" "$hopf" mesh "$root/cases/naca0012_light.toml" --colour red
+expect_error "not built yet" "not built yet" "$hopf" sweep "$root/cases/naca0012_light.toml" --out "$work/res"
+sum_after=$(cd "$work/res" && sha256sum grid.xyz summary.json)
+[ "$sum_before" = "$sum_after" ] && ok || bad "earlier results changed"
+
+# --help for every command
+for c in mesh steady point sweep march spectrum export; do
+  "$hopf" $c --help >"$work/help" 2>&1 && grep -q "CASE" "$work/help" && ok || bad "hopf $c --help"
+done
+
+# Two ranks: same grid, a balanced split.
+if [ -n "${MPIEXEC:-}" ]; then
+  "$MPIEXEC" -n 2 "$hopf" mesh "$root/cases/naca0012_light.toml" --level medium --out "$work/np2" >"$work/log" 2>&1 \
+    || { bad "mesh on 2 ranks failed"; cat "$work/log"; }
+  grep -q '"ranks": 2' "$work/np2/summary.json" && grep -q '"cells": 4096' "$work/np2/summary.json" && ok \
+    || bad "2-rank summary"
+  imb=$(sed -n 's/.*"imbalance": \([0-9.e+-]*\).*/\1/p' "$work/np2/summary.json")
+  awk -v x="$imb" 'BEGIN { exit !(x != "" && x <= 0.05) }' && ok || bad "2-rank imbalance '$imb' above 5%"
+fi
+echo "$passes passed, $fails failed"
+[ $fails -eq 0 ]

@@ -1,0 +1,87 @@
+// The NACA0012 C-mesh: sizes, spacing, validity on every level, symmetry.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "blocks/cmesh.hpp"
+#include "blocks/error.hpp"
+
+using namespace hopf;
+
+namespace {
+const std::vector<Block>& fine() {
+  static const std::vector<Block> g = make_cmesh(Airfoil::naca4("naca0012"), MeshParams{});
+  return g;
+}
+}  // namespace
+
+TEST(CMesh, FineLevelIs257By65InThreeBlocks) {
+  const auto& g = fine();
+  ASSERT_EQ(g.size(), 3u);
+  EXPECT_EQ(g[0].ni, 33);
+  EXPECT_EQ(g[1].ni, 193);
+  EXPECT_EQ(g[2].ni, 33);
+  EXPECT_EQ(g[0].ni + g[1].ni + g[2].ni - 2, 257);
+  for (const Block& b : g) EXPECT_EQ(b.nj, 65);
+  EXPECT_EQ(g[0].cells() + g[1].cells() + g[2].cells(), 256 * 64);
+}
+
+TEST(CMesh, WallSpacingFarFieldAndTrailingEdge) {
+  const Block& a = fine()[1];
+  for (int i = 0; i < a.ni; ++i) {
+    const double d = std::hypot(a.X(i, 1) - a.X(i, 0), a.Y(i, 1) - a.Y(i, 0));
+    EXPECT_NEAR(d, 0.01, 0.002) << "i = " << i;
+  }
+  // trailing edge at (1, 0) at both ends of the airfoil block; leading edge at the origin
+  EXPECT_DOUBLE_EQ(a.X(0, 0), 1.0);
+  EXPECT_DOUBLE_EQ(a.X(a.ni - 1, 0), 1.0);
+  EXPECT_NEAR(a.X(96, 0), 0.0, 1e-12);
+  double rmin = 1e9;
+  for (int i = 0; i < a.ni; ++i) rmin = std::min(rmin, std::hypot(a.X(i, a.nj - 1) - 0.5, a.Y(i, a.nj - 1)));
+  EXPECT_GT(rmin, 14.0);
+  EXPECT_LT(rmin, 16.5);
+}
+
+TEST(CMesh, NoNegativeOrFoldedCellsOnAnyLevel) {
+  for (const char* level : {"fine", "medium", "coarse", "vcoarse"}) {
+    const auto g = coarsen(fine(), level_stride(level));
+    const GridQuality q = grid_quality(g);
+    EXPECT_EQ(q.negative_cells, 0) << level;
+    EXPECT_GT(q.min_cell_area, 0.0) << level;
+    EXPECT_GT(q.min_corner_jacobian, 0.0) << level;
+  }
+}
+
+TEST(CMesh, LevelsTakeEveryKthPoint) {
+  const auto m = coarsen(fine(), 2), v = coarsen(fine(), 8);
+  EXPECT_EQ(m[1].ni, 97);
+  EXPECT_EQ(m[1].nj, 33);
+  EXPECT_EQ(v[0].ni, 5);
+  EXPECT_EQ(v[1].ni, 25);
+  EXPECT_EQ(v[1].nj, 9);
+  EXPECT_DOUBLE_EQ(m[1].X(10, 3), fine()[1].X(20, 6));
+  EXPECT_THROW(level_stride("superfine"), Error);
+}
+
+TEST(CMesh, SymmetricSectionGivesMirrorGridAndMatchingWakeCut) {
+  const auto& g = fine();
+  const Block &lo = g[0], &af = g[1], &up = g[2];
+  for (int j = 0; j < af.nj; ++j)
+    for (int i = 0; i < af.ni; ++i) {
+      EXPECT_EQ(af.X(i, j), af.X(af.ni - 1 - i, j));
+      EXPECT_EQ(af.Y(i, j), -af.Y(af.ni - 1 - i, j));
+    }
+  for (int i = 0; i < lo.ni; ++i) {  // the wake cut: lower i <-> upper ni-1-i, exactly
+    EXPECT_EQ(lo.X(i, 0), up.X(up.ni - 1 - i, 0));
+    EXPECT_EQ(lo.Y(i, 0), up.Y(up.ni - 1 - i, 0));
+  }
+}
+
+TEST(CMesh, BadParametersAreErrors) {
+  MeshParams p;
+  p.points_airfoil = 100;
+  EXPECT_THROW(make_cmesh(Airfoil::naca4("naca0012"), p), Error);
+  p = MeshParams{};
+  p.wall_spacing = -1;
+  EXPECT_THROW(make_cmesh(Airfoil::naca4("naca0012"), p), Error);
+}
