@@ -17,15 +17,15 @@ HaloPlan::HaloPlan(const Layout& layout, int rank) {
   // Every rank walks every ghost of every sub-block in the same global order, so the send list on
   // one rank and the receive list on its peer come out in the same order with no messages.
   for (int s = 0; s < int(subs.size()); ++s) {
-    const SubField shape_dst(subs[s].nci(), subs[s].ncj(), 1);
+    const SubShape shape_dst{subs[s].nci(), subs[s].ncj()};
     layout.for_each_ghost(s, [&](int li, int lj) {
       const Layout::Source src = layout.ghost_source(s, li, lj);
       if (!src.is_cell) return;
       const int from_rank = subs[src.sub].rank, to_rank = subs[s].rank;
       if (from_rank != rank && to_rank != rank) return;
-      const SubField shape_src(subs[src.sub].nci(), subs[src.sub].ncj(), 1);
-      const Slot from{local_index[src.sub], shape_src.offset(src.li, src.lj)};
-      const Slot to{local_index[s], shape_dst.offset(li, lj)};
+      const SubShape shape_src{subs[src.sub].nci(), subs[src.sub].ncj()};
+      const Slot from{local_index[src.sub], shape_src.slot(src.li, src.lj)};
+      const Slot to{local_index[s], shape_dst.slot(li, lj)};
       if (from_rank == rank && to_rank == rank) local_.push_back({from, to});
       else if (to_rank == rank) peers[from_rank].recv.push_back(to);
       else peers[to_rank].send.push_back(from);

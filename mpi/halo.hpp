@@ -14,7 +14,7 @@ class HaloPlan {
 
   struct Slot {
     int sub;      // local sub-block index on this rank
-    size_t cell;  // SubField::offset(li, lj) / nvar
+    size_t cell;  // SubShape::slot(li, lj)
   };
   struct Copy {
     Slot from, to;

@@ -44,7 +44,7 @@ void check_halo(int stride) {
   Field f(L, comm, 2);
   // value 0: global cell id; value 1: a second component, so multi-variable packing is exercised
   for (int k = 0; k < f.local_count(); ++k) {
-    SubField& s = f.sub(k);
+    SubField s = f.sub(k);
     std::fill(s.data(), s.data() + size_t(s.nci() + 4) * (s.ncj() + 4) * 2, -1.0);
   }
   f.for_each_cell([&](int k, int li, int lj, double* v) {

@@ -1,0 +1,88 @@
+#pragma once
+// Block ILU(0) of this rank's part of a block matrix: block Jacobi across ranks (off-rank columns
+// are dropped), no fill inside. A true block factorisation: pivots are dense B x B inverses.
+//   for each row i, for each k < i in row i:   A_ik <- A_ik D_k^-1
+//                   for each j > k in row i also in row k:   A_ij <- A_ij - A_ik A_kj
+//   D_i = A_ii (updated), stored inverted.
+// Apply: forward solve with unit lower L, backward with U (D^-1 on the diagonal).
+#include <stdexcept>
+#include <string>
+
+#include "src/linalg/block_matrix.hpp"
+
+namespace hopf {
+
+template <int B>
+class BILU0 {
+ public:
+  using Block = typename BlockMatrix<B>::Block;
+  using Vec = typename BlockMatrix<B>::Vec;
+
+  BILU0() = default;
+  explicit BILU0(const BlockMatrix<B>& A) { factor(A); }
+
+  void factor(const BlockMatrix<B>& A) {
+    n_ = A.rows;
+    row_ptr_.assign(n_ + 1, 0);
+    col_.clear();
+    val_.clear();
+    for (int r = 0; r < n_; ++r) {  // keep the local columns only
+      for (int k = A.row_ptr[r]; k < A.row_ptr[r + 1]; ++k)
+        if (A.col_local[k] >= 0) col_.push_back(A.col_local[k]), val_.push_back(A.val[k]);
+      row_ptr_[r + 1] = int(col_.size());
+    }
+    diag_.assign(n_, -1);
+    for (int r = 0; r < n_; ++r)
+      for (int k = row_ptr_[r]; k < row_ptr_[r + 1]; ++k)
+        if (col_[k] == r) diag_[r] = k;
+    for (int i = 0; i < n_; ++i) {
+      if (diag_[i] < 0) throw std::runtime_error("BILU0: row " + std::to_string(i) + " has no diagonal block");
+      for (int p = row_ptr_[i]; p < diag_[i]; ++p) {
+        const int k = col_[p];
+        val_[p] = val_[p] * val_[diag_[k]];  // A_ik D_k^-1 (D_k stored inverted)
+        // A_ij -= A_ik A_kj for j > k present in both rows (both sorted by column)
+        int q = diag_[k] + 1, s = p + 1;
+        while (q < row_ptr_[k + 1] && s < row_ptr_[i + 1]) {
+          if (col_[q] < col_[s]) ++q;
+          else if (col_[q] > col_[s]) ++s;
+          else val_[s].noalias() -= val_[p] * val_[q], ++q, ++s;
+        }
+      }
+      const Block d = val_[diag_[i]];
+      Eigen::FullPivLU<Block> lu(d);
+      if (!lu.isInvertible())
+        throw std::runtime_error("BILU0: singular pivot block at local row " + std::to_string(i));
+      val_[diag_[i]] = lu.inverse();
+    }
+  }
+
+  // z = (LU)^-1 r, on local cells
+  void apply(const double* r, double* z) const {
+    for (int i = 0; i < n_; ++i) {  // L y = r
+      Vec acc = Eigen::Map<const Vec>(r + size_t(i) * B);
+      for (int p = row_ptr_[i]; p < diag_[i]; ++p) acc.noalias() -= val_[p] * Eigen::Map<const Vec>(z + size_t(col_[p]) * B);
+      Eigen::Map<Vec>(z + size_t(i) * B) = acc;
+    }
+    for (int i = n_ - 1; i >= 0; --i) {  // U z = y
+      Vec acc = Eigen::Map<const Vec>(z + size_t(i) * B);
+      for (int p = diag_[i] + 1; p < row_ptr_[i + 1]; ++p)
+        acc.noalias() -= val_[p] * Eigen::Map<const Vec>(z + size_t(col_[p]) * B);
+      Eigen::Map<Vec>(z + size_t(i) * B) = val_[diag_[i]] * acc;
+    }
+  }
+
+  // For tests: the factor blocks of row i (L below the diagonal, D^-1 on it, U above).
+  const Block& block(int i, int j) const {
+    for (int p = row_ptr_[i]; p < row_ptr_[i + 1]; ++p)
+      if (col_[p] == j) return val_[p];
+    throw std::runtime_error("BILU0: no block there");
+  }
+  int rows() const { return n_; }
+
+ private:
+  int n_ = 0;
+  std::vector<int> row_ptr_, col_, diag_;
+  std::vector<Block, Eigen::aligned_allocator<Block>> val_;
+};
+
+}  // namespace hopf

@@ -1,0 +1,237 @@
+#pragma once
+// Krylov solvers behind one interface, templated on the operator and the preconditioner so the same
+// code serves the 4x4 flow systems and the 8x8 bordered Hopf systems. Vectors are this rank's part
+// (Eigen::VectorXd); dot products reduce over the communicator. Right preconditioning: A M^-1 u = b,
+// x = M^-1 u, so the residual monitored is that of the unpreconditioned system.
+//   Op:   void(const VectorXd& x, VectorXd& y)   y = A x
+//   Prec: void(const VectorXd& r, VectorXd& z)   z = M^-1 r
+#include <Eigen/Dense>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "mpi/comm.hpp"
+
+namespace hopf {
+
+using Eigen::VectorXd;
+
+struct KrylovParams {
+  std::string method = "tfqmr";  // tfqmr | gmres | cgs
+  double rtol = 0.1;             // relative to |b|
+  int max_iterations = 200;
+  int restart = 30;              // GMRES(m)
+};
+
+struct KrylovResult {
+  int iterations = 0;            // matrix-vector products with A
+  double true_residual = 0.0;    // |b - A x| / |b|, computed at the end
+  bool converged = false;
+  std::string reason;            // "converged", "max_iterations", "breakdown: ..."
+};
+
+namespace krylov_detail {
+inline double dot(const Comm& c, const VectorXd& a, const VectorXd& b) { return c.sum(a.dot(b)); }
+inline double norm(const Comm& c, const VectorXd& a) { return std::sqrt(dot(c, a, a)); }
+}  // namespace krylov_detail
+
+// Transpose-free QMR (Freund 1993), as Saad's Algorithm 7.8 on A' = A M^-1. Its residual estimate
+// tau sqrt(m + 1) is only an upper bound: the true residual is checked at the end.
+template <class Op, class Prec>
+KrylovResult tfqmr(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, const KrylovParams& p,
+                   const Comm& comm) {
+  using namespace krylov_detail;
+  KrylovResult res;
+  const long n = b.size();
+  VectorXd t(n), z(n);
+  auto Ap = [&](const VectorXd& v, VectorXd& out) { M(v, z), A(z, out), ++res.iterations; };  // A M^-1
+  A(x, t);
+  VectorXd r = b - t;
+  const double bnorm = norm(comm, b);
+  if (bnorm == 0.0) {
+    x.setZero();
+    res.converged = true, res.reason = "converged";
+    return res;
+  }
+  VectorXd w = r, u = r, Au(n), v(n), d = VectorXd::Zero(n), xp = VectorXd::Zero(n), rstar = r;
+  Ap(u, Au);
+  v = Au;
+  double tau = norm(comm, r), theta = 0.0, eta = 0.0, rho = dot(comm, rstar, r), alpha = 0.0;
+  res.reason = "max_iterations";
+  for (int m = 0; res.iterations < p.max_iterations; ++m) {
+    if (m % 2 == 0) {
+      const double sigma = dot(comm, v, rstar);
+      if (sigma == 0.0 || !std::isfinite(sigma)) {
+        res.reason = "breakdown: (v, r*) = 0";
+        break;
+      }
+      alpha = rho / sigma;  // alpha_m = alpha_{m+1}
+    }
+    w -= alpha * Au;                            // w_{m+1} = w_m - alpha A' u_m
+    d = u + (theta * theta * eta / alpha) * d;  // d_{m+1} = u_m + (theta_m^2 eta_m / alpha) d_m
+    theta = norm(comm, w) / tau;                // theta_{m+1} = |w_{m+1}| / tau_m
+    const double c = 1.0 / std::sqrt(1.0 + theta * theta);
+    tau *= theta * c;                           // tau_{m+1} = tau_m theta_{m+1} c_{m+1}
+    eta = c * c * alpha;                        // eta_{m+1} = c^2 alpha
+    xp += eta * d;                              // x_{m+1} = x_m + eta d_{m+1}
+    if (tau * std::sqrt(m + 2.0) <= p.rtol * bnorm) {
+      res.reason = "converged";
+      break;
+    }
+    if (m % 2 == 0) {
+      u -= alpha * v;                           // u_{m+1} = u_m - alpha v_m
+      Ap(u, Au);
+    } else {
+      const double rho_new = dot(comm, w, rstar);
+      if (rho == 0.0) {
+        res.reason = "breakdown: rho = 0";
+        break;
+      }
+      const double beta = rho_new / rho;        // beta = rho_{m+1} / rho_{m-1}
+      rho = rho_new;
+      VectorXd Au_old = Au;
+      u = w + beta * u;                         // u_{m+1} = w_{m+1} + beta u_m
+      Ap(u, Au);
+      v = Au + beta * (Au_old + beta * v);      // v_{m+1} = A'u_{m+1} + beta (A'u_m + beta v_{m-1})
+    }
+  }
+  M(xp, z);
+  x += z;
+  A(x, t);
+  res.true_residual = norm(comm, b - t) / bnorm;
+  res.converged = res.true_residual <= p.rtol * 1.0000001 || (res.reason == "converged" && res.true_residual <= 10 * p.rtol);
+  if (res.reason == "converged" && res.true_residual > p.rtol) res.reason = "converged (estimate); true residual above rtol";
+  return res;
+}
+
+// Restarted GMRES(m) with modified Gram-Schmidt and Givens rotations.
+template <class Op, class Prec>
+KrylovResult gmres(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, const KrylovParams& p,
+                   const Comm& comm) {
+  using namespace krylov_detail;
+  KrylovResult res;
+  const long n = b.size();
+  const int m = std::max(1, p.restart);
+  const double bnorm = norm(comm, b);
+  if (bnorm == 0.0) {
+    x.setZero();
+    res.converged = true, res.reason = "converged";
+    return res;
+  }
+  VectorXd t(n), z(n);
+  std::vector<VectorXd> V(m + 1, VectorXd(n));
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(m + 1, m);
+  Eigen::VectorXd cs(m), sn(m), g(m + 1);
+  res.reason = "max_iterations";
+  while (res.iterations < p.max_iterations) {
+    A(x, t);
+    V[0] = b - t;
+    double beta = norm(comm, V[0]);
+    if (beta <= p.rtol * bnorm) {
+      res.reason = "converged";
+      break;
+    }
+    V[0] /= beta;
+    g.setZero();
+    g(0) = beta;
+    int k = 0;
+    for (; k < m && res.iterations < p.max_iterations; ++k) {
+      M(V[k], z);
+      A(z, V[k + 1]);
+      ++res.iterations;
+      for (int i = 0; i <= k; ++i) {  // modified Gram-Schmidt
+        H(i, k) = dot(comm, V[k + 1], V[i]);
+        V[k + 1] -= H(i, k) * V[i];
+      }
+      H(k + 1, k) = norm(comm, V[k + 1]);
+      if (H(k + 1, k) > 0) V[k + 1] /= H(k + 1, k);
+      for (int i = 0; i < k; ++i) {  // apply the earlier rotations to the new column
+        const double h = cs(i) * H(i, k) + sn(i) * H(i + 1, k);
+        H(i + 1, k) = -sn(i) * H(i, k) + cs(i) * H(i + 1, k);
+        H(i, k) = h;
+      }
+      const double r = std::hypot(H(k, k), H(k + 1, k));
+      cs(k) = H(k, k) / r, sn(k) = H(k + 1, k) / r;
+      H(k, k) = r, H(k + 1, k) = 0.0;
+      g(k + 1) = -sn(k) * g(k);
+      g(k) = cs(k) * g(k);
+      if (std::abs(g(k + 1)) <= p.rtol * bnorm) {
+        ++k;
+        break;
+      }
+    }
+    // x += M^-1 V y, with H y = g (upper triangular k x k)
+    const Eigen::VectorXd y = H.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(g.head(k));
+    VectorXd s = VectorXd::Zero(n);
+    for (int i = 0; i < k; ++i) s += y(i) * V[i];
+    M(s, z);
+    x += z;
+    if (std::abs(g(k)) <= p.rtol * bnorm) {
+      res.reason = "converged";
+      break;
+    }
+  }
+  A(x, t);
+  res.true_residual = norm(comm, b - t) / bnorm;
+  res.converged = res.true_residual <= p.rtol * 1.0000001;
+  return res;
+}
+
+// Conjugate gradient squared (Sonneveld 1989) on A M^-1.
+template <class Op, class Prec>
+KrylovResult cgs(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, const KrylovParams& p,
+                 const Comm& comm) {
+  using namespace krylov_detail;
+  KrylovResult res;
+  const long n = b.size();
+  VectorXd t(n), z(n);
+  auto Ap = [&](const VectorXd& v, VectorXd& out) { M(v, z), A(z, out), ++res.iterations; };
+  A(x, t);
+  VectorXd r = b - t, rstar = r, u = r, pv = r, q(n), v(n), xp = VectorXd::Zero(n), uq(n), Auq(n);
+  const double bnorm = norm(comm, b);
+  if (bnorm == 0.0) {
+    x.setZero();
+    res.converged = true, res.reason = "converged";
+    return res;
+  }
+  double rho = dot(comm, rstar, r);
+  res.reason = "max_iterations";
+  while (res.iterations < p.max_iterations) {
+    Ap(pv, v);                                   // v = A' p
+    const double sigma = dot(comm, v, rstar);
+    if (sigma == 0.0 || !std::isfinite(sigma)) {
+      res.reason = "breakdown: (v, r*) = 0";
+      break;
+    }
+    const double alpha = rho / sigma;
+    q = u - alpha * v;                            // q = u - alpha v
+    uq = u + q;
+    xp += alpha * uq;                             // x += alpha (u + q)
+    Ap(uq, Auq);
+    r -= alpha * Auq;                             // r -= alpha A'(u + q)
+    if (norm(comm, r) <= p.rtol * bnorm) {
+      res.reason = "converged";
+      break;
+    }
+    const double rho_new = dot(comm, rstar, r), beta = rho_new / rho;
+    rho = rho_new;
+    u = r + beta * q;                             // u = r + beta q
+    pv = u + beta * (q + beta * pv);              // p = u + beta (q + beta p)
+  }
+  M(xp, z);
+  x += z;
+  A(x, t);
+  res.true_residual = norm(comm, b - t) / bnorm;
+  res.converged = res.true_residual <= p.rtol * 1.0000001;
+  return res;
+}
+
+template <class Op, class Prec>
+KrylovResult krylov_solve(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, const KrylovParams& p,
+                          const Comm& comm) {
+  if (p.method == "gmres") return gmres(A, M, b, x, p, comm);
+  if (p.method == "cgs") return cgs(A, M, b, x, p, comm);
+  return tfqmr(A, M, b, x, p, comm);
+}
+
+}  // namespace hopf

@@ -1,0 +1,318 @@
+#include "src/physics/euler.hpp"
+
+#include <cmath>
+
+#include "src/physics/boundary.hpp"
+#include "src/physics/dual.hpp"
+#include "src/physics/osher.hpp"
+
+namespace hopf {
+
+Euler::Euler(const Layout& layout, const Comm& comm, FlowConfig cfg)
+    : layout_(layout), comm_(comm), cfg_(cfg), halo_(layout, comm.rank()), shape_(layout, comm, 1) {
+  build_faces();
+  set_grid(GridState::at_rest(layout.blocks()));
+}
+
+void Euler::build_faces() {
+  const auto& subs = layout_.subs();
+  std::vector<int> local_of(subs.size(), -1);
+  for (int k = 0; k < shape_.local_count(); ++k) local_of[shape_.local_subs()[k]] = k;
+  slot_local_.assign(shape_.slots(), -1);
+  for (int k = 0; k < shape_.local_count(); ++k) {
+    const SubBlock& sb = subs[shape_.local_subs()[k]];
+    for (int lj = 0; lj < sb.ncj(); ++lj)
+      for (int li = 0; li < sb.nci(); ++li) {
+        slot_local_[shape_.slot(k, li, lj)] = int(cell_slot_.size());
+        cell_slot_.push_back(shape_.slot(k, li, lj));
+        cell_global_.push_back(layout_.global_id(layout_.to_block(shape_.local_subs()[k], li, lj)));
+      }
+  }
+  for (int k = 0; k < shape_.local_count(); ++k) {
+    const int s = shape_.local_subs()[k];
+    const SubBlock& sb = subs[s];
+    const int first = int(faces_.size());
+    // dir 0: i-faces (f, j) between cells (f-1, j), (f, j); dir 1: j-faces (i, f) between (i, f-1), (i, f)
+    for (int dir = 0; dir < 2; ++dir) {
+      const int nf = dir == 0 ? sb.nci() + 1 : sb.ncj() + 1, nt = dir == 0 ? sb.ncj() : sb.nci();
+      const int n_along = dir == 0 ? sb.nci() : sb.ncj();
+      for (int t = 0; t < nt; ++t)
+        for (int f = 0; f < nf; ++f) {
+          Face fc;
+          for (int p = 0; p < 4; ++p) {
+            const int a = f - 2 + p;  // position along the direction
+            const int li = dir == 0 ? a : t, lj = dir == 0 ? t : a;
+            fc.kind[p] = kCell;
+            if (a >= 0 && a < n_along) {
+              fc.slot[p] = shape_.slot(k, li, lj);
+              continue;
+            }
+            const Layout::Source src = layout_.ghost_source(s, li, lj);
+            if (src.is_cell) {
+              const int kk = local_of[src.sub];
+              fc.slot[p] = kk >= 0 ? shape_.slot(kk, src.li, src.lj) : shape_.slot(k, li, lj);
+              continue;
+            }
+            const int g = a < 0 ? -a : a - n_along + 1;  // ghost depth
+            const int mirror = src.bc == BC::wall ? g - 1 : 0;
+            const int ai = a < 0 ? mirror : n_along - 1 - mirror;
+            fc.slot[p] = dir == 0 ? shape_.slot(k, ai, t) : shape_.slot(k, t, ai);
+            fc.kind[p] = src.bc == BC::wall ? kWall : kFar;
+            // the boundary face on this side, in this sub-block's face numbering
+            const int bf = a < 0 ? 0 : nf - 1;
+            fc.bface = first + (dir == 0 ? 0 : (sb.nci() + 1) * sb.ncj()) + t * nf + bf;
+            fc.bsign = a < 0 ? -1.0 : 1.0;
+          }
+          // residual rows: only this sub-block's own cells (a neighbour computes its side itself)
+          fc.left = f - 1 >= 0 ? slot_local_[fc.slot[1]] : -1;
+          fc.right = f < n_along ? slot_local_[fc.slot[2]] : -1;
+          if (fc.kind[1] == kWall) fc.type = kWallGhostLeft;
+          else if (fc.kind[2] == kWall) fc.type = kWallGhostRight;
+          else if (fc.kind[1] == kFar || fc.kind[2] == kFar) fc.type = kFarfield;
+          faces_.push_back(fc);
+          const int pi = dir == 0 ? sb.i0 + f : sb.i0 + t, pj = dir == 0 ? sb.j0 + t : sb.j0 + f;
+          face_origin_.push_back({sb.block, pi, pj});
+          face_dir_.push_back(uint8_t(dir));
+          if (fc.type == kWallGhostLeft)
+            walls_.push_back({int(faces_.size()) - 1, fc.right, slot_local_[fc.slot[3]], 1.0});
+          else if (fc.type == kWallGhostRight)
+            walls_.push_back({int(faces_.size()) - 1, fc.left, slot_local_[fc.slot[0]], -1.0});
+        }
+    }
+  }
+}
+
+void Euler::set_grid(const GridState& g) {
+  for (size_t n = 0; n < faces_.size(); ++n) {
+    Face& f = faces_[n];
+    const auto [b, i, j] = face_origin_[n];
+    const Block& P = g.points[b];
+    const int i1 = face_dir_[n] == 0 ? i : i + 1, j1 = face_dir_[n] == 0 ? j + 1 : j;
+    const double dx = P.X(i1, j1) - P.X(i, j), dy = P.Y(i1, j1) - P.Y(i, j);
+    // i-face: n S = (dy, -dx); j-face: n S = (-dy, dx): both point towards increasing index
+    const double sx = face_dir_[n] == 0 ? dy : -dy, sy = face_dir_[n] == 0 ? -dx : dx;
+    f.S = std::hypot(sx, sy);
+    f.nx = sx / f.S, f.ny = sy / f.S;
+    f.mx = 0.5 * (P.X(i, j) + P.X(i1, j1)), f.my = 0.5 * (P.Y(i, j) + P.Y(i1, j1));
+    const size_t p0 = size_t(j) * P.ni + i, p1 = size_t(j1) * P.ni + i1;
+    // grid speeds are linear along a face under rigid motion: the midpoint value is exact
+    const double vx = 0.5 * (g.xdot[b][p0] + g.xdot[b][p1]), vy = 0.5 * (g.ydot[b][p0] + g.ydot[b][p1]);
+    f.wn = vx * f.nx + vy * f.ny;
+  }
+  volume_.resize(cell_slot_.size());
+  int c = 0;
+  for (int k = 0; k < shape_.local_count(); ++k) {
+    const SubBlock& sb = layout_.subs()[shape_.local_subs()[k]];
+    for (int lj = 0; lj < sb.ncj(); ++lj)
+      for (int li = 0; li < sb.nci(); ++li) volume_[c++] = g.points[sb.block].cell_area(sb.i0 + li, sb.j0 + lj);
+  }
+}
+
+void Euler::fill(Field& w, const Prim<double>& q) const {
+  const Cons<double> u = to_cons(q, cfg_.gamma);
+  for (size_t s = 0; s < w.slots(); ++s)
+    for (int v = 0; v < 4; ++v) w.data()[s * 4 + v] = u[v];
+}
+
+template <class T>
+Prim<T> Euler::position_state(const Face& f, int pos, const Cons<T>& w) const {
+  const Prim<T> q = to_prim(w, cfg_.gamma);
+  if (f.kind[pos] == kCell) return q;
+  const Face& b = faces_[f.bface];
+  const double nx = f.bsign * b.nx, ny = f.bsign * b.ny, wn = f.bsign * b.wn;  // out of the domain
+  if (f.kind[pos] == kWall) return wall_mirror(q, nx, ny, wn);
+  return farfield_state(q, cfg_.inf, nx, ny, wn, cfg_.gamma);
+}
+
+// Flux times face length through face f, from the conserved states at its four stencil positions.
+template <class T>
+Cons<T> Euler::face_flux(const Face& f, const std::array<Cons<T>, 4>& w) const {
+  std::array<Prim<T>, 4> q;
+  for (int p = 0; p < 4; ++p) q[p] = position_state(f, p, w[p]);
+  Prim<T> L, R;
+  muscl_face(q[0], q[1], q[2], q[3], cfg_.muscl, L, R);
+  // slip wall: the state beyond it is the mirror of the interior face state
+  if (f.type == kWallGhostLeft) L = wall_mirror(R, f.nx, f.ny, f.wn);
+  if (f.type == kWallGhostRight) R = wall_mirror(L, f.nx, f.ny, f.wn);
+  Cons<T> F = osher_flux(L, R, f.nx, f.ny, f.wn, cfg_.gamma);
+  for (auto& x : F) x *= f.S;
+  return F;
+}
+
+void Euler::residual(Field& w, Field& R) const {
+  exchange_halo(halo_, w);
+  std::fill(R.data(), R.data() + R.slots() * 4, 0.0);
+  const double* W = w.data();
+  double* r = R.data();
+  for (const Face& f : faces_) {
+    std::array<Cons<double>, 4> st;
+    for (int p = 0; p < 4; ++p)
+      for (int v = 0; v < 4; ++v) st[p][v] = W[f.slot[p] * 4 + v];
+    const Cons<double> F = face_flux(f, st);
+    // dw/dt = -(1/vol) sum of outward fluxes: the face normal points out of the left cell
+    if (f.left >= 0)
+      for (int v = 0; v < 4; ++v) r[cell_slot_[f.left] * 4 + v] -= F[v] / volume_[f.left];
+    if (f.right >= 0)
+      for (int v = 0; v < 4; ++v) r[cell_slot_[f.right] * 4 + v] += F[v] / volume_[f.right];
+  }
+}
+
+namespace {
+
+// Adds s * D to the block of column slot in row r.
+void add_block(BlockMatrix<4>& A, int r, size_t slot, const BlockMatrix<4>::Block& D, double s) {
+  const int k = A.find(r, slot);
+  A.val[k] += s * D;
+}
+
+}  // namespace
+
+BlockMatrix<4> Euler::pattern_exact() const {
+  std::vector<std::vector<std::pair<size_t, int>>> rows(cell_slot_.size());
+  for (const Face& f : faces_)
+    for (int side : {f.left, f.right})
+      if (side >= 0)
+        for (int p = 0; p < 4; ++p) rows[side].push_back({f.slot[p], slot_local_[f.slot[p]]});
+  for (size_t c = 0; c < rows.size(); ++c) rows[c].push_back({cell_slot_[c], int(c)});
+  return make_pattern<4>(rows, cell_slot_);
+}
+
+BlockMatrix<4> Euler::pattern_modified() const {
+  std::vector<std::vector<std::pair<size_t, int>>> rows(cell_slot_.size());
+  for (const Face& f : faces_)
+    for (int side : {f.left, f.right})
+      if (side >= 0)
+        for (int p = 1; p <= 2; ++p) rows[side].push_back({f.slot[p], slot_local_[f.slot[p]]});
+  for (size_t c = 0; c < rows.size(); ++c) rows[c].push_back({cell_slot_[c], int(c)});
+  return make_pattern<4>(rows, cell_slot_);
+}
+
+void Euler::jacobian_exact(Field& w, BlockMatrix<4>& A) const {
+  exchange_halo(halo_, w);
+  A.set_zero();
+  const double* W = w.data();
+  using D16 = Dual<16>;
+  for (const Face& f : faces_) {
+    if (f.left < 0 && f.right < 0) continue;
+    // distinct cells among the four positions, each seeded with four derivative directions
+    std::array<size_t, 4> uniq;
+    std::array<int, 4> which;
+    int nu = 0;
+    for (int p = 0; p < 4; ++p) {
+      int u = 0;
+      while (u < nu && uniq[u] != f.slot[p]) ++u;
+      if (u == nu) uniq[nu++] = f.slot[p];
+      which[p] = u;
+    }
+    std::array<Cons<D16>, 4> st;
+    for (int p = 0; p < 4; ++p)
+      for (int v = 0; v < 4; ++v) st[p][v] = D16::seed(W[f.slot[p] * 4 + v], 4 * which[p] + v);
+    const Cons<D16> F = face_flux(f, st);
+    for (int u = 0; u < nu; ++u) {
+      BlockMatrix<4>::Block D;
+      for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 4; ++b) D(a, b) = F[a].d[4 * u + b];
+      if (f.left >= 0) add_block(A, f.left, uniq[u], D, -1.0 / volume_[f.left]);
+      if (f.right >= 0) add_block(A, f.right, uniq[u], D, 1.0 / volume_[f.right]);
+    }
+  }
+}
+
+void Euler::jacobian_modified(Field& w, BlockMatrix<4>& A) const {
+  exchange_halo(halo_, w);
+  A.set_zero();
+  const double* W = w.data();
+  using D8 = Dual<8>;
+  const double g = cfg_.gamma;
+  for (const Face& f : faces_) {
+    if (f.left < 0 && f.right < 0) continue;
+    std::array<Prim<double>, 4> q;
+    for (int p = 0; p < 4; ++p) {
+      Cons<double> c;
+      for (int v = 0; v < 4; ++v) c[v] = W[f.slot[p] * 4 + v];
+      q[p] = position_state(f, p, c);
+    }
+    Prim<double> L, R;
+    muscl_face(q[0], q[1], q[2], q[3], cfg_.muscl, L, R);
+    // seed the conserved face states: derivatives w.r.t. U_L (0..3) and U_R (4..7)
+    const Cons<double> UL = to_cons(L, g), UR = to_cons(R, g);
+    Cons<D8> uL, uR;
+    for (int v = 0; v < 4; ++v) uL[v] = D8::seed(UL[v], v), uR[v] = D8::seed(UR[v], 4 + v);
+    Prim<D8> qL = to_prim(uL, g), qR = to_prim(uR, g);
+    // beyond a boundary the state is a function of the interior face state
+    const Face* b = f.bface >= 0 ? &faces_[f.bface] : nullptr;
+    if (f.type == kWallGhostLeft) qL = wall_mirror(qR, f.nx, f.ny, f.wn);
+    if (f.type == kWallGhostRight) qR = wall_mirror(qL, f.nx, f.ny, f.wn);
+    if (f.type == kFarfield) {
+      const double nx = f.bsign * b->nx, ny = f.bsign * b->ny, wn = f.bsign * b->wn;
+      if (f.kind[1] == kFar) qL = farfield_state(qR, cfg_.inf, nx, ny, wn, g);
+      else qR = farfield_state(qL, cfg_.inf, nx, ny, wn, g);
+    }
+    Cons<D8> F = osher_flux(qL, qR, f.nx, f.ny, f.wn, g);
+    BlockMatrix<4>::Block DL, DR;
+    for (int a = 0; a < 4; ++a)
+      for (int c = 0; c < 4; ++c) DL(a, c) = F[a].d[c] * f.S, DR(a, c) = F[a].d[4 + c] * f.S;
+    // assign to the cells beside the face; a boundary state's dependence goes to the interior cell
+    const bool ghost_left = f.kind[1] != kCell, ghost_right = f.kind[2] != kCell;
+    for (int row : {f.left, f.right}) {
+      if (row < 0) continue;
+      const double s = (row == f.left ? -1.0 : 1.0) / volume_[row];
+      if (ghost_left) add_block(A, row, f.slot[2], DL + DR, s);
+      else if (ghost_right) add_block(A, row, f.slot[1], DL + DR, s);
+      else {
+        add_block(A, row, f.slot[1], DL, s);
+        add_block(A, row, f.slot[2], DR, s);
+      }
+    }
+  }
+}
+
+void Euler::jvp(Field& w, Field& v, Field& Av) const {
+  exchange_halo(halo_, w);
+  exchange_halo(halo_, v);
+  std::fill(Av.data(), Av.data() + Av.slots() * 4, 0.0);
+  using D1 = Dual<1>;
+  const double *W = w.data(), *V = v.data();
+  double* r = Av.data();
+  for (const Face& f : faces_) {
+    if (f.left < 0 && f.right < 0) continue;
+    std::array<Cons<D1>, 4> st;
+    for (int p = 0; p < 4; ++p)
+      for (int c = 0; c < 4; ++c) {
+        st[p][c] = D1(W[f.slot[p] * 4 + c]);
+        st[p][c].d[0] = V[f.slot[p] * 4 + c];
+      }
+    const Cons<D1> F = face_flux(f, st);
+    if (f.left >= 0)
+      for (int c = 0; c < 4; ++c) r[cell_slot_[f.left] * 4 + c] -= F[c].d[0] / volume_[f.left];
+    if (f.right >= 0)
+      for (int c = 0; c < 4; ++c) r[cell_slot_[f.right] * 4 + c] += F[c].d[0] / volume_[f.right];
+  }
+}
+
+void Euler::local_timestep(const Field& w, double cfl, std::vector<double>& dt) const {
+  std::vector<double> lam(cell_slot_.size(), 0.0);
+  const double* W = w.data();
+  for (const Face& f : faces_)
+    for (int c : {f.left, f.right}) {
+      if (c < 0) continue;
+      Cons<double> u;
+      for (int v = 0; v < 4; ++v) u[v] = W[cell_slot_[c] * 4 + v];
+      const Prim<double> q = to_prim(u, cfg_.gamma);
+      lam[c] += (std::abs(q[1] * f.nx + q[2] * f.ny - f.wn) + sound_speed(q, cfg_.gamma)) * f.S;
+    }
+  dt.resize(cell_slot_.size());
+  for (size_t c = 0; c < dt.size(); ++c) dt[c] = cfl * volume_[c] / lam[c];
+}
+
+void Euler::gather(const Field& f, double* v) const {
+  for (size_t c = 0; c < cell_slot_.size(); ++c)
+    for (int k = 0; k < 4; ++k) v[c * 4 + k] = f.data()[cell_slot_[c] * 4 + k];
+}
+
+void Euler::scatter(const double* v, Field& f) const {
+  for (size_t c = 0; c < cell_slot_.size(); ++c)
+    for (int k = 0; k < 4; ++k) f.data()[cell_slot_[c] * 4 + k] = v[c * 4 + k];
+}
+
+}  // namespace hopf

@@ -1,0 +1,103 @@
+#pragma once
+// The semi-discrete Euler equations dw/dt = R(w) on this rank's sub-blocks (paper eq. 6, residual sign
+// of dynamic systems: R = -(1/volume) sum of face fluxes). One templated face kernel serves the
+// residual (double), the exact "second-order" Jacobian A_ff (Dual<16>: the four stencil cells),
+// the "modified-order" Jacobian Abar_ff (Dual<8>: the two MUSCL face states, assigned to the two
+// cells beside the face) and exact Jacobian-vector products (Dual<1>).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "mpi/halo.hpp"
+#include "src/linalg/block_matrix.hpp"
+#include "src/physics/gas.hpp"
+#include "src/physics/grid_state.hpp"
+#include "src/physics/muscl.hpp"
+
+namespace hopf {
+
+struct FlowConfig {
+  double gamma = 1.4;
+  Prim<double> inf{1.0, 1.0, 0.0, 1.0 / (1.4 * 0.25)};  // free stream (rho, u, v, p)
+  MusclParams muscl;
+};
+
+class Euler {
+ public:
+  enum Kind : uint8_t { kCell = 0, kWall = 1, kFar = 2 };  // what a stencil position holds
+  enum Type : uint8_t { kInterior = 0, kWallGhostLeft, kWallGhostRight, kFarfield };
+  struct Face {
+    std::array<size_t, 4> slot;  // per stencil position; for kWall/kFar the interior cell it derives from
+    std::array<uint8_t, 4> kind;
+    int bface = -1;      // boundary face whose geometry the kWall/kFar positions use
+    double bsign = 1.0;  // +1 when that face's normal points out of the domain
+    int left = -1, right = -1;  // local cell ids beside the face, -1 for ghosts
+    uint8_t type = kInterior;
+    double nx = 0, ny = 0, S = 0, wn = 0, mx = 0, my = 0;  // unit normal (low -> high index), length, speed, midpoint
+  };
+
+  Euler(const Layout& layout, const Comm& comm, FlowConfig cfg);
+
+  const Layout& layout() const { return layout_; }
+  const Comm& comm() const { return comm_; }
+  const HaloPlan& halo() const { return halo_; }
+  FlowConfig& config() { return cfg_; }
+  const FlowConfig& config() const { return cfg_; }
+  const std::vector<Face>& faces() const { return faces_; }
+  int local_cells() const { return int(cell_slot_.size()); }
+  const std::vector<size_t>& cell_slot() const { return cell_slot_; }
+  const std::vector<double>& volume() const { return volume_; }
+  // the global (rank-independent) id of each local cell
+  const std::vector<int>& cell_global() const { return cell_global_; }
+
+  void set_grid(const GridState& g);  // face normals, lengths, speeds, midpoints; cell volumes
+
+  Field make_field() const { return Field(layout_, comm_, 4); }
+  void fill(Field& w, const Prim<double>& q) const;  // uniform state
+
+  // R(w) on the interior cells (w's halo is exchanged first).
+  void residual(Field& w, Field& R) const;
+  // Exact A = dR/dw, and the modified-order Abar, on their patterns.
+  void jacobian_exact(Field& w, BlockMatrix<4>& A) const;
+  void jacobian_modified(Field& w, BlockMatrix<4>& A) const;
+  BlockMatrix<4> pattern_exact() const;     // cross stencil, two cells each way
+  BlockMatrix<4> pattern_modified() const;  // face neighbours only
+  // Av = A v exactly (v's and w's halos are exchanged first).
+  void jvp(Field& w, Field& v, Field& Av) const;
+  // Local pseudo-time steps dt_i = cfl vol_i / sum_faces (|q| + a) S.
+  void local_timestep(const Field& w, double cfl, std::vector<double>& dt) const;
+
+  // Field <-> vector over local cells (4 per cell).
+  void gather(const Field& f, double* v) const;
+  void scatter(const double* v, Field& f) const;
+
+  // Local cells' wall pressure p_w = (3 p_0 - p_1) / 2 from the two cells beside each wall face.
+  struct WallFace {
+    int face, cell0, cell1;  // face index, local cell ids at depth 0 and 1
+    double sign;             // +1 when the face normal points into the fluid
+  };
+  const std::vector<WallFace>& wall_faces() const { return walls_; }
+
+ private:
+  template <class T>
+  Cons<T> face_flux(const Face& f, const std::array<Cons<T>, 4>& w) const;
+  template <class T>
+  Prim<T> position_state(const Face& f, int pos, const Cons<T>& w) const;
+  void build_faces();
+
+  const Layout& layout_;
+  Comm comm_;
+  FlowConfig cfg_;
+  HaloPlan halo_;
+  Field shape_;  // slot arithmetic
+  std::vector<Face> faces_;
+  std::vector<size_t> cell_slot_;
+  std::vector<int> slot_local_;  // slot -> local cell id, -1 for halo slots
+  std::vector<int> cell_global_;
+  std::vector<double> volume_;
+  std::vector<WallFace> walls_;
+  std::vector<std::array<int, 3>> face_origin_;  // local sub-block, i, j of the face's first point (block indices)
+  std::vector<uint8_t> face_dir_;                // 0: i-face, 1: j-face
+};
+
+}  // namespace hopf

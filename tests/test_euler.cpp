@@ -1,0 +1,224 @@
+// The flow discretisation: Osher flux consistency and conservation, free-stream preservation on the
+// curved C-mesh (at rest and moving rigidly), Jacobians and Jacobian-vector products against central
+// finite differences of the residual, and independence of the residual from the rank count.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "blocks/cmesh.hpp"
+#include "src/linalg/operator.hpp"
+#include "src/physics/dual.hpp"
+#include "src/physics/euler.hpp"
+#include "src/physics/osher.hpp"
+
+using namespace hopf;
+
+namespace {
+
+const double g = 1.4;
+
+std::vector<Block> grid(int stride) { return coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), stride); }
+
+FlowConfig config(double mach, double alpha_deg = 0.0) {
+  FlowConfig c;
+  c.inf = freestream(mach, alpha_deg * M_PI / 180.0, g);
+  return c;
+}
+
+// A smooth, non-uniform flow: free stream plus perturbations depending on the cell centroid.
+void perturbed_flow(const Euler& E, const Layout& L, Field& w, double amp) {
+  const Prim<double> inf = E.config().inf;
+  int c = 0;
+  for (int k = 0; k < w.local_count(); ++k) {
+    const SubBlock& sb = L.subs()[w.local_subs()[k]];
+    for (int lj = 0; lj < sb.ncj(); ++lj)
+      for (int li = 0; li < sb.nci(); ++li, ++c) {
+        const Vec2 x = L.blocks()[sb.block].cell_centroid(sb.i0 + li, sb.j0 + lj);
+        const double s = std::sin(1.3 * x[0] + 0.7) * std::cos(0.9 * x[1]), t = std::cos(2.1 * x[0] - 1.1 * x[1]);
+        const Prim<double> q{inf[0] * (1 + amp * s), inf[1] * (1 + amp * t), inf[2] + amp * s * t,
+                             inf[3] * (1 + amp * (s + 0.5 * t))};
+        const Cons<double> u = to_cons(q, g);
+        for (int v = 0; v < 4; ++v) w.data()[E.cell_slot()[c] * 4 + v] = u[v];
+      }
+  }
+}
+
+}  // namespace
+
+TEST(Osher, ConsistentWithThePhysicalFlux) {
+  const std::vector<Prim<double>> states = {
+      {1.0, 0.3, 0.1, 1.0 / g}, {0.8, -0.5, 0.2, 0.7}, {1.2, 2.0, -0.3, 0.5},  // subsonic, subsonic, supersonic
+      {0.5, -1.8, 0.4, 0.3},    {1.0, 0.0, 0.0, 1.0}, {2.0, 0.9, 0.9, 0.4}};   // supersonic, at rest, sonic region
+  for (const auto& q : states)
+    for (double ang : {0.0, 0.7, 2.5, -1.9})
+      for (double wn : {0.0, 0.35, -0.8}) {
+        const double nx = std::cos(ang), ny = std::sin(ang);
+        const Cons<double> F = osher_flux(q, q, nx, ny, wn, g), P = physical_flux(q, nx, ny, wn, g);
+        for (int k = 0; k < 4; ++k) EXPECT_NEAR(F[k], P[k], 1e-12 * (1 + std::abs(P[k])));
+      }
+}
+
+TEST(Osher, ConservativeAntisymmetryAndUpwinding) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> U(-1.5, 1.5), Pd(0.3, 2.0);
+  for (int n = 0; n < 200; ++n) {
+    const Prim<double> L{Pd(rng), U(rng), U(rng), Pd(rng)}, R{Pd(rng), U(rng), U(rng), Pd(rng)};
+    const double ang = U(rng) * 2, nx = std::cos(ang), ny = std::sin(ang), wn = 0.3 * U(rng);
+    const Cons<double> F = osher_flux(L, R, nx, ny, wn, g), G = osher_flux(R, L, -nx, -ny, -wn, g);
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(F[k], -G[k], 1e-12 * (1 + std::abs(F[k])));
+  }
+  // supersonic from left to right: the flux is the left state's
+  const Prim<double> L{1.0, 2.0, 0.1, 0.5}, R{0.7, 1.9, -0.2, 0.45};
+  const Cons<double> F = osher_flux(L, R, 1.0, 0.0, 0.0, g), P = physical_flux(L, 1.0, 0.0, 0.0, g);
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(F[k], P[k], 1e-13);
+}
+
+TEST(Osher, DualDerivativesMatchFiniteDifferences) {
+  const Prim<double> L{1.0, 0.6, 0.1, 0.9}, R{0.9, 0.4, -0.1, 0.8};
+  const double nx = 0.6, ny = 0.8, wn = 0.05, h = 1e-6;
+  Cons<Dual<8>> uL, uR;
+  const Cons<double> UL = to_cons(L, g), UR = to_cons(R, g);
+  for (int v = 0; v < 4; ++v) uL[v] = Dual<8>::seed(UL[v], v), uR[v] = Dual<8>::seed(UR[v], 4 + v);
+  const Cons<Dual<8>> F = osher_flux(to_prim(uL, g), to_prim(uR, g), nx, ny, wn, g);
+  for (int d = 0; d < 8; ++d) {
+    Cons<double> a = UL, b = UR, c = UL, e = UR;
+    (d < 4 ? a[d] : b[d - 4]) += h;
+    (d < 4 ? c[d] : e[d - 4]) -= h;
+    const Cons<double> Fp = osher_flux(to_prim(a, g), to_prim(b, g), nx, ny, wn, g);
+    const Cons<double> Fm = osher_flux(to_prim(c, g), to_prim(e, g), nx, ny, wn, g);
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(F[k].d[d], (Fp[k] - Fm[k]) / (2 * h), 1e-7) << k << " " << d;
+  }
+}
+
+TEST(Euler, FreeStreamPreservedAtRestAndUnderRigidMotion) {
+  const Comm comm;
+  const Layout L(grid(4), comm.size());
+  Euler E(L, comm, config(0.8, 1.25));
+  Field w = E.make_field(), R = E.make_field();
+  E.fill(w, E.config().inf);
+  for (int moving = 0; moving < 2; ++moving) {
+    if (moving) {  // rigid rotation about (0.4, 0) with rate 0.3 plus plunge rate 0.2: eq. (10)
+      GridState gs = GridState::at_rest(L.blocks());
+      for (size_t b = 0; b < gs.points.size(); ++b)
+        for (size_t p = 0; p < gs.points[b].x.size(); ++p) {
+          gs.xdot[b][p] = 0.3 * gs.points[b].y[p];
+          gs.ydot[b][p] = -0.3 * (gs.points[b].x[p] - 0.4) + 0.2;
+        }
+      E.set_grid(gs);
+    }
+    E.residual(w, R);
+    // cells whose stencils do not reach the wall: the free stream is not a wall solution
+    double worst = 0;
+    int c = 0;
+    for (int k = 0; k < R.local_count(); ++k) {
+      const SubBlock& sb = L.subs()[R.local_subs()[k]];
+      for (int lj = 0; lj < sb.ncj(); ++lj)
+        for (int li = 0; li < sb.nci(); ++li, ++c) {
+          if (sb.block == 1 && sb.j0 + lj < 2) continue;
+          for (int v = 0; v < 4; ++v) worst = std::max(worst, std::abs(R.data()[E.cell_slot()[c] * 4 + v]));
+        }
+    }
+    worst = comm.max(worst);
+    EXPECT_LT(worst, 1e-11) << (moving ? "moving grid" : "grid at rest");
+  }
+}
+
+namespace {
+
+// |A v - (R(w + h v) - R(w - h v)) / 2h| / |A v| for the matrix A
+double fd_error(Euler& E, Field& w, const BlockMatrix<4>& A, const Field& v, Field* jvp_out = nullptr) {
+  const int n = E.local_cells() * 4;
+  Eigen::VectorXd x(n), y(n), rp(n), rm(n);
+  E.gather(v, x.data());
+  MatrixOperator<4> op(A, E.halo(), E.cell_slot(), E.make_field());
+  op(x, y);
+  const double h = 1e-7;  // central differences: truncation error ~ h^2, round-off ~ 1e-16 / h
+  Field wp = w, wm = w, R = E.make_field();
+  for (size_t s = 0; s < w.slots() * 4; ++s) wp.data()[s] += h * v.data()[s], wm.data()[s] -= h * v.data()[s];
+  E.residual(wp, R);
+  E.gather(R, rp.data());
+  E.residual(wm, R);
+  E.gather(R, rm.data());
+  const Eigen::VectorXd fd = (rp - rm) / (2 * h);
+  if (jvp_out) {
+    Field vv = v, Av = E.make_field();
+    E.jvp(w, vv, Av);
+    E.gather(Av, rp.data());
+    const double e = std::sqrt(E.comm().sum((rp - y).squaredNorm()) / E.comm().sum(y.squaredNorm()));
+    EXPECT_LT(e, 1e-12) << "exact JVP differs from the assembled A";
+  }
+  return std::sqrt(E.comm().sum((y - fd).squaredNorm()) / E.comm().sum(fd.squaredNorm()));
+}
+
+Field random_direction(const Euler& E, const Field& w, unsigned seed) {
+  Field v = E.make_field();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-1, 1);
+  for (size_t c = 0; c < E.cell_slot().size(); ++c) {
+    // the same direction on any rank count: seeded by the global cell id
+    std::mt19937 r2(seed * 100003u + unsigned(E.cell_global()[c]));
+    for (int k = 0; k < 4; ++k) v.data()[E.cell_slot()[c] * 4 + k] = U(r2) * std::abs(w.data()[E.cell_slot()[c] * 4 + k]);
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST(Euler, ExactJacobianAndJvpMatchFiniteDifferences) {
+  const Comm comm;
+  const Layout L(grid(4), comm.size());
+  for (double mach : {0.5, 0.8}) {
+    Euler E(L, comm, config(mach, 1.0));
+    Field w = E.make_field();
+    perturbed_flow(E, L, w, 0.15);
+    BlockMatrix<4> A = E.pattern_exact();
+    E.jacobian_exact(w, A);
+    for (unsigned seed : {1u, 2u}) {
+      const Field v = random_direction(E, w, seed);
+      EXPECT_LT(fd_error(E, w, A, v, seed == 1 ? &w : nullptr), 1e-6) << "M = " << mach;
+    }
+  }
+}
+
+TEST(Euler, ModifiedJacobianIsTheExactOneForFirstOrderStates) {
+  const Comm comm;
+  const Layout L(grid(8), comm.size());
+  FlowConfig cfg = config(0.7);
+  cfg.muscl.first_order = true;
+  Euler E(L, comm, cfg);
+  Field w = E.make_field();
+  perturbed_flow(E, L, w, 0.1);
+  BlockMatrix<4> A = E.pattern_exact(), M = E.pattern_modified();
+  E.jacobian_exact(w, A);
+  E.jacobian_modified(w, M);
+  const Field v = random_direction(E, w, 7);
+  EXPECT_LT(fd_error(E, w, M, v), 1e-6);
+  EXPECT_LT(fd_error(E, w, A, v), 1e-6);
+  // and with MUSCL on, Abar is a different (5-point) matrix than A
+  E.config().muscl.first_order = false;
+  E.jacobian_modified(w, M);
+  EXPECT_GT(fd_error(E, w, M, v), 1e-3);
+  EXPECT_LT(M.nnz_blocks(), A.nnz_blocks());
+}
+
+TEST(Euler, ResidualIndependentOfRankCount) {
+  const Comm comm, self(MPI_COMM_SELF);
+  const auto blocks = grid(4);
+  const Layout L(blocks, comm.size()), L1(blocks, 1);
+  Euler E(L, comm, config(0.8, 2.0)), E1(L1, self, config(0.8, 2.0));
+  Field w = E.make_field(), R = E.make_field(), w1 = E1.make_field(), R1 = E1.make_field();
+  perturbed_flow(E, L, w, 0.2);
+  perturbed_flow(E1, L1, w1, 0.2);
+  E.residual(w, R);
+  E1.residual(w1, R1);
+  std::vector<int> where(L.cells());
+  for (size_t c = 0; c < E1.cell_slot().size(); ++c) where[E1.cell_global()[c]] = int(c);
+  double worst = 0;
+  for (size_t c = 0; c < E.cell_slot().size(); ++c)
+    for (int k = 0; k < 4; ++k) {
+      const double a = R.data()[E.cell_slot()[c] * 4 + k], b = R1.data()[E1.cell_slot()[where[E.cell_global()[c]]] * 4 + k];
+      worst = std::max(worst, std::abs(a - b) / (1 + std::abs(b)));
+    }
+  EXPECT_LT(comm.max(worst), 1e-12);
+}
