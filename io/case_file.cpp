@@ -159,6 +159,7 @@ Case read_case(const std::string& path) {
   r.get("solver", "max_linear_iterations", c.solver.max_linear_iterations);
   r.get("solver", "muscl_kappa", c.solver.muscl_kappa);
   r.get("solver", "first_order_steps", c.solver.first_order_steps);
+  r.get("solver", "newton_krylov", c.solver.newton_krylov);
   c.sweep.mach = {c.flow.mach};
   r.get_mach_list("sweep", "mach", c.sweep.mach);
   r.get("sweep", "max_ubar_jump", c.sweep.max_ubar_jump);
@@ -203,7 +204,8 @@ std::string Case::echo() const {
     << "\nresidual_drop = " << solver.residual_drop << "\nmax_steps = " << solver.max_steps << "\nkrylov = \""
     << solver.krylov << "\"\nlinear_tolerance = " << solver.linear_tolerance
     << "\nmax_linear_iterations = " << solver.max_linear_iterations << "\nmuscl_kappa = " << solver.muscl_kappa
-    << "\nfirst_order_steps = " << solver.first_order_steps << "\n"
+    << "\nfirst_order_steps = " << solver.first_order_steps
+    << "\nnewton_krylov = " << (solver.newton_krylov ? "true" : "false") << "\n"
     << "[sweep]\nmach = [";
   for (size_t k = 0; k < sweep.mach.size(); ++k) s << (k ? ", " : "") << sweep.mach[k];
   s << "]\nmax_ubar_jump = " << sweep.max_ubar_jump << "\nmin_mach_step = " << sweep.min_mach_step << "\n";

@@ -21,5 +21,6 @@ struct Options {
 Case load_case(const Options& o);
 
 int run_mesh(const Options& o, const Comm& comm);
+int run_steady(const Options& o, const Comm& comm);
 
 }  // namespace hopf

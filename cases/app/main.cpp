@@ -39,7 +39,7 @@ struct Command {
 
 const Command kCommands[] = {
     {"mesh", "Generate (or read) the C-mesh at a level, write grid.xyz (Plot3D) and its quality", nullptr},
-    {"steady", "Steady Euler solution at one Mach number and incidence", "issue 3 (steady Euler flow solver)"},
+    {"steady", "Steady Euler solution at one Mach number and incidence", nullptr},
     {"point", "Steady state, then the Hopf (flutter) point at one Mach number", "issue 4 (Hopf point)"},
     {"sweep", "Flutter boundary over a Mach list, with continuation and checkpoints", "issue 5 (sweeps)"},
     {"march", "Coupled time-marching response at a given Ubar (or a bisection on Ubar)", "issue 6 (time marching)"},
@@ -94,11 +94,12 @@ int main(int argc, char** argv) {
     if (o.command == c.name && c.issue) {
       if (comm.root())
         std::cerr << "hopf " << c.name << ": not built yet; it arrives with " << c.issue
-                  << ". Available now: hopf mesh.\n";
+                  << ". Available now: hopf mesh, hopf steady.\n";
       return 3;
     }
   try {
     if (o.command == "mesh") return hopf::run_mesh(o, comm);
+    if (o.command == "steady") return hopf::run_steady(o, comm);
   } catch (const hopf::Error& e) {
     // Input errors are found identically on every rank before any collective work: report once.
     if (comm.root()) std::cerr << "hopf " << o.command << ": " << e.what() << "\n";

@@ -14,6 +14,7 @@ struct SteadyParams {
   int max_linear_iterations = 200;
   double muscl_kappa = 0.0;       // 0 (Fromm) or 1/3 (third-order upwind-biased)
   int first_order_steps = 0;      // steps with first-order fluxes before MUSCL is switched on
+  bool newton_krylov = true;      // Krylov on the exact Jacobian, Abar only in the preconditioner
 };
 
 void check(const SteadyParams& p);

@@ -1,0 +1,22 @@
+#pragma once
+// Flow solutions as files: the state gathered in global block layout (independent of the rank count),
+// HDF5 with an XDMF description for ParaView (grid points, density, velocity, pressure, Mach, C_p per
+// cell), and the wall C_p as CSV.
+#include <string>
+#include <vector>
+
+#include "src/physics/euler.hpp"
+
+namespace hopf {
+
+// On rank 0: the conserved state of every cell, 4 values per cell, in global cell id order (block by
+// block, j-major). Empty on other ranks. Collective.
+std::vector<double> gather_state(const Euler& E, const Field& w);
+// The inverse: each rank takes its cells from a global-order array given on rank 0. Collective.
+void scatter_state(const Euler& E, const std::vector<double>& global, Field& w);
+
+// Writes DIR/NAME.h5 and DIR/NAME.xdmf (rank 0 only; atomic). mach sets the C_p reference.
+void write_solution(const std::string& dir, const std::string& name, const std::vector<Block>& blocks,
+                    const std::vector<double>& state, double gamma, double p_inf);
+
+}  // namespace hopf

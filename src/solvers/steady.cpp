@@ -1,0 +1,132 @@
+#include "src/solvers/steady.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "src/linalg/bilu0.hpp"
+#include "src/linalg/krylov.hpp"
+#include "src/linalg/operator.hpp"
+
+namespace hopf {
+
+double residual_norm(const Euler& E, Field& w, Field& R) {
+  E.residual(w, R);
+  double s = 0;
+  for (size_t c : E.cell_slot())
+    for (int v = 0; v < 4; ++v) s += R.data()[c * 4 + v] * R.data()[c * 4 + v];
+  return std::sqrt(E.comm().sum(s));
+}
+
+namespace {
+
+bool physical(const Euler& E, const Field& w) {
+  bool ok = true;
+  for (size_t c : E.cell_slot()) {
+    Cons<double> u;
+    for (int v = 0; v < 4; ++v) u[v] = w.data()[c * 4 + v];
+    const Prim<double> q = to_prim(u, E.config().gamma);
+    if (!(q[0] > 0.0) || !(q[3] > 0.0)) ok = false;
+  }
+  return !E.comm().any(!ok);
+}
+
+}  // namespace
+
+SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const SteadyMonitor& monitor) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  const bool second_order = !E.config().muscl.first_order;
+  SteadyResult res;
+  Field R = E.make_field();
+  const int n = E.local_cells() * 4;
+  BlockMatrix<4> M = E.pattern_modified();
+  BlockMatrix<4> Aex = p.newton_krylov ? E.pattern_exact() : BlockMatrix<4>{};
+  std::vector<double> dt;
+  Eigen::VectorXd b(n), x(n), wv(n);
+  KrylovParams kp;
+  kp.method = p.krylov;
+  kp.rtol = p.linear_tolerance;
+  kp.max_iterations = p.max_linear_iterations;
+  E.config().muscl.first_order = second_order ? p.first_order_steps > 0 : true;
+  double rnorm = residual_norm(E, w, R);
+  res.residual_initial = rnorm;
+  double r_ref = rnorm;  // SER reference: the initial residual of the current discretisation
+  double cfl_scale = 1.0;
+  for (int step = 1; step <= p.max_steps; ++step) {
+    if (second_order && step == p.first_order_steps + 1 && p.first_order_steps > 0) {
+      E.config().muscl.first_order = false;  // switch MUSCL on
+      rnorm = residual_norm(E, w, R);
+      r_ref = rnorm;
+    }
+    if (!std::isfinite(rnorm)) {
+      res.reason = "residual is not finite at step " + std::to_string(step);
+      break;
+    }
+    if (rnorm <= res.residual_initial * std::pow(10.0, -p.residual_drop) && E.config().muscl.first_order == !second_order) {
+      res.converged = true;
+      res.reason = "converged";
+      break;
+    }
+    const double cfl = std::min(p.cfl_max, cfl_scale * p.cfl_start * std::max(1.0, r_ref / rnorm));
+    // M = I / dt - Abar
+    E.jacobian_modified(w, M);
+    E.local_timestep(w, cfl, dt);
+    for (int r = 0; r < M.rows; ++r) {
+      M.val[M.diag[r]] *= -1.0;
+      M.val[M.diag[r]].diagonal().array() += 1.0 / dt[r];
+      for (int k = M.row_ptr[r]; k < M.row_ptr[r + 1]; ++k)
+        if (k != M.diag[r]) M.val[k] *= -1.0;
+    }
+    BILU0<4> ilu(M);
+    // The operator: the same modified-order matrix, or the exact Jacobian (Newton-Krylov with the
+    // modified-order matrix as preconditioner only).
+    if (p.newton_krylov) {
+      E.jacobian_exact(w, Aex);
+      for (int r = 0; r < Aex.rows; ++r) {
+        for (int k = Aex.row_ptr[r]; k < Aex.row_ptr[r + 1]; ++k) Aex.val[k] *= -1.0;
+        Aex.val[Aex.diag[r]].diagonal().array() += 1.0 / dt[r];
+      }
+    }
+    MatrixOperator<4> op(p.newton_krylov ? Aex : M, E.halo(), E.cell_slot(), E.make_field());
+    auto prec = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) {
+      z.resize(r.size());
+      ilu.apply(r.data(), z.data());
+    };
+    E.gather(R, b.data());
+    x.setZero();
+    const KrylovResult kr = krylov_solve(op, prec, b, x, kp, E.comm());
+    res.linear_iterations += kr.iterations;
+    // update, with a retry at a smaller CFL when the state turns unphysical
+    Field wnew = w;
+    E.gather(w, wv.data());
+    wv += x;
+    E.scatter(wv.data(), wnew);
+    const double rnew = physical(E, wnew) ? residual_norm(E, wnew, R) : NAN;
+    if (!std::isfinite(rnew)) {
+      cfl_scale *= 0.25;
+      if (cfl_scale < 1e-6) {
+        res.reason = "no admissible step even at a tiny CFL (step " + std::to_string(step) + ")";
+        break;
+      }
+      residual_norm(E, w, R);  // restore R for the retry
+      --step;
+      continue;
+    }
+    cfl_scale = std::min(1.0, cfl_scale * 2.0);
+    w = wnew;
+    rnorm = rnew;
+    res.steps = step;
+    res.history.push_back({step, cfl, rnorm, kr.true_residual, seconds(), kr.iterations});
+    if (monitor) monitor(res.history.back());
+  }
+  if (res.reason.empty()) {
+    res.converged = rnorm <= res.residual_initial * std::pow(10.0, -p.residual_drop);
+    res.reason = res.converged ? "converged" : "max_steps reached";
+  }
+  E.config().muscl.first_order = !second_order;
+  res.residual_final = rnorm;
+  res.wall_s = seconds();
+  return res;
+}
+
+}  // namespace hopf

@@ -1,0 +1,42 @@
+#pragma once
+// Implicit pseudo-time steady solver for dw/dt = R(w) (paper eq. 6):
+//   (I / dt_i - Abar) dw = R(w^n),   w^{n+1} = w^n + dw,
+// with local time steps dt_i = CFL vol_i / sum (|q| + a) S, the CFL ramped by switched evolution
+// relaxation CFL^n = min(cfl_max, cfl_start |R^0| / |R^n|), the modified-order Jacobian on the left,
+// BILU(0)-preconditioned Krylov solves to a relative tolerance, and an optional first-order start.
+// A step that makes a density or pressure non-positive, or a residual NaN, is retried at a quarter
+// of the CFL number.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "src/physics/euler.hpp"
+#include "src/solvers/steady_params.hpp"
+
+namespace hopf {
+
+struct SteadyStep {
+  int step;
+  double cfl, residual, linear_residual, wall_s;
+  int linear_iterations;
+};
+
+struct SteadyResult {
+  bool converged = false;
+  std::string reason;
+  int steps = 0;
+  long long linear_iterations = 0;
+  double residual_initial = 0, residual_final = 0, wall_s = 0;
+  std::vector<SteadyStep> history;
+  double drop_orders() const { return std::log10(residual_initial / residual_final); }
+};
+
+// Progress: called after every step on every rank (print on rank 0).
+using SteadyMonitor = std::function<void(const SteadyStep&)>;
+
+SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const SteadyMonitor& monitor = {});
+
+// |R| as the solver measures it: the 2-norm over all cells and the four equations.
+double residual_norm(const Euler& E, Field& w, Field& R);
+
+}  // namespace hopf
