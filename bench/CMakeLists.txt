@@ -1,4 +1,7 @@
-add_executable(bench_halo bench_halo.cpp)
-target_include_directories(bench_halo PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(bench_halo PRIVATE hopf_io)
-set_target_properties(bench_halo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+# Benchmarks: each prints a table and writes bench/results/NAME.json (see README "Benchmarks").
+foreach(b bench_halo bench_steady)
+  add_executable(${b} ${b}.cpp)
+  target_include_directories(${b} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${b} PRIVATE hopf_io)
+  set_target_properties(${b} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endforeach()

@@ -48,6 +48,19 @@ expect_error "not built yet" "not built yet" "$hopf" sweep "$root/cases/naca0012
 sum_after=$(cd "$work/res" && sha256sum grid.xyz summary.json)
 [ "$sum_before" = "$sum_after" ] && ok || bad "earlier results changed"
 
+# hopf steady on the very coarse grid: converges and writes every result file
+"$hopf" steady "$root/cases/naca0012_light.toml" --level vcoarse --mach 0.8 --alpha 1.25 --out "$work/st" >"$work/log" 2>&1 \
+  || { bad "steady run failed"; tail -5 "$work/log"; }
+for f in summary.json convergence.csv cp.csv solution.h5 solution.xdmf; do [ -s "$work/st/$f" ] || bad "steady did not write $f"; done
+command -v gnuplot >/dev/null && { [ -s "$work/st/cp.png" ] && ok || bad "steady did not draw cp.png"; }
+for key in mach alpha level cells ranks CL CD CM residual_initial residual_final residual_drop_orders \
+           nonlinear_iterations linear_iterations wall_s; do
+  grep -q "\"$key\":" "$work/st/summary.json" && ok || bad "steady summary lacks $key"
+done
+grep -q '"converged": true' "$work/st/summary.json" && ok || bad "steady did not converge"
+grep -q "step .* CFL .* |R|" "$work/log" && ok || bad "steady printed no progress lines"
+[ "$(wc -l <"$work/st/cp.csv")" -eq 25 ] && ok || bad "cp.csv should hold 24 wall faces"
+
 # --help for every command
 for c in mesh steady point sweep march spectrum export; do
   "$hopf" $c --help >"$work/help" 2>&1 && grep -q "CASE" "$work/help" && ok || bad "hopf $c --help"

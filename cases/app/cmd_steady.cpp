@@ -20,6 +20,7 @@ FlowConfig flow_config(const Case& c) {
   f.gamma = c.flow.gamma;
   f.inf = freestream(c.flow.mach, c.flow.alpha_deg * M_PI / 180.0, c.flow.gamma);
   f.muscl.kappa = c.solver.muscl_kappa;
+  f.farfield_vortex = c.flow.farfield_vortex;
   return f;
 }
 
@@ -42,17 +43,14 @@ int run_steady(const Options& o, const Comm& comm) {
   if (comm.root())
     std::printf("hopf steady: M = %g, alpha = %g deg, level %s (%d cells) on %d ranks\n", c.flow.mach,
                 c.flow.alpha_deg, c.level.c_str(), layout.cells(), comm.size());
-  double r0 = 0;
-  const SteadyResult res = solve_steady(E, w, c.solver, [&](const SteadyStep& s) {
-    if (r0 == 0) r0 = s.residual;  // replaced below by the true initial residual
+  const SteadyResult res = solve_steady(E, w, c.solver, [&](const SteadyStep& s, double r0) {
+    if (comm.root()) print_steady_step(s, r0);
   });
-  (void)r0;
   const Loads L = compute_loads(E, w, c.flow.alpha_deg * M_PI / 180.0, c.structure.x_ea, c.structure.y_ea);
   const std::vector<WallPoint> cp = wall_cp(E, w);
   const std::vector<double> state = gather_state(E, w);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (comm.root()) {
-    for (const SteadyStep& s : res.history) print_steady_step(s, res.residual_initial);
     namespace fs = std::filesystem;
     const fs::path dir(o.out);
     write_file_atomic((dir / "convergence.csv").string(), [&](std::ostream& f) {

@@ -12,6 +12,23 @@ Euler::Euler(const Layout& layout, const Comm& comm, FlowConfig cfg)
     : layout_(layout), comm_(comm), cfg_(cfg), halo_(layout, comm.rank()), shape_(layout, comm, 1) {
   build_faces();
   set_grid(GridState::at_rest(layout.blocks()));
+  face_inf_.assign(faces_.size(), cfg_.inf);
+}
+
+void Euler::set_farfield_circulation(double CL) {
+  const Prim<double>& inf = cfg_.inf;
+  const double U = std::hypot(inf[1], inf[2]), alpha = std::atan2(inf[2], inf[1]), g = cfg_.gamma;
+  const double a2inf = g * inf[3] / inf[0], M2 = U * U / a2inf, beta = std::sqrt(1.0 - M2);
+  const double Gamma = 0.5 * U * CL;  // Kutta-Joukowski: C_l = 2 Gamma / (U c)
+  for (size_t n = 0; n < faces_.size(); ++n) {
+    const Face& f = faces_[n];
+    const double dx = f.mx - cfg_.vortex_x, dy = f.my - cfg_.vortex_y, r = std::hypot(dx, dy), th = std::atan2(dy, dx);
+    const double s = std::sin(th - alpha), k = Gamma * beta / (2.0 * M_PI * r * (1.0 - M2 * s * s));
+    const double u = inf[1] + k * std::sin(th), v = inf[2] - k * std::cos(th);
+    // same total enthalpy and entropy as the free stream
+    const double a2 = a2inf + 0.5 * (g - 1.0) * (U * U - u * u - v * v), ratio = a2 / a2inf;
+    face_inf_[n] = {inf[0] * std::pow(ratio, 1.0 / (g - 1.0)), u, v, inf[3] * std::pow(ratio, g / (g - 1.0))};
+  }
 }
 
 void Euler::build_faces() {
@@ -121,7 +138,7 @@ Prim<T> Euler::position_state(const Face& f, int pos, const Cons<T>& w) const {
   const Face& b = faces_[f.bface];
   const double nx = f.bsign * b.nx, ny = f.bsign * b.ny, wn = f.bsign * b.wn;  // out of the domain
   if (f.kind[pos] == kWall) return wall_mirror(q, nx, ny, wn);
-  return farfield_state(q, cfg_.inf, nx, ny, wn, cfg_.gamma);
+  return farfield_state(q, face_inf_[f.bface], nx, ny, wn, cfg_.gamma);
 }
 
 // Flux times face length through face f, from the conserved states at its four stencil positions.
@@ -245,8 +262,8 @@ void Euler::jacobian_modified(Field& w, BlockMatrix<4>& A) const {
     if (f.type == kWallGhostRight) qR = wall_mirror(qL, f.nx, f.ny, f.wn);
     if (f.type == kFarfield) {
       const double nx = f.bsign * b->nx, ny = f.bsign * b->ny, wn = f.bsign * b->wn;
-      if (f.kind[1] == kFar) qL = farfield_state(qR, cfg_.inf, nx, ny, wn, g);
-      else qR = farfield_state(qL, cfg_.inf, nx, ny, wn, g);
+      if (f.kind[1] == kFar) qL = farfield_state(qR, face_inf_[f.bface], nx, ny, wn, g);
+      else qR = farfield_state(qL, face_inf_[f.bface], nx, ny, wn, g);
     }
     Cons<D8> F = osher_flux(qL, qR, f.nx, f.ny, f.wn, g);
     BlockMatrix<4>::Block DL, DR;

@@ -20,6 +20,10 @@ struct FlowConfig {
   double gamma = 1.4;
   Prim<double> inf{1.0, 1.0, 0.0, 1.0 / (1.4 * 0.25)};  // free stream (rho, u, v, p)
   MusclParams muscl;
+  // Far-field state corrected by the point vortex of the airfoil's circulation Gamma = C_l / 2 at
+  // the quarter chord, with the Prandtl-Glauert factor of Usab & Murman (1983). Off by default.
+  bool farfield_vortex = false;
+  double vortex_x = 0.25, vortex_y = 0.0;
 };
 
 class Euler {
@@ -64,6 +68,8 @@ class Euler {
   BlockMatrix<4> pattern_modified() const;  // face neighbours only
   // Av = A v exactly (v's and w's halos are exchanged first).
   void jvp(Field& w, Field& v, Field& Av) const;
+  // Far-field states for a circulation C_l (only with FlowConfig::farfield_vortex).
+  void set_farfield_circulation(double CL);
   // Local pseudo-time steps dt_i = cfl vol_i / sum_faces (|q| + a) S.
   void local_timestep(const Field& w, double cfl, std::vector<double>& dt) const;
 
@@ -98,6 +104,7 @@ class Euler {
   std::vector<WallFace> walls_;
   std::vector<std::array<int, 3>> face_origin_;  // local sub-block, i, j of the face's first point (block indices)
   std::vector<uint8_t> face_dir_;                // 0: i-face, 1: j-face
+  std::vector<Prim<double>> face_inf_;           // far-field reference state per face
 };
 
 }  // namespace hopf

@@ -6,6 +6,7 @@
 #include "src/linalg/bilu0.hpp"
 #include "src/linalg/krylov.hpp"
 #include "src/linalg/operator.hpp"
+#include "src/physics/loads.hpp"
 
 namespace hopf {
 
@@ -48,6 +49,11 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
   kp.rtol = p.linear_tolerance;
   kp.max_iterations = p.max_linear_iterations;
   E.config().muscl.first_order = second_order ? p.first_order_steps > 0 : true;
+  const double alpha_inf = std::atan2(E.config().inf[2], E.config().inf[1]);
+  auto update_vortex = [&] {  // lagged by one step: the far field follows the current lift
+    if (E.config().farfield_vortex) E.set_farfield_circulation(compute_loads(E, w, alpha_inf, 0.25, 0.0).CL);
+  };
+  update_vortex();
   double rnorm = residual_norm(E, w, R);
   res.residual_initial = rnorm;
   double r_ref = rnorm;  // SER reference: the initial residual of the current discretisation
@@ -101,7 +107,7 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
     E.gather(w, wv.data());
     wv += x;
     E.scatter(wv.data(), wnew);
-    const double rnew = physical(E, wnew) ? residual_norm(E, wnew, R) : NAN;
+    double rnew = physical(E, wnew) ? residual_norm(E, wnew, R) : NAN;
     if (!std::isfinite(rnew)) {
       cfl_scale *= 0.25;
       if (cfl_scale < 1e-6) {
@@ -114,10 +120,14 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
     }
     cfl_scale = std::min(1.0, cfl_scale * 2.0);
     w = wnew;
+    if (E.config().farfield_vortex) {
+      update_vortex();
+      rnew = residual_norm(E, w, R);
+    }
     rnorm = rnew;
     res.steps = step;
     res.history.push_back({step, cfl, rnorm, kr.true_residual, seconds(), kr.iterations});
-    if (monitor) monitor(res.history.back());
+    if (monitor) monitor(res.history.back(), res.residual_initial);
   }
   if (res.reason.empty()) {
     res.converged = rnorm <= res.residual_initial * std::pow(10.0, -p.residual_drop);

@@ -32,7 +32,7 @@ struct SteadyResult {
 };
 
 // Progress: called after every step on every rank (print on rank 0).
-using SteadyMonitor = std::function<void(const SteadyStep&)>;
+using SteadyMonitor = std::function<void(const SteadyStep&, double residual_initial)>;
 
 SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const SteadyMonitor& monitor = {});
 

@@ -1,0 +1,85 @@
+// The steady solver on the coarse NACA0012 grid: M = 0.8 at zero incidence converges by 10 orders
+// with zero lift, a symmetric solution and a shock near mid-chord on each surface; at 1.25 degrees
+// the lift does not depend on the number of ranks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "blocks/cmesh.hpp"
+#include "src/physics/loads.hpp"
+#include "src/solvers/steady.hpp"
+
+using namespace hopf;
+
+namespace {
+
+std::vector<Block> grid(int stride) { return coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), stride); }
+
+FlowConfig config(double mach, double alpha_deg) {
+  FlowConfig c;
+  c.inf = freestream(mach, alpha_deg * M_PI / 180.0, 1.4);
+  return c;
+}
+
+struct SteadyRun {
+  SteadyResult res;
+  Loads loads;
+  std::vector<WallPoint> cp;
+};
+
+SteadyRun solve(const Comm& comm, double alpha_deg, double drop) {
+  const Layout L(grid(4), comm.size());
+  Euler E(L, comm, config(0.8, alpha_deg));
+  Field w = E.make_field();
+  E.fill(w, E.config().inf);
+  SteadyParams p;
+  p.residual_drop = drop;
+  SteadyRun r;
+  r.res = solve_steady(E, w, p);
+  r.loads = compute_loads(E, w, alpha_deg * M_PI / 180.0, 0.4, 0.0);
+  r.cp = wall_cp(E, w);
+  return r;
+}
+
+}  // namespace
+
+TEST(Steady, Mach08ZeroIncidenceSymmetricWithShocks) {
+  const Comm comm;
+  const SteadyRun r = solve(comm, 0.0, 10.0);
+  EXPECT_TRUE(r.res.converged) << r.res.reason;
+  EXPECT_GE(r.res.drop_orders(), 10.0);
+  EXPECT_LT(r.res.steps, 150);
+  EXPECT_LT(std::abs(r.loads.CL), 1e-8);
+  EXPECT_LT(std::abs(r.loads.CM), 1e-8);
+  EXPECT_GT(r.loads.CD, 0.0);  // wave drag
+  if (!comm.root()) return;
+  // the wall points run lower TE -> LE -> upper TE: point k mirrors point n-1-k
+  const size_t n = r.cp.size();
+  ASSERT_EQ(n, 48u);
+  for (size_t k = 0; k < n / 2; ++k) {
+    EXPECT_NEAR(r.cp[k].x, r.cp[n - 1 - k].x, 1e-12);
+    EXPECT_NEAR(r.cp[k].cp, r.cp[n - 1 - k].cp, 1e-8) << "asymmetric at x = " << r.cp[k].x;
+  }
+  // the shock: the steepest compression (largest rise of C_p along the flow) near mid-chord
+  for (int side : {-1, 1}) {
+    double steepest = 0, at = 0;
+    for (size_t k = 0; k + 1 < n / 2; ++k) {
+      const WallPoint &a = side > 0 ? r.cp[n / 2 + k] : r.cp[n / 2 - 1 - k], &b = side > 0 ? r.cp[n / 2 + k + 1] : r.cp[n / 2 - 2 - k];
+      if (a.x < 0.1) continue;  // not the leading-edge expansion
+      const double rise = (b.cp - a.cp) / (b.x - a.x);
+      if (rise > steepest) steepest = rise, at = 0.5 * (a.x + b.x);
+    }
+    EXPECT_GT(at, 0.35) << "side " << side;
+    EXPECT_LT(at, 0.65) << "side " << side;
+    EXPECT_GT(steepest, 5.0) << "side " << side;  // a jump of about 0.7 over a few cells
+  }
+}
+
+TEST(Steady, LiftIndependentOfRankCount) {
+  const Comm comm, self(MPI_COMM_SELF);
+  const SteadyRun par = solve(comm, 1.25, 12.0), ser = solve(self, 1.25, 12.0);
+  EXPECT_TRUE(par.res.converged && ser.res.converged);
+  EXPECT_GT(ser.loads.CL, 0.2);
+  EXPECT_NEAR(par.loads.CL, ser.loads.CL, 1e-10 * ser.loads.CL);
+  EXPECT_NEAR(par.loads.CD, ser.loads.CD, 1e-9 * ser.loads.CD);
+}
