@@ -33,6 +33,15 @@ struct KrylovResult {
 namespace krylov_detail {
 inline double dot(const Comm& c, const VectorXd& a, const VectorXd& b) { return c.sum(a.dot(b)); }
 inline double norm(const Comm& c, const VectorXd& a) { return std::sqrt(dot(c, a, a)); }
+// The shadow residual r*: r0 plus a small deterministic perturbation. r* = r0 alone breaks down
+// (rho = 0) when r0 lives on a few unknowns the preconditioner resolves exactly, as in a bordered
+// system whose right-hand side is only in the border.
+inline VectorXd shadow(const Comm& c, const VectorXd& r) {
+  const double scale = 1e-2 * norm(c, r) / std::sqrt(std::max(1.0, c.sum(double(r.size()))));
+  VectorXd s = r;
+  for (long k = 0; k < s.size(); ++k) s[k] += scale * std::sin(0.7 * double(k) + 1.3 * c.rank() + 0.1);
+  return s;
+}
 }  // namespace krylov_detail
 
 // Transpose-free QMR (Freund 1993), as Saad's Algorithm 7.8 on A' = A M^-1. Its residual estimate
@@ -53,7 +62,7 @@ KrylovResult tfqmr(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, c
     res.converged = true, res.reason = "converged";
     return res;
   }
-  VectorXd w = r, u = r, Au(n), v(n), d = VectorXd::Zero(n), xp = VectorXd::Zero(n), rstar = r;
+  VectorXd w = r, u = r, Au(n), v(n), d = VectorXd::Zero(n), xp = VectorXd::Zero(n), rstar = shadow(comm, r);
   Ap(u, Au);
   v = Au;
   double tau = norm(comm, r), theta = 0.0, eta = 0.0, rho = dot(comm, rstar, r), alpha = 0.0;
@@ -83,7 +92,7 @@ KrylovResult tfqmr(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, c
       Ap(u, Au);
     } else {
       const double rho_new = dot(comm, w, rstar);
-      if (rho == 0.0) {
+      if (rho_new == 0.0 || !std::isfinite(rho_new)) {
         res.reason = "breakdown: rho = 0";
         break;
       }
@@ -99,8 +108,8 @@ KrylovResult tfqmr(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, c
   x += z;
   A(x, t);
   res.true_residual = norm(comm, b - t) / bnorm;
-  res.converged = res.true_residual <= p.rtol * 1.0000001 || (res.reason == "converged" && res.true_residual <= 10 * p.rtol);
-  if (res.reason == "converged" && res.true_residual > p.rtol) res.reason = "converged (estimate); true residual above rtol";
+  res.converged = res.true_residual <= p.rtol * (1 + 1e-9);
+  if (res.reason == "converged" && !res.converged) res.reason = "bound met but the true residual is above rtol";
   return res;
 }
 
@@ -187,7 +196,7 @@ KrylovResult cgs(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, con
   VectorXd t(n), z(n);
   auto Ap = [&](const VectorXd& v, VectorXd& out) { M(v, z), A(z, out), ++res.iterations; };
   A(x, t);
-  VectorXd r = b - t, rstar = r, u = r, pv = r, q(n), v(n), xp = VectorXd::Zero(n), uq(n), Auq(n);
+  VectorXd r = b - t, rstar = shadow(comm, r), u = r, pv = r, q(n), v(n), xp = VectorXd::Zero(n), uq(n), Auq(n);
   const double bnorm = norm(comm, b);
   if (bnorm == 0.0) {
     x.setZero();
@@ -197,6 +206,10 @@ KrylovResult cgs(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, con
   double rho = dot(comm, rstar, r);
   res.reason = "max_iterations";
   while (res.iterations < p.max_iterations) {
+    if (rho == 0.0 || !std::isfinite(rho)) {
+      res.reason = "breakdown: rho = 0";
+      break;
+    }
     Ap(pv, v);                                   // v = A' p
     const double sigma = dot(comm, v, rstar);
     if (sigma == 0.0 || !std::isfinite(sigma)) {

@@ -1,0 +1,192 @@
+#include "src/hopf/bordered.hpp"
+
+namespace hopf {
+namespace {
+
+// The border part of an A-layout vector, on every rank (broadcast from rank 0).
+VectorXd border_everywhere(const Comm& comm, const VectorXd& x, int nf, int ns) {
+  std::vector<double> b(ns, 0.0);
+  if (comm.root())
+    for (int k = 0; k < ns; ++k) b[k] = x[nf + k];
+  comm.broadcast(b);
+  return Eigen::Map<VectorXd>(b.data(), ns);
+}
+
+}  // namespace
+
+BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const VectorXd& P1, const VectorXd& P2,
+                               const BorderedOptions& opt)
+    : pb_(pb), mu_(mu), omega_(omega), P1_(P1), P2_(P2), opt_(opt), root_(pb.comm().root()),
+      ns_(pb.border_size()), nf_(pb.fluid_size()), nf8_(2 * pb.fluid_size()),
+      nb_(2 * pb.border_size() + (opt.with_parameters ? 2 : 0)), buf4_(pb.make_field(4)) {
+  const Comm& comm = pb.comm();
+  const double wu = opt.omit_upper ? 0.0 : omega, wl = opt.omit_lower ? 0.0 : omega;
+  if (opt.with_parameters) {
+    pb.apply_Amu(mu, P1_, AmuP1_);
+    pb.apply_Amu(mu, P2_, AmuP2_);
+  }
+  // C_ff: 8x8 blocks [[A_ij, wu I d_ij], [-wl I d_ij, A_ij]] on Abar_ff's pattern, every block dense
+  const BlockMatrix<4>& A = pb.Abar_ff();
+  C_ = A.same_pattern<8>();
+  for (int r = 0; r < A.rows; ++r)
+    for (int k = A.row_ptr[r]; k < A.row_ptr[r + 1]; ++k) {
+      BlockMatrix<8>::Block& B = C_.val[k];
+      B.setZero();
+      B.topLeftCorner<4, 4>() = A.val[k];
+      B.bottomRightCorner<4, 4>() = A.val[k];
+      if (k == A.diag[r]) {
+        B.topRightCorner<4, 4>().diagonal().setConstant(wu);
+        B.bottomLeftCorner<4, 4>().diagonal().setConstant(-wl);
+      }
+    }
+  ilu_.factor(C_);
+  // Schur complement of the border: S = C_bb - C_bf ILU^-1 C_fb
+  Y_.resize(nb_);
+  for (int k = 0; k < nb_; ++k) {
+    const VectorXd c = column(k);
+    Y_[k].resize(nf8_);
+    ilu_.apply(c.data(), Y_[k].data());
+  }
+  std::vector<double> CY(size_t(nb_) * nb_, 0.0);
+  const auto& Asf = pb.A_sf();
+  for (int j = 0; j < 2 * ns_; ++j)  // the structural equations' fluid columns
+    for (int k = 0; k < nb_; ++k) {
+      double s = 0.0;
+      const int off = j < ns_ ? 0 : 4;
+      const VectorXd& row = Asf[j % ns_];
+      for (int c = 0; c < nf_ / 4; ++c)
+        for (int v = 0; v < 4; ++v) s += row[4 * c + v] * Y_[k][8 * c + off + v];
+      CY[size_t(j) * nb_ + k] = s;
+    }
+  comm.sum(CY);
+  if (root_) {
+    const Eigen::MatrixXd Ass = pb.A_ss(mu);
+    Cbb_ = Eigen::MatrixXd::Zero(nb_, nb_);
+    Cbb_.block(0, 0, ns_, ns_) = Ass;
+    Cbb_.block(ns_, ns_, ns_, ns_) = Ass;
+    Cbb_.block(0, ns_, ns_, ns_).diagonal().setConstant(wu);
+    Cbb_.block(ns_, 0, ns_, ns_).diagonal().setConstant(-wl);
+    if (opt.with_parameters) {
+      for (int i = 0; i < ns_; ++i) {
+        Cbb_(i, 2 * ns_) = AmuP1_[nf_ + i];
+        Cbb_(ns_ + i, 2 * ns_) = AmuP2_[nf_ + i];
+        Cbb_(i, 2 * ns_ + 1) = P2_[nf_ + i];
+        Cbb_(ns_ + i, 2 * ns_ + 1) = -P1_[nf_ + i];
+      }
+      Cbb_(2 * ns_, pb.normalisation_index()) = 1.0;             // S^T dP1
+      Cbb_(2 * ns_ + 1, ns_ + pb.normalisation_index()) = 1.0;   // S^T dP2
+    }
+    Eigen::MatrixXd S = Cbb_ - Eigen::Map<Eigen::Matrix<double, -1, -1, Eigen::RowMajor>>(CY.data(), nb_, nb_);
+    schur_.compute(S);
+  }
+}
+
+VectorXd BorderedSystem::column(int k) const {
+  VectorXd c = VectorXd::Zero(nf8_);
+  const auto& Afs = pb_.A_fs();
+  for (int cell = 0; cell < nf_ / 4; ++cell)
+    for (int v = 0; v < 4; ++v) {
+      double a = 0, b = 0;
+      if (k < ns_) a = Afs[k][4 * cell + v];
+      else if (k < 2 * ns_) b = Afs[k - ns_][4 * cell + v];
+      else if (k == 2 * ns_) a = AmuP1_[4 * cell + v], b = AmuP2_[4 * cell + v];
+      else a = P2_[4 * cell + v], b = -P1_[4 * cell + v];
+      c[8 * cell + v] = a, c[8 * cell + 4 + v] = b;
+    }
+  return c;
+}
+
+void BorderedSystem::apply_abar(const VectorXd& x, VectorXd& y) const {
+  if (opt_.exact_A) {
+    pb_.apply_A(mu_, x, y);
+    return;
+  }
+  const Comm& comm = pb_.comm();
+  const VectorXd xs = border_everywhere(comm, x, nf_, ns_);
+  y.resize(x.size());
+  // fluid rows: Abar_ff x_f (halo exchanged) + A_fs x_s
+  const auto& slot = pb_.cell_slot();
+  for (size_t c = 0; c < slot.size(); ++c)
+    for (int v = 0; v < 4; ++v) buf4_.data()[slot[c] * 4 + v] = x[4 * c + v];
+  exchange_halo(pb_.halo(), buf4_);
+  multiply(pb_.Abar_ff(), buf4_.data(), y.data());
+  for (int k = 0; k < ns_; ++k) y.head(nf_) += xs[k] * pb_.A_fs()[k];
+  // border rows: A_sf x_f summed over ranks, + A_ss x_s
+  std::vector<double> s(ns_);
+  for (int k = 0; k < ns_; ++k) s[k] = pb_.A_sf()[k].dot(x.head(nf_));
+  comm.sum(s);
+  if (root_) y.tail(ns_) = Eigen::Map<VectorXd>(s.data(), ns_) + pb_.A_ss(mu_) * xs;
+}
+
+void BorderedSystem::split(const VectorXd& z, VectorXd& P1, VectorXd& P2, double& dmu, double& dw) const {
+  const int na = nf_ + (root_ ? ns_ : 0);
+  P1.resize(na), P2.resize(na);
+  for (int c = 0; c < nf_ / 4; ++c)
+    for (int v = 0; v < 4; ++v) P1[4 * c + v] = z[8 * c + v], P2[4 * c + v] = z[8 * c + 4 + v];
+  std::vector<double> par(2, 0.0);
+  if (root_) {
+    for (int k = 0; k < ns_; ++k) P1[nf_ + k] = z[nf8_ + k], P2[nf_ + k] = z[nf8_ + ns_ + k];
+    if (opt_.with_parameters) par = {z[nf8_ + 2 * ns_], z[nf8_ + 2 * ns_ + 1]};
+  }
+  pb_.comm().broadcast(par);
+  dmu = par[0], dw = par[1];
+}
+
+VectorXd BorderedSystem::join(const VectorXd& P1, const VectorXd& P2, double mu_part, double w_part) const {
+  VectorXd z(size());
+  for (int c = 0; c < nf_ / 4; ++c)
+    for (int v = 0; v < 4; ++v) z[8 * c + v] = P1[4 * c + v], z[8 * c + 4 + v] = P2[4 * c + v];
+  if (root_) {
+    for (int k = 0; k < ns_; ++k) z[nf8_ + k] = P1[nf_ + k], z[nf8_ + ns_ + k] = P2[nf_ + k];
+    if (opt_.with_parameters) z[nf8_ + 2 * ns_] = mu_part, z[nf8_ + 2 * ns_ + 1] = w_part;
+  }
+  return z;
+}
+
+void BorderedSystem::apply(const VectorXd& z, VectorXd& y) const {
+  VectorXd d1, d2, a1, a2;
+  double dmu = 0, dw = 0;
+  split(z, d1, d2, dmu, dw);
+  apply_abar(d1, a1);
+  apply_abar(d2, a2);
+  const double wu = opt_.omit_upper ? 0.0 : omega_, wl = opt_.omit_lower ? 0.0 : omega_;
+  VectorXd y1 = a1 + wu * d2, y2 = a2 - wl * d1;  // eq. 27, first two block rows
+  if (opt_.with_parameters) {
+    y1 += dmu * AmuP1_ + dw * P2_;
+    y2 += dmu * AmuP2_ - dw * P1_;
+  }
+  y = join(y1, y2, 0.0, 0.0);
+  if (root_ && opt_.with_parameters) {  // S^T dP1, S^T dP2
+    y[nf8_ + 2 * ns_] = d1[nf_ + pb_.normalisation_index()];
+    y[nf8_ + 2 * ns_ + 1] = d2[nf_ + pb_.normalisation_index()];
+  }
+}
+
+void BorderedSystem::precondition(const VectorXd& r, VectorXd& z) const {
+  const Comm& comm = pb_.comm();
+  z.resize(size());
+  ilu_.apply(r.data(), z.data());  // z_f' = ILU^-1 r_f
+  // t = C_bf z_f' (the structural equations' fluid columns), summed over ranks
+  std::vector<double> t(nb_, 0.0);
+  const auto& Asf = pb_.A_sf();
+  for (int j = 0; j < 2 * ns_; ++j) {
+    const int off = j < ns_ ? 0 : 4;
+    const VectorXd& row = Asf[j % ns_];
+    double s = 0.0;
+    for (int c = 0; c < nf_ / 4; ++c)
+      for (int v = 0; v < 4; ++v) s += row[4 * c + v] * z[8 * c + off + v];
+    t[j] = s;
+  }
+  comm.sum(t);
+  std::vector<double> zb(nb_, 0.0);
+  if (root_) {  // z_b = S^-1 (r_b - t)
+    const VectorXd rb = r.tail(nb_) - Eigen::Map<VectorXd>(t.data(), nb_);
+    const VectorXd sol = schur_.solve(rb);
+    for (int k = 0; k < nb_; ++k) zb[k] = sol[k];
+  }
+  comm.broadcast(zb);
+  for (int k = 0; k < nb_; ++k) z.head(nf8_) -= zb[k] * Y_[k];  // z_f = z_f' - ILU^-1 C_fb z_b
+  if (root_) z.tail(nb_) = Eigen::Map<VectorXd>(zb.data(), nb_);
+}
+
+}  // namespace hopf

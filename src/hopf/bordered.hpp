@@ -1,0 +1,62 @@
+#pragma once
+// The distributed bordered linear systems of the Hopf method.
+//  - Hopf Newton step, left-hand side (27) (or (20) with the exact A):
+//      [ Abar      w I      Abar_mu P1   P2 ] [dP1]   [r1]
+//      [ -w I      Abar     Abar_mu P2  -P1 ] [dP2] = [r2]
+//      [ S^T       0        0            0  ] [dmu]   [r3]
+//      [ 0         S^T      0            0  ] [dw ]   [r4]
+//  - inverse power iteration (29): [Abar  w I; -w I  Abar] [P1; P2] = [x1; x2].
+// Unknown layout (this rank): per fluid cell the real and imaginary parts interleaved (8 values:
+// dP1 then dP2 of the cell), then on rank 0 the border: dP1_s, dP2_s (n_s each), then dmu, dw.
+// The Krylov method runs on the whole bordered operator. The preconditioner is block ILU(0) of the
+// 8x8 fluid matrix [[Abar_ij, w I d_ij], [-w I d_ij, Abar_ij]] with the border eliminated by a Schur
+// complement S = C_bb - C_bf ILU^-1 C_fb (a small dense matrix, formed once, factorised on rank 0):
+// apply = local ILU solves + one reduction + a dense solve on rank 0 + one broadcast.
+#include <Eigen/Dense>
+
+#include "src/hopf/problem.hpp"
+#include "src/linalg/bilu0.hpp"
+
+namespace hopf {
+
+struct BorderedOptions {
+  bool with_parameters = true;  // false: the inverse power system, no mu, w unknowns
+  bool exact_A = false;         // operator with the exact A (Newton's eq. 20) instead of Abar (27)
+  bool omit_upper = false;      // drop + w I (the paper's Fig. 3 experiment)
+  bool omit_lower = false;      // drop - w I
+};
+
+class BorderedSystem {
+ public:
+  // P1, P2 in A layout (used only with_parameters).
+  BorderedSystem(HopfProblem& pb, double mu, double omega, const VectorXd& P1, const VectorXd& P2,
+                 const BorderedOptions& opt);
+  int size() const { return nf8_ + (root_ ? nb_ : 0); }
+  int border() const { return nb_; }
+
+  void apply(const VectorXd& z, VectorXd& y) const;        // the bordered operator
+  void precondition(const VectorXd& r, VectorXd& z) const;  // BILU(0) + Schur complement
+
+  // Between the interleaved layout and A-layout vectors (fluid + border on rank 0) and the parameters.
+  void split(const VectorXd& z, VectorXd& P1, VectorXd& P2, double& dmu, double& dw) const;
+  VectorXd join(const VectorXd& P1, const VectorXd& P2, double mu_part, double w_part) const;
+
+ private:
+  void apply_abar(const VectorXd& x, VectorXd& y) const;  // Abar (or A) on an A-layout vector
+  VectorXd column(int k) const;                            // C_fb column k (interleaved fluid part)
+
+  HopfProblem& pb_;
+  double mu_, omega_;
+  VectorXd P1_, P2_, AmuP1_, AmuP2_;
+  BorderedOptions opt_;
+  bool root_;
+  int ns_, nf_, nf8_, nb_;
+  BlockMatrix<8> C_;
+  BILU0<8> ilu_;
+  std::vector<VectorXd> Y_;            // ILU^-1 C_fb, one per border unknown
+  Eigen::MatrixXd Cbb_;                // rank 0
+  Eigen::PartialPivLU<Eigen::MatrixXd> schur_;  // rank 0
+  mutable Field buf4_;
+};
+
+}  // namespace hopf

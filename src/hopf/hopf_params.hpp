@@ -1,0 +1,25 @@
+#pragma once
+// Settings of the Hopf solve (case file section [hopf]).
+#include <string>
+
+namespace hopf {
+
+struct HopfParams {
+  double ubar_start = 0.0;        // starting Ubar; 0: from linear quasi-steady theory
+  double omega_start = 0.0;       // starting omega (U t / c time); 0: from linear quasi-steady theory
+  int max_iterations = 40;        // Newton steps (eq. 26) at most
+  double residual_drop = 8.0;     // orders to reduce |R_A| by (or round-off)
+  double relaxation = 1.0;        // psi in (0, 1]
+  std::string lhs = "modified";   // modified: eq. (27) with Abar; exact: eq. (20) with the exact A
+  std::string products = "exact"; // A P1, A P2 on the right: exact (dual numbers) or fd (eq. 23)
+  double linear_tolerance = 1e-3; // relative residual of each Newton step's linear solve
+  int max_linear_iterations = 400;
+  std::string krylov = "tfqmr";
+  int power_iterations = 6;       // inverse power steps (eq. 29-30) for the first eigenvector
+  bool omit_upper = false;        // Fig. 3 experiment: drop + omega I from the left-hand side
+  bool omit_lower = false;        // ... drop - omega I
+};
+
+void check(const HopfParams& p);
+
+}  // namespace hopf

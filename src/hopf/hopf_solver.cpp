@@ -1,0 +1,184 @@
+#include "src/hopf/hopf_solver.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <complex>
+
+#include "src/hopf/bordered.hpp"
+#include "src/linalg/krylov.hpp"
+
+namespace hopf {
+namespace {
+
+using cplx = std::complex<double>;
+
+double sq_norm(const Comm& c, const VectorXd& v) { return c.sum(v.squaredNorm()); }
+
+// S^T P (the normalisation component, on every rank)
+cplx s_component(HopfProblem& pb, const VectorXd& P1, const VectorXd& P2) {
+  std::vector<double> v(2, 0.0);
+  if (pb.comm().root()) v = {P1[pb.fluid_size() + pb.normalisation_index()], P2[pb.fluid_size() + pb.normalisation_index()]};
+  pb.comm().broadcast(v);
+  return {v[0], v[1]};
+}
+
+// (P1 + i P2) * c
+void scale(VectorXd& P1, VectorXd& P2, cplx c) {
+  const VectorXd a = P1;
+  P1 = c.real() * a - c.imag() * P2;
+  P2 = c.imag() * a + c.real() * P2;
+}
+
+// The entry of largest modulus of P1 + i P2 over all ranks (eq. 30's infinity norm), as a complex number.
+cplx largest_entry(const Comm& comm, const VectorXd& P1, const VectorXd& P2) {
+  struct {
+    double mod;
+    int rank;
+  } in{0.0, comm.rank()}, out{};
+  int at = -1;
+  for (long k = 0; k < P1.size(); ++k) {
+    const double m = std::hypot(P1[k], P2[k]);
+    if (m > in.mod) in.mod = m, at = int(k);
+  }
+  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm.raw());
+  std::vector<double> v(2, 0.0);
+  if (comm.rank() == out.rank && at >= 0) v = {P1[at], P2[at]};
+  MPI_Bcast(v.data(), 2, MPI_DOUBLE, out.rank, comm.raw());
+  return {v[0], v[1]};
+}
+
+}  // namespace
+
+double hopf_residual(HopfProblem& pb, const HopfState& s, VectorXd* r1, VectorXd* r2, double* r3, double* r4) {
+  VectorXd a1, a2;
+  pb.apply_A(s.mu, s.P1, a1);
+  pb.apply_A(s.mu, s.P2, a2);
+  a1 += s.omega * s.P2;  // A P1 + w P2
+  a2 -= s.omega * s.P1;  // A P2 - w P1
+  const cplx sp = s_component(pb, s.P1, s.P2);
+  const double e3 = sp.real(), e4 = sp.imag() - 1.0;  // S^T P1, S^T P2 - 1
+  const double n = std::sqrt(sq_norm(pb.comm(), a1) + sq_norm(pb.comm(), a2) + e3 * e3 + e4 * e4);
+  if (r1) *r1 = a1;
+  if (r2) *r2 = a2;
+  if (r3) *r3 = e3;
+  if (r4) *r4 = e4;
+  return n;
+}
+
+HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const HopfMonitor& monitor) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  HopfResult res;
+  VectorXd r1, r2;
+  double r3 = 0, r4 = 0;
+  double rn = hopf_residual(pb, s, &r1, &r2, &r3, &r4);
+  res.residual_initial = rn;
+  BorderedOptions opt;
+  opt.exact_A = p.lhs == "exact";
+  opt.omit_upper = p.omit_upper;
+  opt.omit_lower = p.omit_lower;
+  KrylovParams kp;
+  kp.method = p.krylov;
+  kp.rtol = p.linear_tolerance;
+  kp.max_iterations = p.max_linear_iterations;
+  const double target = res.residual_initial * std::pow(10.0, -p.residual_drop);
+  int stalled = 0;
+  for (int it = 1; it <= p.max_iterations; ++it) {
+    if (!std::isfinite(rn)) {
+      res.reason = "R_A is not finite at Newton step " + std::to_string(it);
+      break;
+    }
+    if (rn <= target) {
+      res.converged = true;
+      res.reason = "converged";
+      break;
+    }
+    const BorderedSystem sys(pb, s.mu, s.omega, s.P1, s.P2, opt);
+    const VectorXd rhs = -sys.join(r1, r2, r3, r4);
+    VectorXd z = VectorXd::Zero(sys.size());
+    const KrylovResult kr = krylov_solve([&](const VectorXd& x, VectorXd& y) { sys.apply(x, y); },
+                                         [&](const VectorXd& r, VectorXd& q) { sys.precondition(r, q); }, rhs, z, kp,
+                                         pb.comm());
+    res.linear_iterations += kr.iterations;
+    VectorXd d1, d2;
+    double dmu = 0, dw = 0;
+    sys.split(z, d1, d2, dmu, dw);
+    // relaxed update; halve psi while the residual grows tenfold (or turns NaN)
+    double psi = p.relaxation, rnew = NAN;
+    HopfState trial;
+    for (int tries = 0; tries < 6; ++tries, psi *= 0.5) {
+      trial = s;
+      trial.P1 += psi * d1, trial.P2 += psi * d2, trial.mu += psi * dmu, trial.omega += psi * dw;
+      rnew = hopf_residual(pb, trial, &r1, &r2, &r3, &r4);
+      if (std::isfinite(rnew) && rnew < 10.0 * rn && trial.mu > 0) break;
+    }
+    if (!std::isfinite(rnew) || !(trial.mu > 0)) {
+      res.reason = "Newton step " + std::to_string(it) + " diverged (|R_A| = " + std::to_string(rnew) + ")";
+      break;
+    }
+    stalled = (rnew > 0.5 * rn && rnew < 1e-9 * res.residual_initial) ? stalled + 1 : 0;
+    s = trial;
+    rn = rnew;
+    res.iterations = it;
+    res.history.push_back({it, rn, s.mu, s.omega, kr.iterations, kr.true_residual, seconds()});
+    if (monitor) monitor(res.history.back());
+    if (stalled >= 2) {  // at round-off: further steps do not reduce R_A
+      res.converged = true;
+      res.reason = "converged to round-off";
+      break;
+    }
+  }
+  if (res.reason.empty()) {
+    res.converged = rn <= target;
+    res.reason = res.converged ? "converged" : "max_iterations reached";
+  }
+  res.residual_final = rn;
+  res.wall_s = seconds();
+  return res;
+}
+
+PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, const HopfParams& p) {
+  PowerResult pr;
+  BorderedOptions opt;
+  opt.with_parameters = false;
+  const BorderedSystem sys(pb, s.mu, omega_shift, s.P1, s.P2, opt);
+  const int na = pb.a_size();
+  VectorXd x1 = VectorXd::Zero(na), x2 = VectorXd::Zero(na);
+  if (s.P1.size() == na && std::sqrt(sq_norm(pb.comm(), s.P1) + sq_norm(pb.comm(), s.P2)) > 0) x1 = s.P1, x2 = s.P2;
+  else if (pb.comm().root()) x1[pb.fluid_size() + pb.normalisation_index()] = 1.0;  // a pure pitch start
+  KrylovParams kp;
+  kp.method = p.krylov;
+  kp.rtol = 1e-8;
+  kp.max_iterations = p.max_linear_iterations;
+  cplx lambda;
+  for (int m = 1; m <= p.power_iterations; ++m) {
+    // (Abar - i w_s I) P^m = x^{m-1}, in real form (eq. 29)
+    const VectorXd rhs = sys.join(x1, x2, 0, 0);
+    VectorXd z = VectorXd::Zero(sys.size());
+    const KrylovResult kr = krylov_solve([&](const VectorXd& x, VectorXd& y) { sys.apply(x, y); },
+                                         [&](const VectorXd& r, VectorXd& q) { sys.precondition(r, q); }, rhs, z, kp,
+                                         pb.comm());
+    pr.linear_iterations += kr.iterations;
+    VectorXd P1, P2;
+    double d0, d1;
+    sys.split(z, P1, P2, d0, d1);
+    // x^m = P^m / (its largest entry) (eq. 30, with the phase fixed so successive iterates compare);
+    // then P^m = x^{m-1} / (lambda - i w_s) at that entry gives the eigenvalue estimate
+    const cplx big = largest_entry(pb.comm(), P1, P2);
+    const cplx xprev = largest_entry(pb.comm(), x1, x2);  // 1 after the first step
+    scale(P1, P2, 1.0 / big);
+    const VectorXd e1 = P1 - x1, e2 = P2 - x2;
+    pr.change = std::sqrt((sq_norm(pb.comm(), e1) + sq_norm(pb.comm(), e2)) / (sq_norm(pb.comm(), P1) + sq_norm(pb.comm(), P2)));
+    lambda = cplx(0.0, omega_shift) + 1.0 / big * (m == 1 ? xprev : cplx(1.0));
+    x1 = P1, x2 = P2;
+    pr.iterations = m;
+  }
+  // normalise so that S^T P = i: S^T P1 = 0, S^T P2 = 1
+  const cplx sp = s_component(pb, x1, x2);
+  scale(x1, x2, cplx(0.0, 1.0) / sp);
+  s.P1 = x1, s.P2 = x2;
+  pr.re = lambda.real(), pr.im = lambda.imag();
+  return pr;
+}
+
+}  // namespace hopf

@@ -1,0 +1,56 @@
+#pragma once
+// The direct Hopf point of the symmetric problem (paper section III, eq. 19), by the modified Newton
+// iteration of section VI (eq. 26-28), started from the inverse power method (eq. 29-30).
+//   R_A(P1, P2, mu, w) = [ A P1 + w P2 ;  A P2 - w P1 ;  S^T P1 ;  S^T P2 - 1 ]          (19)
+//   dR_A/dw_A ~ [[Abar, w I, Abar_mu P1, P2], [-w I, Abar, Abar_mu P2, -P1], [S^T,0,0,0], [0,S^T,0,0]]  (27)
+//   w_A <- w_A + psi dw_A,   (dR_A/dw_A) dw_A = -R_A                                        (26)
+// The right-hand side uses the exact products A P1, A P2.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "src/hopf/hopf_params.hpp"
+#include "src/hopf/problem.hpp"
+
+namespace hopf {
+
+struct HopfState {
+  VectorXd P1, P2;  // A layout
+  double mu = 0, omega = 0;
+};
+
+struct HopfStep {
+  int iteration;
+  double residual, mu, omega;
+  int linear_iterations;
+  double linear_residual, wall_s;
+};
+
+struct HopfResult {
+  bool converged = false;
+  std::string reason;
+  int iterations = 0;
+  long long linear_iterations = 0;
+  double residual_initial = 0, residual_final = 0, wall_s = 0;
+  std::vector<HopfStep> history;
+};
+
+using HopfMonitor = std::function<void(const HopfStep&)>;
+
+// |R_A| and, optionally, its parts A P1 + w P2 and A P2 - w P1 (A layout) and the two scalars.
+double hopf_residual(HopfProblem& pb, const HopfState& s, VectorXd* r1 = nullptr, VectorXd* r2 = nullptr,
+                     double* r3 = nullptr, double* r4 = nullptr);
+
+HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const HopfMonitor& monitor = {});
+
+// Inverse power iteration on Abar with the shift i w_s (eq. 29-30); on return s.P1 + i s.P2 is the
+// eigenvector normalised to S^T P = i and the eigenvalue of Abar nearest i w_s is returned as
+// (re, im). s.mu is the Ubar at which Abar is taken.
+struct PowerResult {
+  double re = 0, im = 0, change = 0;  // change: last relative change of the eigenvector
+  int iterations = 0;
+  long long linear_iterations = 0;
+};
+PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, const HopfParams& p);
+
+}  // namespace hopf

@@ -1,0 +1,42 @@
+#pragma once
+// What the Hopf solver needs of a problem (the LOCA way: the solver never assembles the extended
+// system of eq. 16, the problem supplies the pieces). A(mu) is split into a distributed "fluid" part
+// (4 unknowns per cell, on the block ranks) and a small dense "border" of n_s unknowns on rank 0 (the
+// structure). Vectors in "A layout" hold this rank's fluid unknowns followed, on rank 0 only, by the
+// n_s border unknowns.
+#include <Eigen/Dense>
+#include <vector>
+
+#include "mpi/halo.hpp"
+#include "src/linalg/block_matrix.hpp"
+
+namespace hopf {
+
+using Eigen::VectorXd;
+
+class HopfProblem {
+ public:
+  virtual ~HopfProblem() = default;
+  virtual const Comm& comm() const = 0;
+  virtual int fluid_size() const = 0;   // this rank's fluid unknowns (4 per cell)
+  virtual int border_size() const = 0;  // n_s, the same on every rank
+  virtual int normalisation_index() const = 0;  // S = unit vector on this border unknown (DESIGN.md s1)
+  int a_size() const { return fluid_size() + (comm().root() ? border_size() : 0); }
+
+  // Exact products y = A(mu) x and y = (dA/dmu) x, A layout.
+  virtual void apply_A(double mu, const VectorXd& x, VectorXd& y) = 0;
+  virtual void apply_Amu(double mu, const VectorXd& x, VectorXd& y) = 0;
+
+  // The pieces of Abar (eq. 28) for the Newton left-hand side (eq. 27) and its preconditioner:
+  virtual const BlockMatrix<4>& Abar_ff() const = 0;      // modified-order fluid block, this rank's rows
+  virtual const std::vector<VectorXd>& A_fs() const = 0;  // n_s dense columns, this rank's fluid rows
+  virtual const std::vector<VectorXd>& A_sf() const = 0;  // n_s rows, this rank's fluid columns
+  virtual Eigen::MatrixXd A_ss(double mu) const = 0;      // n_s x n_s (every rank)
+
+  // Distributed layout of the fluid unknowns, for matrix-vector products.
+  virtual const HaloPlan& halo() const = 0;
+  virtual const std::vector<size_t>& cell_slot() const = 0;
+  virtual Field make_field(int nvar) const = 0;
+};
+
+}  // namespace hopf

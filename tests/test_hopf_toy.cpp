@@ -1,0 +1,132 @@
+// The Hopf solver's code path (bordered 8x8 system, BILU(0) + Schur preconditioner, Newton on R_A,
+// inverse power start) on problems whose Hopf point is known: the Brusselator's Jacobian
+//   A_ss(b) = [[b - 1, a^2], [-b, -a^2]]   (Hopf at b = 1 + a^2, omega = a)
+// as the border, beside a distributed, damped "fluid" on the very coarse grid's layout, first
+// uncoupled (the closed-form point to 1e-10), then coupled (R_A to round-off, on 1, 2 and 3 ranks).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "blocks/cmesh.hpp"
+#include "src/hopf/hopf_solver.hpp"
+#include "src/linalg/operator.hpp"
+#include "src/physics/euler.hpp"
+
+using namespace hopf;
+
+namespace {
+
+const double a = 1.5;
+
+class Toy : public HopfProblem {
+ public:
+  Toy(const Layout& L, const Comm& comm, double coupling, double mismatch)
+      : E_(L, comm, FlowConfig{}), comm_(comm), Abar_(E_.pattern_modified()), A_(E_.pattern_modified()) {
+    // a damped, nonsymmetric fluid: -2 I on the diagonal, -0.1 / +0.05 I to the neighbours; the
+    // "exact" A differs from Abar by `mismatch` on the off-diagonal blocks
+    for (int r = 0; r < Abar_.rows; ++r)
+      for (int k = Abar_.row_ptr[r]; k < Abar_.row_ptr[r + 1]; ++k) {
+        const bool d = k == Abar_.diag[r];
+        const double off = (Abar_.col_local[k] > r || Abar_.col_local[k] < 0) ? -0.1 : 0.05;
+        Abar_.val[k] = (d ? -2.0 : off) * BlockMatrix<4>::Block::Identity();
+        A_.val[k] = Abar_.val[k];
+        if (!d) A_.val[k](0, 1) += mismatch;
+      }
+    const int nf = fluid_size();
+    fs_.assign(2, VectorXd::Zero(nf));
+    sf_.assign(2, VectorXd::Zero(nf));
+    for (int c = 0; c < nf / 4; ++c) {
+      const double g = E_.cell_global()[c];
+      fs_[0][4 * c] = coupling * std::sin(0.1 * g), fs_[1][4 * c + 2] = coupling * std::cos(0.07 * g);
+      sf_[0][4 * c] = coupling * std::cos(0.13 * g) / 16, sf_[1][4 * c + 2] = coupling * std::sin(0.05 * g) / 16;
+    }
+  }
+  const Comm& comm() const override { return comm_; }
+  int fluid_size() const override { return 4 * E_.local_cells(); }
+  int border_size() const override { return 2; }
+  int normalisation_index() const override { return 0; }
+  void apply_A(double mu, const VectorXd& x, VectorXd& y) override { apply(A_, mu, x, y); }
+  void apply_Amu(double, const VectorXd& x, VectorXd& y) override {
+    y = VectorXd::Zero(x.size());
+    if (comm_.root()) y[fluid_size()] = x[fluid_size()], y[fluid_size() + 1] = -x[fluid_size()];
+  }
+  const BlockMatrix<4>& Abar_ff() const override { return Abar_; }
+  const std::vector<VectorXd>& A_fs() const override { return fs_; }
+  const std::vector<VectorXd>& A_sf() const override { return sf_; }
+  Eigen::MatrixXd A_ss(double b) const override {
+    Eigen::MatrixXd m(2, 2);
+    m << b - 1, a * a, -b, -a * a;
+    return m;
+  }
+  const HaloPlan& halo() const override { return E_.halo(); }
+  const std::vector<size_t>& cell_slot() const override { return E_.cell_slot(); }
+  Field make_field(int nvar) const override { return Field(E_.layout(), comm_, nvar); }
+
+ private:
+  void apply(const BlockMatrix<4>& M, double mu, const VectorXd& x, VectorXd& y) {
+    const int nf = fluid_size();
+    std::vector<double> xs(2, 0.0);
+    if (comm_.root()) xs = {x[nf], x[nf + 1]};
+    comm_.broadcast(xs);
+    MatrixOperator<4> op(M, E_.halo(), E_.cell_slot(), make_field(4));
+    VectorXd yf;
+    op(x.head(nf), yf);
+    y.resize(x.size());
+    y.head(nf) = yf + xs[0] * fs_[0] + xs[1] * fs_[1];
+    std::vector<double> s = {sf_[0].dot(x.head(nf)), sf_[1].dot(x.head(nf))};
+    comm_.sum(s);
+    if (comm_.root()) y.tail(2) = Eigen::Vector2d(s[0], s[1]) + A_ss(mu) * Eigen::Vector2d(xs[0], xs[1]);
+  }
+  Euler E_;
+  Comm comm_;
+  BlockMatrix<4> Abar_, A_;
+  std::vector<VectorXd> fs_, sf_;
+};
+
+std::vector<Block> grid() { return coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), 8); }
+
+}  // namespace
+
+TEST(HopfToy, BrusselatorPointInClosedForm) {
+  const Comm comm;
+  const Layout L(grid(), comm.size());
+  Toy pb(L, comm, 0.0, 0.0);
+  HopfParams p;
+  p.residual_drop = 12;
+  HopfState s;
+  s.mu = 3.0;  // Hopf at 3.25
+  const PowerResult pw = inverse_power(pb, 1.4, s, p);
+  // at b = 3: trace b - 1 - a^2 = -0.25, determinant a^2 = 2.25: eigenvalues -0.125 +- i sqrt(2.25 - 0.125^2)
+  EXPECT_NEAR(pw.re, -0.125, 1e-6);
+  EXPECT_NEAR(pw.im, std::sqrt(2.25 - 0.125 * 0.125), 1e-6);
+  s.omega = pw.im;
+  const HopfResult r = solve_hopf(pb, s, p);
+  EXPECT_TRUE(r.converged) << r.reason;
+  EXPECT_NEAR(s.mu, 1 + a * a, 1e-10);
+  EXPECT_NEAR(s.omega, a, 1e-10);
+  EXPECT_LT(r.iterations, 10);
+}
+
+TEST(HopfToy, CoupledPointSatisfiesTheHopfEquationsWithEitherLeftHandSide) {
+  const Comm comm;
+  const Layout L(grid(), comm.size());
+  double mu_mod = 0, mu_ex = 0;
+  for (const char* lhs : {"exact", "modified"}) {
+    Toy pb(L, comm, 0.3, 0.02);
+    HopfParams p;
+    p.lhs = lhs;
+    p.residual_drop = 11;
+    p.max_iterations = 60;
+    HopfState s;
+    s.mu = 3.0;
+    const PowerResult pw = inverse_power(pb, 1.4, s, p);
+    s.omega = pw.im;
+    const HopfResult r = solve_hopf(pb, s, p);
+    EXPECT_TRUE(r.converged) << lhs << ": " << r.reason;
+    EXPECT_LT(r.residual_final, 1e-10 * r.residual_initial) << lhs;
+    EXPECT_GT(std::abs(s.mu - 3.25), 1e-4) << "the coupling should move the point";
+    (std::string(lhs) == "exact" ? mu_ex : mu_mod) = s.mu;
+    if (std::string(lhs) == "exact") EXPECT_LT(r.iterations, 8) << "Newton with the exact A converges fast";
+  }
+  EXPECT_NEAR(mu_mod, mu_ex, 1e-9 * mu_ex);  // same point, whatever drives the iteration
+}
