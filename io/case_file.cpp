@@ -164,6 +164,19 @@ Case read_case(const std::string& path) {
   r.get_mach_list("sweep", "mach", c.sweep.mach);
   r.get("sweep", "max_ubar_jump", c.sweep.max_ubar_jump);
   r.get("sweep", "min_mach_step", c.sweep.min_mach_step);
+  r.get("hopf", "ubar_start", c.hopf.ubar_start);
+  r.get("hopf", "omega_start", c.hopf.omega_start);
+  r.get("hopf", "max_iterations", c.hopf.max_iterations);
+  r.get("hopf", "residual_drop", c.hopf.residual_drop);
+  r.get("hopf", "relaxation", c.hopf.relaxation);
+  r.get("hopf", "lhs", c.hopf.lhs);
+  r.get("hopf", "products", c.hopf.products);
+  r.get("hopf", "linear_tolerance", c.hopf.linear_tolerance);
+  r.get("hopf", "max_linear_iterations", c.hopf.max_linear_iterations);
+  r.get("hopf", "krylov", c.hopf.krylov);
+  r.get("hopf", "power_iterations", c.hopf.power_iterations);
+  r.get("hopf", "omit_upper", c.hopf.omit_upper);
+  r.get("hopf", "omit_lower", c.hopf.omit_lower);
   r.reject_unknown();
   const fs::path dir = fs::path(path).parent_path();
   if (!c.coordinates.empty() && fs::path(c.coordinates).is_relative()) c.coordinates = (dir / c.coordinates).string();
@@ -182,6 +195,7 @@ void check_case(const Case& c) {
   check(c.structure);
   check(c.solver);
   check(c.sweep);
+  check(c.hopf);
   if (c.partition.subblocks_per_rank < 1) throw Error("mesh.subblocks_per_rank must be at least 1");
 }
 
@@ -209,6 +223,12 @@ std::string Case::echo() const {
     << "[sweep]\nmach = [";
   for (size_t k = 0; k < sweep.mach.size(); ++k) s << (k ? ", " : "") << sweep.mach[k];
   s << "]\nmax_ubar_jump = " << sweep.max_ubar_jump << "\nmin_mach_step = " << sweep.min_mach_step << "\n";
+  s << "[hopf]\nubar_start = " << hopf.ubar_start << "\nomega_start = " << hopf.omega_start
+    << "\nmax_iterations = " << hopf.max_iterations << "\nresidual_drop = " << hopf.residual_drop
+    << "\nrelaxation = " << hopf.relaxation << "\nlhs = \"" << hopf.lhs << "\"\nproducts = \"" << hopf.products
+    << "\"\nlinear_tolerance = " << hopf.linear_tolerance << "\nmax_linear_iterations = " << hopf.max_linear_iterations
+    << "\nkrylov = \"" << hopf.krylov << "\"\npower_iterations = " << hopf.power_iterations
+    << "\nomit_upper = " << (hopf.omit_upper ? "true" : "false") << "\nomit_lower = " << (hopf.omit_lower ? "true" : "false") << "\n";
   return s.str();
 }
 

@@ -6,6 +6,7 @@
 
 #include "blocks/cmesh.hpp"
 #include "blocks/partition.hpp"
+#include "src/hopf/hopf_params.hpp"
 #include "src/hopf/sweep_params.hpp"
 #include "src/physics/flow_params.hpp"
 #include "src/solvers/steady_params.hpp"
@@ -27,6 +28,7 @@ struct Case {
   StructureParams structure;         // [structure]
   SteadyParams solver;               // [solver]
   SweepParams sweep;                 // [sweep]
+  HopfParams hopf;                   // [hopf]
 
   std::string echo() const;  // the effective values, as TOML
 };

@@ -115,4 +115,60 @@ void write_solution(const std::string& dir, const std::string& name, const std::
   });
 }
 
+void write_cell_fields(const std::string& dir, const std::string& name, const std::vector<Block>& blocks,
+                       const std::vector<std::pair<std::string, std::vector<double>>>& fields) {
+  namespace fs = std::filesystem;
+  const std::string h5path = (fs::path(dir) / (name + ".h5")).string(), tmp = h5path + ".tmp";
+  const char* comp[] = {"rho", "rhou", "rhov", "rhoE"};
+  {
+    h5::Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+    if (!file.ok()) throw Error("cannot create '" + tmp + "'");
+    size_t offset = 0;
+    for (size_t b = 0; b < blocks.size(); ++b) {
+      const Block& B = blocks[b];
+      const std::string g = "block" + std::to_string(b + 1);
+      h5::Handle grp(H5Gcreate2(file, g.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+      h5::write(grp, "x", B.x, {hsize_t(B.nj), hsize_t(B.ni)});
+      h5::write(grp, "y", B.y, {hsize_t(B.nj), hsize_t(B.ni)});
+      const size_t n = B.cells();
+      for (const auto& [fname, data] : fields)
+        for (int v = 0; v < 4; ++v) {
+          std::vector<double> d(n);
+          for (size_t c = 0; c < n; ++c) d[c] = data[(offset + c) * 4 + v];
+          h5::write(grp, fname + "_" + comp[v], d, {hsize_t(B.ncj()), hsize_t(B.nci())});
+        }
+      offset += n;
+    }
+    H5Fflush(file, H5F_SCOPE_GLOBAL);
+  }
+  if (std::rename(tmp.c_str(), h5path.c_str()) != 0) throw Error("cannot rename '" + tmp + "'");
+  write_file_atomic((fs::path(dir) / (name + ".xdmf")).string(), [&](std::ostream& o) {
+    o << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+      << "  <Grid Name=\"" << name << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n";
+    for (size_t b = 0; b < blocks.size(); ++b) {
+      const Block& B = blocks[b];
+      const std::string g = "block" + std::to_string(b + 1);
+      const std::string pts = std::to_string(B.nj) + " " + std::to_string(B.ni);
+      const std::string cells = std::to_string(B.ncj()) + " " + std::to_string(B.nci());
+      auto item = [&](const std::string& dims, const std::string& set) {
+        o << "      <DataItem Dimensions=\"" << dims << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << name
+          << ".h5:/" << g << "/" << set << "</DataItem>\n";
+      };
+      o << "   <Grid Name=\"" << g << "\" GridType=\"Uniform\">\n"
+        << "    <Topology TopologyType=\"2DSMesh\" Dimensions=\"" << pts << "\"/>\n    <Geometry GeometryType=\"X_Y\">\n";
+      item(pts, "x");
+      item(pts, "y");
+      o << "    </Geometry>\n";
+      for (const auto& f : fields)
+        for (const char* c : comp) {
+          o << "    <Attribute Name=\"" << f.first << "_" << c << "\" AttributeType=\"Scalar\" Center=\"Cell\">\n";
+          item(cells, f.first + "_" + c);
+          o << "    </Attribute>\n";
+        }
+      o << "   </Grid>\n";
+    }
+    o << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  });
+}
+
 }  // namespace hopf

@@ -19,4 +19,9 @@ void scatter_state(const Euler& E, const std::vector<double>& global, Field& w);
 void write_solution(const std::string& dir, const std::string& name, const std::vector<Block>& blocks,
                     const std::vector<double>& state, double gamma, double p_inf);
 
+// Writes DIR/NAME.h5 and DIR/NAME.xdmf with named cell fields of 4 components each (global cell
+// order, 4 values per cell), e.g. the real and imaginary parts of an eigenvector (rank 0 only).
+void write_cell_fields(const std::string& dir, const std::string& name, const std::vector<Block>& blocks,
+                       const std::vector<std::pair<std::string, std::vector<double>>>& fields);
+
 }  // namespace hopf

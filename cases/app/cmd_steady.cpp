@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "blocks/layout.hpp"
-#include "cases/app/commands.hpp"
+#include "cases/app/aeroelastic_setup.hpp"
 #include "io/grid_setup.hpp"
 #include "io/output.hpp"
 #include "io/solution.hpp"

@@ -22,5 +22,7 @@ Case load_case(const Options& o);
 
 int run_mesh(const Options& o, const Comm& comm);
 int run_steady(const Options& o, const Comm& comm);
+int run_point(const Options& o, const Comm& comm);
+int run_spectrum(const Options& o, const Comm& comm);
 
 }  // namespace hopf

@@ -40,10 +40,10 @@ struct Command {
 const Command kCommands[] = {
     {"mesh", "Generate (or read) the C-mesh at a level, write grid.xyz (Plot3D) and its quality", nullptr},
     {"steady", "Steady Euler solution at one Mach number and incidence", nullptr},
-    {"point", "Steady state, then the Hopf (flutter) point at one Mach number", "issue 4 (Hopf point)"},
+    {"point", "Steady state, then the Hopf (flutter) point at one Mach number", nullptr},
     {"sweep", "Flutter boundary over a Mach list, with continuation and checkpoints", "issue 5 (sweeps)"},
     {"march", "Coupled time-marching response at a given Ubar (or a bisection on Ubar)", "issue 6 (time marching)"},
-    {"spectrum", "Eigenvalues of the coupled Jacobian nearest the imaginary axis", "issue 4 (Hopf point)"},
+    {"spectrum", "Eigenvalues of the coupled Jacobian nearest the imaginary axis", nullptr},
     {"export", "Jacobians and the Hopf system as MatrixMarket files", "issue 4 (Hopf point)"},
 };
 
@@ -94,12 +94,14 @@ int main(int argc, char** argv) {
     if (o.command == c.name && c.issue) {
       if (comm.root())
         std::cerr << "hopf " << c.name << ": not built yet; it arrives with " << c.issue
-                  << ". Available now: hopf mesh, hopf steady.\n";
+                  << ". Available now: hopf mesh, steady, point, spectrum.\n";
       return 3;
     }
   try {
     if (o.command == "mesh") return hopf::run_mesh(o, comm);
     if (o.command == "steady") return hopf::run_steady(o, comm);
+    if (o.command == "point") return hopf::run_point(o, comm);
+    if (o.command == "spectrum") return hopf::run_spectrum(o, comm);
   } catch (const hopf::Error& e) {
     // Input errors are found identically on every rank before any collective work: report once.
     if (comm.root()) std::cerr << "hopf " << o.command << ": " << e.what() << "\n";

@@ -10,7 +10,7 @@ struct HopfParams {
   int max_iterations = 40;        // Newton steps (eq. 26) at most
   double residual_drop = 8.0;     // orders to reduce |R_A| by (or round-off)
   double relaxation = 1.0;        // psi in (0, 1]
-  std::string lhs = "modified";   // modified: eq. (27) with Abar; exact: eq. (20) with the exact A
+  std::string lhs = "exact";      // exact: eq. (20) with the exact A (Abar preconditions); modified: eq. (27)
   std::string products = "exact"; // A P1, A P2 on the right: exact (dual numbers) or fd (eq. 23)
   double linear_tolerance = 1e-3; // relative residual of each Newton step's linear solve
   int max_linear_iterations = 400;

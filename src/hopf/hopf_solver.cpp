@@ -88,7 +88,9 @@ HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const 
       res.reason = "R_A is not finite at Newton step " + std::to_string(it);
       break;
     }
-    if (rn <= target) {
+    // converged: R_A down by the orders asked for, and the last Ubar update below 1e-8 relative
+    const double last_dmu = res.history.size() > 1 ? std::abs(res.history.back().mu - res.history[res.history.size() - 2].mu) : 1.0;
+    if (rn <= target && last_dmu <= 1e-8 * std::abs(s.mu)) {
       res.converged = true;
       res.reason = "converged";
       break;
@@ -129,7 +131,8 @@ HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const 
     }
   }
   if (res.reason.empty()) {
-    res.converged = rn <= target;
+    res.converged = rn <= target && res.history.size() > 1 &&
+                    std::abs(res.history.back().mu - res.history[res.history.size() - 2].mu) <= 1e-8 * std::abs(s.mu);
     res.reason = res.converged ? "converged" : "max_iterations reached";
   }
   res.residual_final = rn;

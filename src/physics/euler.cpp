@@ -45,6 +45,13 @@ void Euler::build_faces() {
         cell_global_.push_back(layout_.global_id(layout_.to_block(shape_.local_subs()[k], li, lj)));
       }
   }
+  slot_global_.assign(shape_.slots(), -1);
+  for (size_t c = 0; c < cell_slot_.size(); ++c) slot_global_[cell_slot_[c]] = cell_global_[c];
+  for (int k = 0; k < shape_.local_count(); ++k)
+    layout_.for_each_ghost(shape_.local_subs()[k], [&](int li, int lj) {
+      const Layout::Source src = layout_.ghost_source(shape_.local_subs()[k], li, lj);
+      if (src.is_cell) slot_global_[shape_.slot(k, li, lj)] = layout_.global_id(layout_.to_block(src.sub, src.li, src.lj));
+    });
   for (int k = 0; k < shape_.local_count(); ++k) {
     const int s = shape_.local_subs()[k];
     const SubBlock& sb = subs[s];

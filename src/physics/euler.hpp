@@ -51,8 +51,10 @@ class Euler {
   int local_cells() const { return int(cell_slot_.size()); }
   const std::vector<size_t>& cell_slot() const { return cell_slot_; }
   const std::vector<double>& volume() const { return volume_; }
-  // the global (rank-independent) id of each local cell
+  // the global (rank-independent) id of each local cell, and of the cell behind every slot
+  // (interior or halo; -1 for boundary ghosts)
   const std::vector<int>& cell_global() const { return cell_global_; }
+  const std::vector<int>& slot_global() const { return slot_global_; }
 
   void set_grid(const GridState& g);  // face normals, lengths, speeds, midpoints; cell volumes
 
@@ -99,7 +101,7 @@ class Euler {
   std::vector<Face> faces_;
   std::vector<size_t> cell_slot_;
   std::vector<int> slot_local_;  // slot -> local cell id, -1 for halo slots
-  std::vector<int> cell_global_;
+  std::vector<int> cell_global_, slot_global_;
   std::vector<double> volume_;
   std::vector<WallFace> walls_;
   std::vector<std::array<int, 3>> face_origin_;  // local sub-block, i, j of the face's first point (block indices)

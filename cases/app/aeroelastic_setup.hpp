@@ -1,0 +1,32 @@
+#pragma once
+// Shared by hopf point, spectrum, export: the steady equilibrium at the case's Mach number (alpha = 0,
+// structure at rest) and the coupled problem linearised about it.
+#include <memory>
+
+#include "cases/app/commands.hpp"
+#include "src/hopf/aeroelastic.hpp"
+#include "src/solvers/steady.hpp"
+
+namespace hopf {
+
+struct AeroSetup {
+  Case c;
+  std::vector<Block> grid;
+  std::unique_ptr<Layout> layout;
+  std::unique_ptr<Euler> euler;
+  std::unique_ptr<Field> w0;
+  SteadyResult steady;
+  std::unique_ptr<AeroelasticProblem> problem;
+};
+
+FlowConfig flow_config(const Case& c);
+void print_steady_step(const SteadyStep& s, double r0);
+
+// Runs the steady solve (converged by at least 11 orders: the Hopf system uses A at w0) and builds
+// the coupled problem. Throws hopf::Error when the steady solve fails.
+AeroSetup setup_aeroelastic(const Case& c, const Comm& comm, bool progress);
+
+// The dense exact coupled Jacobian A (cells x 4 + 4 unknowns, global order, structure last) on rank 0.
+Eigen::MatrixXd dense_coupled_jacobian(AeroSetup& s, double ubar);
+
+}  // namespace hopf

@@ -1,0 +1,144 @@
+// hopf point: the steady state, then the Hopf (flutter) point at one Mach number.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "blocks/error.hpp"
+#include "cases/app/aeroelastic_setup.hpp"
+#include "io/output.hpp"
+#include "io/solution.hpp"
+#include "src/hopf/hopf_solver.hpp"
+#include "src/hopf/linear_theory.hpp"
+
+namespace hopf {
+
+HopfState start_state(AeroSetup& s, const Comm& comm, PowerResult* power_out) {
+  const Case& c = s.c;
+  double ubar = c.hopf.ubar_start, omega = c.hopf.omega_start;
+  if (ubar <= 0 || omega <= 0) {
+    const LinearEstimate e = linear_flutter_estimate(StructureModel(c.structure), c.flow.mach);
+    if (!e.found) throw Error("no start: linear theory finds no flutter point; give hopf.ubar_start and hopf.omega_start");
+    if (ubar <= 0) ubar = e.ubar;
+    if (omega <= 0) omega = e.omega;
+    if (comm.root()) std::printf("start from linear quasi-steady theory: Ubar = %.5g, omega = %.5g\n", e.ubar, e.omega);
+  }
+  HopfState st;
+  st.mu = ubar;
+  const PowerResult pw = inverse_power(*s.problem, omega, st, c.hopf);
+  if (comm.root())
+    std::printf("inverse power (eq. 29-30) at Ubar = %.6g, shift %.6g i: eigenvalue of Abar %.6g %+.6g i "
+                "(%d steps, last change %.1e, %lld Krylov iterations)\n",
+                ubar, omega, pw.re, pw.im, pw.iterations, pw.change, pw.linear_iterations);
+  st.omega = pw.im;
+  if (power_out) *power_out = pw;
+  return st;
+}
+
+void print_hopf_step(const HopfStep& h) {
+  std::printf("  newton %3d  |R_A| %10.4e  Ubar %.10f  omega %.10f  krylov %4d (%.1e)  %7.2f s\n", h.iteration,
+              h.residual, h.mu, h.omega, h.linear_iterations, h.linear_residual, h.wall_s);
+  std::fflush(stdout);
+}
+
+int run_point(const Options& o, const Comm& comm) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Case c = load_case(o);
+  if (comm.root()) std::cout << c.echo() << std::flush;
+  if (comm.root()) prepare_output_dir(o.out);
+  AeroSetup s = setup_aeroelastic(c, comm, true);
+  PowerResult pw;
+  HopfState st = start_state(s, comm, &pw);
+  const HopfResult r = solve_hopf(*s.problem, st, c.hopf, [&](const HopfStep& h) {
+    if (comm.root()) print_hopf_step(h);
+  });
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // the mode's fluid parts in global order
+  Field f1 = s.euler->make_field(), f2 = s.euler->make_field();
+  s.euler->scatter(st.P1.data(), f1);
+  s.euler->scatter(st.P2.data(), f2);
+  const std::vector<double> g1 = gather_state(*s.euler, f1), g2 = gather_state(*s.euler, f2);
+  if (comm.root()) {
+    namespace fs = std::filesystem;
+    const fs::path dir(o.out);
+    write_file_atomic((dir / "newton.csv").string(), [&](std::ostream& f) {
+      f.precision(15);
+      f << "iteration,residual,ubar,omega,linear_iterations,linear_residual,wall_s\n";
+      for (const HopfStep& h : r.history)
+        f << h.iteration << "," << h.residual << "," << h.mu << "," << h.omega << "," << h.linear_iterations << ","
+          << h.linear_residual << "," << h.wall_s << "\n";
+    });
+    write_cell_fields(o.out, "mode", s.grid, {{"real", g1}, {"imag", g2}});
+    const int nf = s.problem->fluid_size();
+    nlohmann::json ps = nlohmann::json::array();
+    for (int k = 0; k < 4; ++k) ps.push_back({st.P1[nf + k], st.P2[nf + k]});
+    nlohmann::json j = {{"command", "point"},
+                        {"case", c.path},
+                        {"mach", c.flow.mach},
+                        {"level", c.level},
+                        {"cells", s.layout->cells()},
+                        {"ranks", comm.size()},
+                        {"ubar", st.mu},
+                        {"omega", st.omega},
+                        {"omega_over_omega_alpha", st.omega * st.mu / 2.0},
+                        {"flutter_speed_index", st.mu / std::sqrt(c.structure.mu_s)},
+                        {"converged", r.converged},
+                        {"reason", r.reason},
+                        {"newton_iterations", r.iterations},
+                        {"residual_initial", r.residual_initial},
+                        {"residual_final", r.residual_final},
+                        {"residual_drop_orders", std::log10(r.residual_initial / r.residual_final)},
+                        {"linear_iterations_total", r.linear_iterations},
+                        {"lhs", c.hopf.lhs},
+                        {"products", c.hopf.products},
+                        {"power_eigenvalue", {pw.re, pw.im}},
+                        {"structural_mode", ps},
+                        {"steady_wall_s", s.steady.wall_s},
+                        {"hopf_wall_s", r.wall_s},
+                        {"wall_s", wall_s}};
+    write_json((dir / "summary.json").string(), j);
+    std::printf("hopf point: %s after %d Newton steps (|R_A| %.3e -> %.3e), Ubar = %.8f, omega = %.8f "
+                "(omega/omega_alpha = %.5f); steady %.1f s, Hopf %.1f s\n  wrote %s/summary.json, newton.csv, mode.h5, mode.xdmf\n",
+                r.reason.c_str(), r.iterations, r.residual_initial, r.residual_final, st.mu, st.omega,
+                st.omega * st.mu / 2.0, s.steady.wall_s, r.wall_s, o.out.c_str());
+  }
+  return r.converged ? 0 : 1;
+}
+
+int run_spectrum(const Options& o, const Comm& comm) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Case c = load_case(o);
+  if (!o.ubar || *o.ubar <= 0) throw Error("--ubar must be positive");
+  const int count = o.count.value_or(10);
+  if (count < 1) throw Error("--count must be at least 1");
+  if (comm.root()) std::cout << c.echo() << std::flush;
+  if (comm.root()) prepare_output_dir(o.out);
+  AeroSetup s = setup_aeroelastic(c, comm, false);
+  const int n = 4 * s.layout->cells() + 4;
+  if (n > 6000)
+    throw Error("hopf spectrum: " + std::to_string(n) + " unknowns; dense eigenvalues are limited to 6000 (level vcoarse or coarse)");
+  const Eigen::MatrixXd A = dense_coupled_jacobian(s, *o.ubar);
+  if (!comm.root()) return 0;
+  std::printf("dense eigenvalues of the exact coupled A (%d x %d) at Ubar = %g ...\n", n, n, *o.ubar);
+  std::fflush(stdout);
+  Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
+  std::vector<std::pair<double, double>> ev;
+  for (int k = 0; k < n; ++k)
+    if (es.eigenvalues()[k].imag() >= 0) ev.push_back({es.eigenvalues()[k].real(), es.eigenvalues()[k].imag()});
+  std::sort(ev.begin(), ev.end(), [](auto& a, auto& b) { return a.first > b.first; });
+  ev.resize(std::min<size_t>(ev.size(), count));
+  nlohmann::json list = nlohmann::json::array();
+  for (auto [re, im] : ev) {
+    list.push_back({re, im});
+    std::printf("  %+.10e %+.10e i\n", re, im);
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_json((std::filesystem::path(o.out) / "summary.json").string(),
+             {{"command", "spectrum"}, {"case", c.path}, {"mach", c.flow.mach}, {"level", c.level}, {"ubar", *o.ubar},
+              {"unknowns", n}, {"eigenvalues", list}, {"note", "one of each conjugate pair (imaginary part >= 0), largest real part first"},
+              {"wall_s", wall_s}});
+  return 0;
+}
+
+}  // namespace hopf

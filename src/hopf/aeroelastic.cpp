@@ -1,0 +1,138 @@
+#include "src/hopf/aeroelastic.hpp"
+
+#include <cmath>
+
+#include "src/physics/dual.hpp"
+#include "src/physics/loads.hpp"
+#include "src/structure/grid_motion.hpp"
+
+namespace hopf {
+
+AeroelasticProblem::AeroelasticProblem(Euler& E, const StructureModel& S, const Field& w0, double alpha_inf,
+                                       const std::string& products)
+    : E_(E), S_(S), w0_(w0), alpha_inf_(alpha_inf), products_(products), reference_(E.layout().blocks()),
+      Abar_(E.pattern_modified()) {
+  const int nf = fluid_size();
+  E_.set_grid(GridState::at_rest(reference_));
+  E_.jacobian_modified(w0_, Abar_);
+  // A_fs: R_f(w_f0) with the grid moved by +-eps along each structural unknown (eq. 9-10)
+  Field R = E_.make_field();
+  VectorXd rp(nf), rm(nf);
+  const double eps = 1e-6;
+  Afs_.assign(4, VectorXd::Zero(nf));
+  for (int k = 0; k < 4; ++k) {
+    Eigen::Vector4d ws = Eigen::Vector4d::Zero();
+    ws[k] = eps;
+    set_structure(ws);
+    E_.residual(w0_, R);
+    E_.gather(R, rp.data());
+    set_structure(-ws);
+    E_.residual(w0_, R);
+    E_.gather(R, rm.data());
+    Afs_[k] = (rp - rm) / (2 * eps);
+  }
+  // the loads' dependence on the grid position at fixed w_f
+  for (int k = 0; k < 4; ++k) {
+    Eigen::Vector4d ws = Eigen::Vector4d::Zero();
+    ws[k] = eps;
+    const auto [lp, mp] = loads(w0_, ws);
+    const auto [lm, mm] = loads(w0_, -ws);
+    dCl_ds_[k] = (lp - lm) / (2 * eps), dCm_ds_[k] = (mp - mm) / (2 * eps);
+  }
+  set_structure(Eigen::Vector4d::Zero());
+  // A_sf: exact derivatives of C_l, C_m with respect to the two cells beside each wall face
+  dCl_ = VectorXd::Zero(nf), dCm_ = VectorXd::Zero(nf);
+  const double g = E_.config().gamma, pinf = E_.config().inf[3];
+  const StructureParams& sp = S_.params();
+  for (const Euler::WallFace& wf : E_.wall_faces()) {
+    const Euler::Face& f = E_.faces()[wf.face];
+    Cons<Dual<8>> a, b;
+    for (int v = 0; v < 4; ++v) {
+      a[v] = Dual<8>::seed(w0_.data()[E_.cell_slot()[wf.cell0] * 4 + v], v);
+      b[v] = Dual<8>::seed(w0_.data()[E_.cell_slot()[wf.cell1] * 4 + v], 4 + v);
+    }
+    const Dual<8> dp = wall_pressure(a, b, g) - pinf;
+    const Dual<8> fx = -dp * (wf.sign * f.nx * f.S), fy = -dp * (wf.sign * f.ny * f.S);
+    const Dual<8> cl = (-fx * std::sin(alpha_inf_) + fy * std::cos(alpha_inf_)) / 0.5;
+    const Dual<8> cm = -((f.mx - sp.x_ea) * fy - (f.my - sp.y_ea) * fx) / 0.5;
+    for (int v = 0; v < 4; ++v) {
+      dCl_[4 * wf.cell0 + v] += cl.d[v], dCl_[4 * wf.cell1 + v] += cl.d[4 + v];
+      dCm_[4 * wf.cell0 + v] += cm.d[v], dCm_[4 * wf.cell1 + v] += cm.d[4 + v];
+    }
+  }
+  const Eigen::Vector4d rl = S_.dR_dCL(), rm4 = S_.dR_dCM();
+  Asf_.resize(4);
+  for (int k = 0; k < 4; ++k) Asf_[k] = rl[k] * dCl_ + rm4[k] * dCm_;
+}
+
+void AeroelasticProblem::set_structure(const Eigen::Vector4d& ws) {
+  const StructureParams& p = S_.params();
+  E_.set_grid(moved_grid(reference_, ws, p.x_ea, p.y_ea));
+}
+
+std::pair<double, double> AeroelasticProblem::loads(const Field& wf, const Eigen::Vector4d& ws) {
+  set_structure(ws);
+  const Loads L = compute_loads(E_, wf, alpha_inf_, S_.params().x_ea, S_.params().y_ea + ws[kH]);
+  return {L.CL, L.CM};
+}
+
+Eigen::MatrixXd AeroelasticProblem::A_ss(double ubar) const {
+  Eigen::Matrix4d A = S_.A_ss_structural(ubar);
+  A += S_.dR_dCL() * dCl_ds_.transpose() + S_.dR_dCM() * dCm_ds_.transpose();
+  return A;
+}
+
+void AeroelasticProblem::apply_A(double ubar, const VectorXd& x, VectorXd& y) {
+  const int nf = fluid_size();
+  const Comm& comm = E_.comm();
+  std::vector<double> xs(4, 0.0);
+  if (comm.root())
+    for (int k = 0; k < 4; ++k) xs[k] = x[nf + k];
+  comm.broadcast(xs);
+  // A_ff x_f
+  Field v = E_.make_field(), Av = E_.make_field();
+  E_.scatter(x.data(), v);
+  VectorXd yf(nf);
+  if (products_ == "fd") {  // eq. (23): central differences of the residual
+    Field wp = w0_, wm = w0_;
+    const double xn = std::sqrt(comm.sum(x.head(nf).squaredNorm())), wn = std::sqrt(comm.sum(VectorXd::Map(w0_.data(), w0_.slots() * 4).squaredNorm()));
+    const double h = xn > 0 ? 1e-7 * wn / xn : 0.0;
+    VectorXd a(nf), b(nf);
+    if (h > 0) {
+      exchange_halo(E_.halo(), v);
+      for (size_t s = 0; s < v.slots() * 4; ++s) wp.data()[s] += h * v.data()[s], wm.data()[s] -= h * v.data()[s];
+      E_.residual(wp, Av);
+      E_.gather(Av, a.data());
+      E_.residual(wm, Av);
+      E_.gather(Av, b.data());
+      yf = (a - b) / (2 * h);
+    } else yf.setZero();
+  } else {
+    E_.jvp(w0_, v, Av);
+    E_.gather(Av, yf.data());
+  }
+  for (int k = 0; k < 4; ++k) yf += xs[k] * Afs_[k];  // + A_fs x_s
+  // structural rows: A_sf x_f (summed over ranks) + A_ss x_s
+  std::vector<double> lc = {dCl_.dot(x.head(nf)), dCm_.dot(x.head(nf))};
+  comm.sum(lc);
+  y.resize(x.size());
+  y.head(nf) = yf;
+  if (comm.root())
+    y.tail(4) = S_.dR_dCL() * lc[0] + S_.dR_dCM() * lc[1] + A_ss(ubar) * Eigen::Map<Eigen::Vector4d>(xs.data());
+}
+
+void AeroelasticProblem::apply_Amu(double ubar, const VectorXd& x, VectorXd& y) {
+  y = VectorXd::Zero(x.size());  // Ubar appears in the structural equations only (eq. 22)
+  if (E_.comm().root()) y.tail(4) = S_.A_mu(ubar) * x.tail(4);
+}
+
+void AeroelasticProblem::coupled_residual(Field& wf, const Eigen::Vector4d& ws, double ubar, Field& Rf,
+                                          Eigen::Vector4d& Rs) {
+  set_structure(ws);
+  E_.residual(wf, Rf);
+  const Loads L = compute_loads(E_, wf, alpha_inf_, S_.params().x_ea, S_.params().y_ea + ws[kH]);
+  Rs = S_.residual(ws, L.CL, L.CM, ubar);
+  set_structure(Eigen::Vector4d::Zero());
+}
+
+}  // namespace hopf

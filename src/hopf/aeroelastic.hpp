@@ -1,0 +1,66 @@
+#pragma once
+// The coupled Euler / pitch-plunge system dw/dt = R(w, Ubar), w = [w_f, w_s] (eq. 11-13), linearised
+// about the symmetric equilibrium (w_f0, w_s = 0) for the Hopf solver (eq. 21, 22, 28):
+//   A_ff: exact (Dual<1> products, or central differences eq. 23); Abar_ff: modified order;
+//   A_fs: central differences of R_f over the 4 structural unknowns with the grid moved by eq. (9)-(10)
+//         and w_f fixed (4 dense columns);
+//   A_sf: exact, from the wall pressures' dependence on the two wall-adjacent cells;
+//   A_ss: -M^-1 K(Ubar) of eq. (8) plus the loads' dependence on the grid position at fixed w_f
+//         (central differences); A_mu = -M^-1 dK/dUbar (eq. 22).
+// Rank 0 owns the structural unknowns (the border).
+#include <string>
+
+#include "src/hopf/problem.hpp"
+#include "src/physics/euler.hpp"
+#include "src/structure/structure_model.hpp"
+
+namespace hopf {
+
+class AeroelasticProblem : public HopfProblem {
+ public:
+  // w0: the converged steady state on the grid at rest; alpha_inf the free-stream direction.
+  AeroelasticProblem(Euler& E, const StructureModel& S, const Field& w0, double alpha_inf,
+                     const std::string& products = "exact");
+
+  const Comm& comm() const override { return E_.comm(); }
+  int fluid_size() const override { return 4 * E_.local_cells(); }
+  int border_size() const override { return 4; }
+  int normalisation_index() const override { return kAlpha; }
+  void apply_A(double ubar, const VectorXd& x, VectorXd& y) override;
+  void apply_Amu(double ubar, const VectorXd& x, VectorXd& y) override;
+  const BlockMatrix<4>& Abar_ff() const override { return Abar_; }
+  const std::vector<VectorXd>& A_fs() const override { return Afs_; }
+  const std::vector<VectorXd>& A_sf() const override { return Asf_; }
+  Eigen::MatrixXd A_ss(double ubar) const override;
+  const HaloPlan& halo() const override { return E_.halo(); }
+  const std::vector<size_t>& cell_slot() const override { return E_.cell_slot(); }
+  Field make_field(int nvar) const override { return Field(E_.layout(), E_.comm(), nvar); }
+
+  // The coupled residual R(w_f, w_s, Ubar) (for tests and time marching): R_f on the moved grid,
+  // R_s of eq. (8) with the loads about the displaced elastic axis. Leaves the grid at rest.
+  void coupled_residual(Field& wf, const Eigen::Vector4d& ws, double ubar, Field& Rf, Eigen::Vector4d& Rs);
+  // C_l, C_m of w_f on the grid of w_s (alpha_inf as given).
+  std::pair<double, double> loads(const Field& wf, const Eigen::Vector4d& ws);
+
+  const StructureModel& structure() const { return S_; }
+  Euler& euler() { return E_; }
+  const Field& equilibrium() const { return w0_; }
+  // dC_l / dw_f and dC_m / dw_f on this rank's cells (exact)
+  const VectorXd& dCL_dwf() const { return dCl_; }
+  const VectorXd& dCM_dwf() const { return dCm_; }
+
+ private:
+  void set_structure(const Eigen::Vector4d& ws);  // moves E_'s grid
+  Euler& E_;
+  StructureModel S_;
+  Field w0_;
+  double alpha_inf_;
+  std::string products_;
+  std::vector<Block> reference_;
+  BlockMatrix<4> Abar_;
+  std::vector<VectorXd> Afs_, Asf_;
+  VectorXd dCl_, dCm_;
+  Eigen::Vector4d dCl_ds_, dCm_ds_;
+};
+
+}  // namespace hopf
