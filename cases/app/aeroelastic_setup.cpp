@@ -32,42 +32,6 @@ AeroSetup setup_aeroelastic(const Case& c, const Comm& comm, bool progress) {
   return s;
 }
 
-Eigen::MatrixXd dense_coupled_jacobian(AeroSetup& s, double ubar) {
-  Euler& E = *s.euler;
-  const Comm& comm = E.comm();
-  const int nc = s.layout->cells(), n = 4 * nc + 4;
-  BlockMatrix<4> A = E.pattern_exact();
-  E.jacobian_exact(*s.w0, A);
-  // triplets (row, col, value) of this rank's fluid rows: A_ff, the A_fs columns, and the A_sf rows
-  std::vector<double> trip;
-  for (int r = 0; r < A.rows; ++r) {
-    const int gr = E.cell_global()[r];
-    for (int k = A.row_ptr[r]; k < A.row_ptr[r + 1]; ++k) {
-      const int gc = E.slot_global()[A.col_slot[k]];
-      for (int a = 0; a < 4; ++a)
-        for (int b = 0; b < 4; ++b) trip.insert(trip.end(), {double(4 * gr + a), double(4 * gc + b), A.val[k](a, b)});
-    }
-    for (int a = 0; a < 4; ++a)
-      for (int j = 0; j < 4; ++j) {
-        trip.insert(trip.end(), {double(4 * gr + a), double(4 * nc + j), s.problem->A_fs()[j][4 * r + a]});
-        trip.insert(trip.end(), {double(4 * nc + j), double(4 * gr + a), s.problem->A_sf()[j][4 * r + a]});
-      }
-  }
-  int m = int(trip.size());
-  std::vector<int> counts(comm.size()), displs(comm.size(), 0);
-  MPI_Gather(&m, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm.raw());
-  std::vector<double> all;
-  if (comm.root()) {
-    for (int r = 1; r < comm.size(); ++r) displs[r] = displs[r - 1] + counts[r - 1];
-    all.resize(size_t(displs.back()) + counts.back());
-  }
-  MPI_Gatherv(trip.data(), m, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0, comm.raw());
-  Eigen::MatrixXd D;
-  if (!comm.root()) return D;
-  D = Eigen::MatrixXd::Zero(n, n);
-  for (size_t k = 0; k < all.size(); k += 3) D(int(all[k]), int(all[k + 1])) += all[k + 2];
-  D.bottomRightCorner(4, 4) = s.problem->A_ss(ubar);
-  return D;
-}
+Eigen::MatrixXd dense_coupled_jacobian(AeroSetup& s, double ubar) { return s.problem->dense_A(ubar); }
 
 }  // namespace hopf

@@ -28,7 +28,7 @@ HopfState start_state(AeroSetup& s, const Comm& comm, PowerResult* power_out) {
   st.mu = ubar;
   const PowerResult pw = inverse_power(*s.problem, omega, st, c.hopf);
   if (comm.root())
-    std::printf("inverse power (eq. 29-30) at Ubar = %.6g, shift %.6g i: eigenvalue of Abar %.6g %+.6g i "
+    std::printf("inverse power (eq. 29-30) at Ubar = %.6g, shift %.6g i: eigenvalue %.6g %+.6g i "
                 "(%d steps, last change %.1e, %lld Krylov iterations)\n",
                 ubar, omega, pw.re, pw.im, pw.iterations, pw.change, pw.linear_iterations);
   st.omega = pw.im;

@@ -42,6 +42,10 @@ class AeroelasticProblem : public HopfProblem {
   // C_l, C_m of w_f on the grid of w_s (alpha_inf as given).
   std::pair<double, double> loads(const Field& wf, const Eigen::Vector4d& ws);
 
+  // The exact coupled A as a dense matrix on rank 0 (global cell order, 4 per cell, structure last;
+  // empty elsewhere): for eigenvalue checks on small grids. Collective.
+  Eigen::MatrixXd dense_A(double ubar);
+
   const StructureModel& structure() const { return S_; }
   Euler& euler() { return E_; }
   const Field& equilibrium() const { return w0_; }

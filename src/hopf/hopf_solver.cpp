@@ -144,6 +144,7 @@ PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, con
   PowerResult pr;
   BorderedOptions opt;
   opt.with_parameters = false;
+  opt.exact_A = p.lhs == "exact";  // the eigenvalue of A itself; Abar preconditions either way
   const BorderedSystem sys(pb, s.mu, omega_shift, s.P1, s.P2, opt);
   const int na = pb.a_size();
   VectorXd x1 = VectorXd::Zero(na), x2 = VectorXd::Zero(na);

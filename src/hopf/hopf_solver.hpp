@@ -43,9 +43,10 @@ double hopf_residual(HopfProblem& pb, const HopfState& s, VectorXd* r1 = nullptr
 
 HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const HopfMonitor& monitor = {});
 
-// Inverse power iteration on Abar with the shift i w_s (eq. 29-30); on return s.P1 + i s.P2 is the
-// eigenvector normalised to S^T P = i and the eigenvalue of Abar nearest i w_s is returned as
-// (re, im). s.mu is the Ubar at which Abar is taken.
+// Inverse power iteration with the shift i w_s (eq. 29-30), on Abar as the paper (p.lhs = "modified")
+// or on the exact A with Abar's BILU(0) as preconditioner (p.lhs = "exact"); on return s.P1 + i s.P2
+// is the eigenvector normalised to S^T P = i and the eigenvalue nearest i w_s is returned as (re, im).
+// s.mu is the Ubar at which the matrix is taken.
 struct PowerResult {
   double re = 0, im = 0, change = 0;  // change: last relative change of the eigenvector
   int iterations = 0;

@@ -1,0 +1,160 @@
+// The coupled aeroelastic system on the very coarse grid at M = 0.5 (light case): each Jacobian block
+// against central differences of the coupled residual, exact against matrix-free products (eq. 23),
+// and the Hopf point against the eigenvalues of the dense exact A and against the rank count.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "blocks/cmesh.hpp"
+#include "src/hopf/aeroelastic.hpp"
+#include "src/hopf/hopf_solver.hpp"
+#include "src/solvers/steady.hpp"
+
+using namespace hopf;
+
+namespace {
+
+struct Coupled {
+  std::unique_ptr<Layout> L;
+  std::unique_ptr<Euler> E;
+  std::unique_ptr<Field> w0;
+  std::unique_ptr<AeroelasticProblem> pb;
+};
+
+Coupled make(const Comm& comm, const std::string& products = "exact") {
+  Coupled s;
+  s.L = std::make_unique<Layout>(coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), 8), comm.size());
+  FlowConfig cfg;
+  cfg.inf = freestream(0.5, 0.0, 1.4);
+  s.E = std::make_unique<Euler>(*s.L, comm, cfg);
+  s.w0 = std::make_unique<Field>(s.E->make_field());
+  s.E->fill(*s.w0, cfg.inf);
+  SteadyParams sp;
+  sp.residual_drop = 12;
+  EXPECT_TRUE(solve_steady(*s.E, *s.w0, sp).converged);
+  StructureParams st;  // light case, Table 1
+  s.pb = std::make_unique<AeroelasticProblem>(*s.E, StructureModel(st), *s.w0, 0.0, products);
+  return s;
+}
+
+// y = A x against (R(w0 + h x) - R(w0 - h x)) / 2h of the coupled residual, fluid and structure rows
+void check_direction(Coupled& s, const VectorXd& x, double ubar, double tol_f, double tol_s, const char* what) {
+  AeroelasticProblem& pb = *s.pb;
+  const Comm& comm = pb.comm();
+  VectorXd y;
+  pb.apply_A(ubar, x, y);
+  const int nf = pb.fluid_size();
+  std::vector<double> xs(4, 0.0);
+  if (comm.root()) xs = {x[nf], x[nf + 1], x[nf + 2], x[nf + 3]};
+  comm.broadcast(xs);
+  const double h = 1e-6;
+  Field wp = *s.w0, wm = *s.w0, R = s.E->make_field();
+  Field dx = s.E->make_field();
+  s.E->scatter(x.data(), dx);
+  exchange_halo(s.E->halo(), dx);
+  for (size_t k = 0; k < wp.slots() * 4; ++k) wp.data()[k] += h * dx.data()[k], wm.data()[k] -= h * dx.data()[k];
+  const Eigen::Vector4d ws = h * Eigen::Map<Eigen::Vector4d>(xs.data());
+  Eigen::Vector4d rsp, rsm;
+  VectorXd rp(nf), rm(nf);
+  pb.coupled_residual(wp, ws, ubar, R, rsp);
+  s.E->gather(R, rp.data());
+  pb.coupled_residual(wm, -ws, ubar, R, rsm);
+  s.E->gather(R, rm.data());
+  const VectorXd fd = (rp - rm) / (2 * h);
+  const double ef = std::sqrt(comm.sum((y.head(nf) - fd).squaredNorm()) / std::max(1e-300, comm.sum(fd.squaredNorm())));
+  EXPECT_LT(ef, tol_f) << what << ": fluid rows";
+  if (comm.root()) {
+    const Eigen::Vector4d fs = (rsp - rsm) / (2 * h);
+    EXPECT_LT((y.tail(4) - fs).norm(), tol_s * fs.norm()) << what << ": structure rows";
+  }
+}
+
+VectorXd direction(const Coupled& s, bool fluid, bool structure) {
+  const int nf = s.pb->fluid_size();
+  VectorXd x = VectorXd::Zero(s.pb->a_size());
+  if (fluid)
+    for (int c = 0; c < nf / 4; ++c) {
+      std::mt19937 r(1000u + unsigned(s.E->cell_global()[c]));
+      std::uniform_real_distribution<double> U(-1, 1);
+      for (int v = 0; v < 4; ++v) x[4 * c + v] = 0.01 * U(r) * std::abs(s.w0->data()[s.E->cell_slot()[c] * 4 + v]);
+    }
+  if (structure && s.pb->comm().root()) x.tail(4) << 0.3, -0.2, 0.5, 0.4;
+  return x;
+}
+
+}  // namespace
+
+TEST(Aeroelastic, JacobianBlocksMatchTheCoupledResidual) {
+  const Comm comm;
+  Coupled s = make(comm);
+  check_direction(s, direction(s, true, false), 1.6, 1e-6, 1e-6, "A_ff and A_sf");
+  check_direction(s, direction(s, false, true), 1.6, 1e-5, 1e-6, "A_fs and A_ss");
+  // h does not enter R_f: translating the grid leaves the flow residual unchanged
+  const VectorXd& hcol = s.pb->A_fs()[kH];
+  const double hn = std::sqrt(comm.sum(hcol.squaredNorm())), an = std::sqrt(comm.sum(s.pb->A_fs()[kAlpha].squaredNorm()));
+  EXPECT_LT(hn, 1e-6 * an);
+  EXPECT_GT(an, 1e-2);
+  // A_mu against finite differences in Ubar of A x
+  VectorXd x = direction(s, true, true), ap, am, amu;
+  s.pb->apply_A(1.6 + 1e-6, x, ap);
+  s.pb->apply_A(1.6 - 1e-6, x, am);
+  s.pb->apply_Amu(1.6, x, amu);
+  if (comm.root()) EXPECT_LT(((ap - am) / 2e-6 - amu).tail(4).norm(), 1e-7 * amu.tail(4).norm());
+}
+
+TEST(Aeroelastic, MatrixFreeProductsAgreeWithExactOnes) {
+  const Comm comm;
+  Coupled a = make(comm, "exact"), b = make(comm, "fd");
+  const VectorXd x = direction(a, true, true);
+  VectorXd ya, yb;
+  a.pb->apply_A(1.6, x, ya);
+  b.pb->apply_A(1.6, x, yb);
+  EXPECT_LT(std::sqrt(comm.sum((ya - yb).squaredNorm()) / comm.sum(ya.squaredNorm())), 1e-6);
+}
+
+TEST(Aeroelastic, HopfPointMatchesTheSpectrumAndThePaper) {
+  const Comm comm;
+  Coupled s = make(comm);
+  HopfParams p;
+  HopfState st;
+  st.mu = 1.6311;
+  st.omega = inverse_power(*s.pb, 1.0, st, p).im;
+  const HopfResult r = solve_hopf(*s.pb, st, p);
+  ASSERT_TRUE(r.converged) << r.reason;
+  EXPECT_LE(r.residual_final, 1e-8 * r.residual_initial);
+  EXPECT_NEAR(st.mu, 1.6311, 0.05 * 1.6311);  // the paper's very coarse grid differs from ours in detail
+  // the eigenvalues of the dense exact A: the critical one on the axis at Ubar*, crossing with Ubar
+  auto critical = [&](double ubar) {
+    const Eigen::MatrixXd A = s.pb->dense_A(ubar);
+    std::complex<double> best(-1e9, 0);
+    if (comm.root()) {
+      Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
+      double dist = 1e9;
+      for (int k = 0; k < A.rows(); ++k) {
+        const auto l = es.eigenvalues()[k];
+        const double d = std::abs(l - std::complex<double>(0.0, st.omega));
+        if (d < dist) dist = d, best = l;
+      }
+    }
+    return best;
+  };
+  const auto at = critical(st.mu), below = critical(0.99 * st.mu), above = critical(1.01 * st.mu);
+  if (comm.root()) {
+    EXPECT_NEAR(at.imag(), st.omega, 1e-6 * st.omega);
+    EXPECT_LT(std::abs(at.real()), 1e-8);
+    EXPECT_LT(below.real(), 0.0);
+    EXPECT_GT(above.real(), 0.0);
+  }
+  // the same point on one rank (a serial solve beside the distributed one)
+  if (comm.size() > 1) {
+    const Comm self(MPI_COMM_SELF);
+    Coupled one = make(self);
+    HopfState s1;
+    s1.mu = 1.6311;
+    s1.omega = inverse_power(*one.pb, 1.0, s1, p).im;
+    ASSERT_TRUE(solve_hopf(*one.pb, s1, p).converged);
+    EXPECT_NEAR(st.mu, s1.mu, 1e-8 * s1.mu);
+    EXPECT_NEAR(st.omega, s1.omega, 1e-8 * s1.omega);
+  }
+}
