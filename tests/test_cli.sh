@@ -44,7 +44,7 @@ expect_error "unknown level" "unknown grid level 'ultra'" "$hopf" mesh "$root/ca
 expect_error "missing Plot3D" "cannot open" "$hopf" mesh "$work/noplot3d.toml" --out "$work/res"
 expect_error "truncated Plot3D" "truncated" "$hopf" mesh "$work/trunc.toml" --out "$work/res"
 expect_error "unknown option" "" "$hopf" mesh "$root/cases/naca0012_light.toml" --colour red
-expect_error "not built yet" "not built yet" "$hopf" sweep "$root/cases/naca0012_light.toml" --out "$work/res"
+expect_error "not built yet" "not built yet" "$hopf" march "$root/cases/naca0012_light.toml" --ubar 1 --out "$work/res"
 sum_after=$(cd "$work/res" && sha256sum grid.xyz summary.json)
 [ "$sum_before" = "$sum_after" ] && ok || bad "earlier results changed"
 
@@ -60,6 +60,32 @@ done
 grep -q '"converged": true' "$work/st/summary.json" && ok || bad "steady did not converge"
 grep -q "step .* CFL .* |R|" "$work/log" && ok || bad "steady printed no progress lines"
 [ "$(wc -l <"$work/st/cp.csv")" -eq 25 ] && ok || bad "cp.csv should hold 24 wall faces"
+
+# hopf point, spectrum and export on the very coarse grid, light case, M = 0.5
+"$hopf" point "$root/cases/naca0012_light.toml" --level vcoarse --mach 0.5 --out "$work/pt" >"$work/log" 2>&1 \
+  || { bad "point run failed"; tail -5 "$work/log"; }
+for f in summary.json newton.csv mode.h5 mode.xdmf; do [ -s "$work/pt/$f" ] || bad "point did not write $f"; done
+for key in mach level ranks ubar omega converged newton_iterations residual_initial residual_final \
+           linear_iterations_total steady_wall_s hopf_wall_s wall_s; do
+  grep -q "\"$key\":" "$work/pt/summary.json" && ok || bad "point summary lacks $key"
+done
+grep -q '"converged": true' "$work/pt/summary.json" && ok || bad "point did not converge"
+grep -q "newton .* |R_A| .* Ubar .* omega" "$work/log" && ok || bad "point printed no Newton progress lines"
+ubar=$(sed -n 's/.*"ubar": \([0-9.e+-]*\).*/\1/p' "$work/pt/summary.json")
+"$hopf" spectrum "$root/cases/naca0012_light.toml" --level vcoarse --mach 0.5 --ubar "$ubar" --count 4 --out "$work/sp" \
+  >"$work/log" 2>&1 || { bad "spectrum run failed"; tail -5 "$work/log"; }
+grep -q '"eigenvalues"' "$work/sp/summary.json" && ok || bad "spectrum summary lacks eigenvalues"
+# the leading eigenvalue sits on the imaginary axis at the Hopf point
+lead=$(grep -A2 '"eigenvalues"' "$work/sp/summary.json" | tail -1 | tr -d ' [,')
+awk -v x="$lead" 'BEGIN { exit !(x < 1e-6 && x > -1e-6) }' && ok || bad "leading eigenvalue real part $lead is not ~0 at Ubar*"
+"$hopf" export "$root/cases/naca0012_light.toml" --level vcoarse --mach 0.5 --out "$work/ex" >"$work/log" 2>&1 \
+  || { bad "export run failed"; tail -5 "$work/log"; }
+for f in A.mtx Abar.mtx hopf_system.mtx hopf_rhs.mtx summary.json; do [ -s "$work/ex/$f" ] || bad "export did not write $f"; done
+head -1 "$work/ex/A.mtx" | grep -q "MatrixMarket matrix coordinate real general" && ok || bad "A.mtx header"
+sed -n 3p "$work/ex/A.mtx" | grep -q "^1028 1028 " && ok || bad "A.mtx size (256 cells x 4 + 4)"
+# at the converged point the right-hand side -R_A vanishes
+awk 'NR > 3 { if ($1 > m) m = $1; if (-$1 > m) m = -$1 } END { exit !(m < 1e-8) }' "$work/ex/hopf_rhs.mtx" && ok \
+  || bad "hopf_rhs.mtx is not ~0 at the converged point"
 
 # --help for every command
 for c in mesh steady point sweep march spectrum export; do

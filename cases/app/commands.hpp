@@ -24,5 +24,6 @@ int run_mesh(const Options& o, const Comm& comm);
 int run_steady(const Options& o, const Comm& comm);
 int run_point(const Options& o, const Comm& comm);
 int run_spectrum(const Options& o, const Comm& comm);
+int run_export(const Options& o, const Comm& comm);
 
 }  // namespace hopf

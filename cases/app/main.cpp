@@ -44,7 +44,7 @@ const Command kCommands[] = {
     {"sweep", "Flutter boundary over a Mach list, with continuation and checkpoints", "issue 5 (sweeps)"},
     {"march", "Coupled time-marching response at a given Ubar (or a bisection on Ubar)", "issue 6 (time marching)"},
     {"spectrum", "Eigenvalues of the coupled Jacobian nearest the imaginary axis", nullptr},
-    {"export", "Jacobians and the Hopf system as MatrixMarket files", "issue 4 (Hopf point)"},
+    {"export", "Jacobians and the Hopf system as MatrixMarket files", nullptr},
 };
 
 }  // namespace
@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
     if (o.command == c.name && c.issue) {
       if (comm.root())
         std::cerr << "hopf " << c.name << ": not built yet; it arrives with " << c.issue
-                  << ". Available now: hopf mesh, steady, point, spectrum.\n";
+                  << ". Available now: hopf mesh, steady, point, spectrum, export.\n";
       return 3;
     }
   try {
@@ -102,6 +102,7 @@ int main(int argc, char** argv) {
     if (o.command == "steady") return hopf::run_steady(o, comm);
     if (o.command == "point") return hopf::run_point(o, comm);
     if (o.command == "spectrum") return hopf::run_spectrum(o, comm);
+    if (o.command == "export") return hopf::run_export(o, comm);
   } catch (const hopf::Error& e) {
     // Input errors are found identically on every rank before any collective work: report once.
     if (comm.root()) std::cerr << "hopf " << o.command << ": " << e.what() << "\n";

@@ -135,25 +135,27 @@ void AeroelasticProblem::coupled_residual(Field& wf, const Eigen::Vector4d& ws, 
   set_structure(Eigen::Vector4d::Zero());
 }
 
-Eigen::MatrixXd AeroelasticProblem::dense_A(double ubar) {
+std::vector<Triplet> AeroelasticProblem::triplets(double ubar, bool exact) {
   Euler& E = E_;
   const Comm& comm = E.comm();
-  const int nc = E_.layout().cells(), n = 4 * nc + 4;
-  BlockMatrix<4> A = E.pattern_exact();
-  E.jacobian_exact(w0_, A);
-  // triplets (row, col, value) of this rank's fluid rows: A_ff, the A_fs columns, and the A_sf rows
+  const int nc = E_.layout().cells();
+  BlockMatrix<4> A = exact ? E.pattern_exact() : E.pattern_modified();
+  if (exact) E.jacobian_exact(w0_, A);
+  else A = Abar_;
+  // this rank's fluid rows: A_ff, the A_fs columns, and the A_sf rows
   std::vector<double> trip;
   for (int r = 0; r < A.rows; ++r) {
     const int gr = E.cell_global()[r];
     for (int k = A.row_ptr[r]; k < A.row_ptr[r + 1]; ++k) {
       const int gc = E.slot_global()[A.col_slot[k]];
       for (int a = 0; a < 4; ++a)
-        for (int b = 0; b < 4; ++b) trip.insert(trip.end(), {double(4 * gr + a), double(4 * gc + b), A.val[k](a, b)});
+        for (int b = 0; b < 4; ++b)
+          if (A.val[k](a, b) != 0.0) trip.insert(trip.end(), {double(4 * gr + a), double(4 * gc + b), A.val[k](a, b)});
     }
     for (int a = 0; a < 4; ++a)
       for (int j = 0; j < 4; ++j) {
-        trip.insert(trip.end(), {double(4 * gr + a), double(4 * nc + j), A_fs()[j][4 * r + a]});
-        trip.insert(trip.end(), {double(4 * nc + j), double(4 * gr + a), A_sf()[j][4 * r + a]});
+        if (A_fs()[j][4 * r + a] != 0.0) trip.insert(trip.end(), {double(4 * gr + a), double(4 * nc + j), A_fs()[j][4 * r + a]});
+        if (A_sf()[j][4 * r + a] != 0.0) trip.insert(trip.end(), {double(4 * nc + j), double(4 * gr + a), A_sf()[j][4 * r + a]});
       }
   }
   int m = int(trip.size());
@@ -165,11 +167,23 @@ Eigen::MatrixXd AeroelasticProblem::dense_A(double ubar) {
     all.resize(size_t(displs.back()) + counts.back());
   }
   MPI_Gatherv(trip.data(), m, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0, comm.raw());
+  std::vector<Triplet> out;
+  if (!comm.root()) return out;
+  for (size_t k = 0; k < all.size(); k += 3) out.push_back({int(all[k]), int(all[k + 1]), all[k + 2]});
+  const Eigen::MatrixXd ss = A_ss(ubar);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      if (ss(i, j) != 0.0) out.push_back({4 * nc + i, 4 * nc + j, ss(i, j)});
+  return out;
+}
+
+Eigen::MatrixXd AeroelasticProblem::dense_A(double ubar) {
+  const int n = 4 * E_.layout().cells() + 4;
+  const std::vector<Triplet> t = triplets(ubar, true);
   Eigen::MatrixXd D;
-  if (!comm.root()) return D;
+  if (!E_.comm().root()) return D;
   D = Eigen::MatrixXd::Zero(n, n);
-  for (size_t k = 0; k < all.size(); k += 3) D(int(all[k]), int(all[k + 1])) += all[k + 2];
-  D.bottomRightCorner(4, 4) = A_ss(ubar);
+  for (const Triplet& e : t) D(e.row, e.col) += e.value;
   return D;
 }
 

@@ -16,6 +16,11 @@
 
 namespace hopf {
 
+struct Triplet {
+  int row, col;
+  double value;
+};
+
 class AeroelasticProblem : public HopfProblem {
  public:
   // w0: the converged steady state on the grid at rest; alpha_inf the free-stream direction.
@@ -45,6 +50,9 @@ class AeroelasticProblem : public HopfProblem {
   // The exact coupled A as a dense matrix on rank 0 (global cell order, 4 per cell, structure last;
   // empty elsewhere): for eigenvalue checks on small grids. Collective.
   Eigen::MatrixXd dense_A(double ubar);
+  // The same as entries (rank 0; empty elsewhere), exact A or Abar (Abar_ff with the exact coupling
+  // blocks, eq. 28). Duplicates are to be summed. Collective.
+  std::vector<Triplet> triplets(double ubar, bool exact);
 
   const StructureModel& structure() const { return S_; }
   Euler& euler() { return E_; }

@@ -1,0 +1,114 @@
+// hopf export: the exact coupled A, Abar (eq. 28) and the Hopf Newton system with its right-hand side
+// as MatrixMarket files, at a given Ubar or at the converged Hopf point.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "blocks/error.hpp"
+#include "cases/app/aeroelastic_setup.hpp"
+#include "io/output.hpp"
+#include "io/solution.hpp"
+#include "src/hopf/hopf_solver.hpp"
+
+namespace hopf {
+
+HopfState start_state(AeroSetup& s, const Comm& comm, PowerResult* power_out);
+
+namespace {
+
+// An A-layout vector in global order (fluid 4 per cell by global cell id, then the structure), rank 0.
+std::vector<double> gather_a(AeroSetup& s, const VectorXd& v) {
+  Field f = s.euler->make_field();
+  s.euler->scatter(v.data(), f);
+  std::vector<double> g = gather_state(*s.euler, f);
+  if (s.euler->comm().root())
+    for (int k = 0; k < 4; ++k) g.push_back(v[s.problem->fluid_size() + k]);
+  return g;
+}
+
+void write_mtx(const std::string& path, int n, const std::vector<Triplet>& t) {
+  write_file_atomic(path, [&](std::ostream& o) {
+    o.precision(17);
+    o << "%%MatrixMarket matrix coordinate real general\n% written by hopf export; duplicates are summed\n"
+      << n << " " << n << " " << t.size() << "\n";
+    for (const Triplet& e : t) o << e.row + 1 << " " << e.col + 1 << " " << e.value << "\n";
+  });
+}
+
+}  // namespace
+
+int run_export(const Options& o, const Comm& comm) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Case c = load_case(o);
+  if (comm.root()) std::cout << c.echo() << std::flush;
+  if (comm.root()) prepare_output_dir(o.out);
+  AeroSetup s = setup_aeroelastic(c, comm, false);
+  HopfState st;
+  bool converged = false;
+  if (o.ubar) {
+    if (*o.ubar <= 0) throw Error("--ubar must be positive");
+    Case c2 = c;
+    c2.hopf.ubar_start = *o.ubar;
+    s.c = c2;
+    st = start_state(s, comm, nullptr);  // eigenvector and omega by inverse power at this Ubar
+  } else {
+    st = start_state(s, comm, nullptr);
+    converged = solve_hopf(*s.problem, st, c.hopf).converged;
+    if (!converged && comm.root()) std::fprintf(stderr, "hopf export: warning: the Hopf point did not converge\n");
+  }
+  const bool exact = c.hopf.lhs == "exact";
+  const std::vector<Triplet> A = s.problem->triplets(st.mu, true), Ab = s.problem->triplets(st.mu, false);
+  VectorXd r1, r2, amu1, amu2;
+  double r3 = 0, r4 = 0;
+  const double rn = hopf_residual(*s.problem, st, &r1, &r2, &r3, &r4);
+  s.problem->apply_Amu(st.mu, st.P1, amu1);
+  s.problem->apply_Amu(st.mu, st.P2, amu2);
+  const std::vector<double> P1 = gather_a(s, st.P1), P2 = gather_a(s, st.P2), R1 = gather_a(s, r1), R2 = gather_a(s, r2),
+                            M1 = gather_a(s, amu1), M2 = gather_a(s, amu2);
+  if (!comm.root()) return 0;
+  const int n = 4 * s.layout->cells() + 4, alpha = 4 * s.layout->cells() + kAlpha;
+  // Newton system (eq. 20 with A, or eq. 27 with Abar): unknowns [dP1 (n), dP2 (n), dUbar, domega]
+  std::vector<Triplet> H;
+  for (const Triplet& e : exact ? A : Ab) H.push_back(e), H.push_back({e.row + n, e.col + n, e.value});
+  for (int i = 0; i < n; ++i) {
+    if (!c.hopf.omit_upper) H.push_back({i, n + i, st.omega});
+    if (!c.hopf.omit_lower) H.push_back({n + i, i, -st.omega});
+    if (M1[i] != 0) H.push_back({i, 2 * n, M1[i]});
+    if (M2[i] != 0) H.push_back({n + i, 2 * n, M2[i]});
+    H.push_back({i, 2 * n + 1, P2[i]});
+    H.push_back({n + i, 2 * n + 1, -P1[i]});
+  }
+  H.push_back({2 * n, alpha, 1.0});
+  H.push_back({2 * n + 1, n + alpha, 1.0});
+  namespace fs = std::filesystem;
+  const fs::path dir(o.out);
+  write_mtx((dir / "A.mtx").string(), n, A);
+  write_mtx((dir / "Abar.mtx").string(), n, Ab);
+  write_mtx((dir / "hopf_system.mtx").string(), 2 * n + 2, H);
+  write_file_atomic((dir / "hopf_rhs.mtx").string(), [&](std::ostream& f) {
+    f.precision(17);
+    f << "%%MatrixMarket matrix array real general\n% -R_A of eq. (19)\n" << 2 * n + 2 << " 1\n";
+    for (double v : R1) f << -v << "\n";
+    for (double v : R2) f << -v << "\n";
+    f << -r3 << "\n" << -r4 << "\n";
+  });
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_json((dir / "summary.json").string(),
+             {{"command", "export"}, {"case", c.path}, {"mach", c.flow.mach}, {"level", c.level}, {"ranks", comm.size()},
+              {"ubar", st.mu}, {"omega", st.omega}, {"hopf_converged", converged}, {"residual", rn},
+              {"unknowns_A", n}, {"unknowns_hopf", 2 * n + 2}, {"nnz_A", A.size()}, {"nnz_Abar", Ab.size()},
+              {"nnz_hopf", H.size()}, {"hopf_lhs", exact ? "eq. 20 (exact A)" : "eq. 27 (Abar)"},
+              {"ordering_A", "index 4*c + v for cell c in global order (block by block, j-major, i fastest), v in "
+                             "(rho, rho u, rho v, rho E); then h, hdot, alpha, alphadot at 4*cells .. 4*cells+3"},
+              {"ordering_hopf", "P1 (ordering_A), then P2 (ordering_A), then Ubar, then omega"},
+              {"files", {"A.mtx", "Abar.mtx", "hopf_system.mtx", "hopf_rhs.mtx"}}, {"wall_s", wall_s}});
+  std::printf("hopf export: A (%d unknowns, %zu entries), Abar (%zu), Hopf system (%d unknowns, %zu entries) at "
+              "Ubar = %.8g, omega = %.8g\n  wrote %s/A.mtx, Abar.mtx, hopf_system.mtx, hopf_rhs.mtx, summary.json\n",
+              n, A.size(), Ab.size(), 2 * n + 2, H.size(), st.mu, st.omega, o.out.c_str());
+  return 0;
+}
+
+}  // namespace hopf
