@@ -47,34 +47,43 @@ void write_json(const std::string& path, const nlohmann::json& j) {
   write_file_atomic(path, [&](std::ostream& o) { o << j.dump(2) << "\n"; });
 }
 
-bool plot_png(const std::string& png_path, const PlotSpec& spec) {
+bool plot_png(const std::string& png_path, const PlotSpec& spec) { return plot_png(png_path, std::vector<PlotSpec>{spec}); }
+
+bool plot_png(const std::string& png_path, const std::vector<PlotSpec>& panels) {
   const std::string base = png_path.substr(0, png_path.size() - (png_path.size() > 4 ? 4 : 0));
   const std::string data = base + ".plotdata", script = base + ".gp";
   write_file_atomic(data, [&](std::ostream& o) {
     o.precision(10);
-    for (const Series& s : spec.series) {
-      o << "# " << s.title << "\n";
-      for (size_t k = 0; k < s.x.size(); ++k) {
-        if (std::isnan(s.x[k])) o << "\n";  // NaN separates polylines
-        else o << s.x[k] << " " << s.y[k] << "\n";
+    for (const PlotSpec& spec : panels)
+      for (const Series& s : spec.series) {
+        o << "# " << s.title << "\n";
+        for (size_t k = 0; k < s.x.size(); ++k) {
+          if (std::isnan(s.x[k])) o << "\n";  // NaN separates polylines
+          else o << s.x[k] << " " << s.y[k] << "\n";
+        }
+        o << "\n\n";
       }
-      o << "\n\n";
-    }
   });
   write_file_atomic(script, [&](std::ostream& o) {
-    o << "set terminal pngcairo size 1200,800 enhanced font 'sans,11'\n"
-      << "set output '" << png_path << "'\n"
-      << "set title '" << spec.title << "'\nset xlabel '" << spec.xlabel << "'\nset ylabel '" << spec.ylabel << "'\n"
-      << "set grid\nset key outside right\n";
-    if (spec.equal_axes) o << "set size ratio -1\n";
-    if (spec.xmin != 0 || spec.xmax != 0) o << "set xrange [" << spec.xmin << ":" << spec.xmax << "]\n";
-    if (spec.ymin != 0 || spec.ymax != 0) o << "set yrange [" << spec.ymin << ":" << spec.ymax << "]\n";
-    if (spec.reverse_y) o << "set yrange [*:*] reverse\n";
-    o << "plot ";
-    for (size_t k = 0; k < spec.series.size(); ++k)
-      o << (k ? ", " : "") << "'" << data << "' index " << k << " with " << spec.series[k].style << " title '"
-        << spec.series[k].title << "'";
-    o << "\n";
+    o << "set terminal pngcairo size 1200," << 800 + 400 * (panels.size() - 1) << " enhanced font 'sans,11'\n"
+      << "set output '" << png_path << "'\n";
+    if (panels.size() > 1) o << "set multiplot layout " << panels.size() << ",1\n";
+    int index = 0;
+    for (const PlotSpec& spec : panels) {
+      o << "set title '" << spec.title << "'\nset xlabel '" << spec.xlabel << "'\nset ylabel '" << spec.ylabel << "'\n"
+        << "set grid\nset key outside right\n";
+      o << (spec.equal_axes ? "set size ratio -1\n" : "set size noratio\n");
+      if (spec.xmin != 0 || spec.xmax != 0) o << "set xrange [" << spec.xmin << ":" << spec.xmax << "]\n";
+      else o << "set xrange [*:*]\n";
+      if (spec.ymin != 0 || spec.ymax != 0) o << "set yrange [" << spec.ymin << ":" << spec.ymax << "]\n";
+      else o << (spec.reverse_y ? "set yrange [*:*] reverse\n" : "set yrange [*:*] noreverse\n");
+      o << "plot ";
+      for (size_t k = 0; k < spec.series.size(); ++k, ++index)
+        o << (k ? ", " : "") << "'" << data << "' index " << index << " with " << spec.series[k].style << " title '"
+          << spec.series[k].title << "'";
+      o << "\n";
+    }
+    if (panels.size() > 1) o << "unset multiplot\n";
   });
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
     std::cerr << "hopf: warning: gnuplot not found, " << png_path << " not drawn (data in " << data << ")\n";
@@ -87,5 +96,4 @@ bool plot_png(const std::string& png_path, const PlotSpec& spec) {
   }
   return true;
 }
-
 }  // namespace hopf

@@ -31,5 +31,7 @@ struct PlotSpec {
   bool reverse_y = false;
 };
 bool plot_png(const std::string& png_path, const PlotSpec& spec);
+// Several panels stacked vertically in one PNG.
+bool plot_png(const std::string& png_path, const std::vector<PlotSpec>& panels);
 
 }  // namespace hopf

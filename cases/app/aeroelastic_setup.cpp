@@ -4,17 +4,24 @@
 
 #include "blocks/error.hpp"
 #include "io/grid_setup.hpp"
+#include "io/solution.hpp"
 
 namespace hopf {
 
-AeroSetup setup_aeroelastic(const Case& c, const Comm& comm, bool progress) {
+AeroSetup setup_aeroelastic(const Case& c, const Comm& comm, bool progress, const std::vector<double>* initial_state,
+                            std::shared_ptr<Layout> layout) {
   AeroSetup s;
   s.c = c;
   if (c.flow.alpha_deg != 0.0)
     throw Error("flow.alpha_deg = " + std::to_string(c.flow.alpha_deg) +
                 ": the Hopf solve is for the symmetric problem (alpha = 0; paper section III)");
-  s.grid = case_grid(c);
-  s.layout = std::make_unique<Layout>(s.grid, comm.size(), c.partition);
+  if (layout) {
+    s.layout = layout;
+    s.grid = layout->blocks();
+  } else {
+    s.grid = case_grid(c);
+    s.layout = std::make_shared<Layout>(s.grid, comm.size(), c.partition);
+  }
   s.euler = std::make_unique<Euler>(*s.layout, comm, flow_config(c));
   s.w0 = std::make_unique<Field>(s.euler->make_field());
   s.euler->fill(*s.w0, s.euler->config().inf);
@@ -23,9 +30,18 @@ AeroSetup setup_aeroelastic(const Case& c, const Comm& comm, bool progress) {
   if (progress && comm.root())
     std::printf("steady state: M = %g, level %s (%d cells), %d ranks\n", c.flow.mach, c.level.c_str(), s.layout->cells(),
                 comm.size());
-  s.steady = solve_steady(*s.euler, *s.w0, sp, [&](const SteadyStep& st, double r0) {
+  auto monitor = [&](const SteadyStep& st, double r0) {
     if (progress && comm.root()) print_steady_step(st, r0);
-  });
+  };
+  if (initial_state) {
+    scatter_state(*s.euler, *initial_state, *s.w0);
+    s.steady = solve_steady(*s.euler, *s.w0, sp, monitor, freestream_residual(*s.euler));
+    if (!s.steady.converged) {
+      if (comm.root()) std::printf("steady state from the previous point failed (%s); again from the free stream\n", s.steady.reason.c_str());
+      s.euler->fill(*s.w0, s.euler->config().inf);
+    }
+  }
+  if (!initial_state || !s.steady.converged) s.steady = solve_steady(*s.euler, *s.w0, sp, monitor);
   if (!s.steady.converged)
     throw Error("steady state at M = " + std::to_string(c.flow.mach) + " did not converge: " + s.steady.reason);
   s.problem = std::make_unique<AeroelasticProblem>(*s.euler, StructureModel(c.structure), *s.w0, 0.0, c.hopf.products);

@@ -12,7 +12,7 @@ namespace hopf {
 struct AeroSetup {
   Case c;
   std::vector<Block> grid;
-  std::unique_ptr<Layout> layout;
+  std::shared_ptr<Layout> layout;
   std::unique_ptr<Euler> euler;
   std::unique_ptr<Field> w0;
   SteadyResult steady;
@@ -22,9 +22,12 @@ struct AeroSetup {
 FlowConfig flow_config(const Case& c);
 void print_steady_step(const SteadyStep& s, double r0);
 
-// Runs the steady solve (converged by at least 11 orders: the Hopf system uses A at w0) and builds
-// the coupled problem. Throws hopf::Error when the steady solve fails.
-AeroSetup setup_aeroelastic(const Case& c, const Comm& comm, bool progress);
+// Runs the steady solve (converged by at least 11 orders: the Hopf system uses A at w0), from
+// initial_state (global layout, rank 0) when given and from the free stream otherwise or when that
+// fails, and builds the coupled problem. Throws hopf::Error when the steady solve fails.
+AeroSetup setup_aeroelastic(const Case& c, const Comm& comm, bool progress,
+                            const std::vector<double>* initial_state = nullptr,
+                            std::shared_ptr<Layout> layout = nullptr);  // reuse a grid layout (sweeps)
 
 // The dense exact coupled Jacobian A (cells x 4 + 4 unknowns, global order, structure last) on rank 0.
 Eigen::MatrixXd dense_coupled_jacobian(AeroSetup& s, double ubar);

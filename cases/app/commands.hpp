@@ -25,5 +25,6 @@ int run_steady(const Options& o, const Comm& comm);
 int run_point(const Options& o, const Comm& comm);
 int run_spectrum(const Options& o, const Comm& comm);
 int run_export(const Options& o, const Comm& comm);
+int run_sweep(const Options& o, const Comm& comm);
 
 }  // namespace hopf

@@ -41,7 +41,7 @@ const Command kCommands[] = {
     {"mesh", "Generate (or read) the C-mesh at a level, write grid.xyz (Plot3D) and its quality", nullptr},
     {"steady", "Steady Euler solution at one Mach number and incidence", nullptr},
     {"point", "Steady state, then the Hopf (flutter) point at one Mach number", nullptr},
-    {"sweep", "Flutter boundary over a Mach list, with continuation and checkpoints", "issue 5 (sweeps)"},
+    {"sweep", "Flutter boundary over a Mach list, with continuation and checkpoints", nullptr},
     {"march", "Coupled time-marching response at a given Ubar (or a bisection on Ubar)", "issue 6 (time marching)"},
     {"spectrum", "Eigenvalues of the coupled Jacobian nearest the imaginary axis", nullptr},
     {"export", "Jacobians and the Hopf system as MatrixMarket files", nullptr},
@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
     if (o.command == c.name && c.issue) {
       if (comm.root())
         std::cerr << "hopf " << c.name << ": not built yet; it arrives with " << c.issue
-                  << ". Available now: hopf mesh, steady, point, spectrum, export.\n";
+                  << ". Available now: hopf mesh, steady, point, sweep, spectrum, export.\n";
       return 3;
     }
   try {
@@ -103,6 +103,7 @@ int main(int argc, char** argv) {
     if (o.command == "point") return hopf::run_point(o, comm);
     if (o.command == "spectrum") return hopf::run_spectrum(o, comm);
     if (o.command == "export") return hopf::run_export(o, comm);
+    if (o.command == "sweep") return hopf::run_sweep(o, comm);
   } catch (const hopf::Error& e) {
     // Input errors are found identically on every rank before any collective work: report once.
     if (comm.root()) std::cerr << "hopf " << o.command << ": " << e.what() << "\n";

@@ -33,7 +33,13 @@ bool physical(const Euler& E, const Field& w) {
 
 }  // namespace
 
-SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const SteadyMonitor& monitor) {
+double freestream_residual(const Euler& E) {
+  Field w = E.make_field(), R = E.make_field();
+  E.fill(w, E.config().inf);
+  return residual_norm(E, w, R);
+}
+
+SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const SteadyMonitor& monitor, double reference) {
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   const bool second_order = !E.config().muscl.first_order;
@@ -56,19 +62,20 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
   update_vortex();
   double rnorm = residual_norm(E, w, R);
   res.residual_initial = rnorm;
-  double r_ref = rnorm;  // SER reference: the initial residual of the current discretisation
+  const double r_target = reference > 0 ? reference : rnorm;  // convergence: r_target * 10^-drop
+  double r_ref = reference > 0 ? reference : rnorm;  // SER reference
   double cfl_scale = 1.0;
   for (int step = 1; step <= p.max_steps; ++step) {
     if (second_order && step == p.first_order_steps + 1 && p.first_order_steps > 0) {
       E.config().muscl.first_order = false;  // switch MUSCL on
       rnorm = residual_norm(E, w, R);
-      r_ref = rnorm;
+      if (reference <= 0) r_ref = rnorm;
     }
     if (!std::isfinite(rnorm)) {
       res.reason = "residual is not finite at step " + std::to_string(step);
       break;
     }
-    if (rnorm <= res.residual_initial * std::pow(10.0, -p.residual_drop) && E.config().muscl.first_order == !second_order) {
+    if (rnorm <= r_target * std::pow(10.0, -p.residual_drop) && E.config().muscl.first_order == !second_order) {
       res.converged = true;
       res.reason = "converged";
       break;
@@ -130,7 +137,7 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
     if (monitor) monitor(res.history.back(), res.residual_initial);
   }
   if (res.reason.empty()) {
-    res.converged = rnorm <= res.residual_initial * std::pow(10.0, -p.residual_drop);
+    res.converged = rnorm <= r_target * std::pow(10.0, -p.residual_drop);
     res.reason = res.converged ? "converged" : "max_steps reached";
   }
   E.config().muscl.first_order = !second_order;

@@ -34,7 +34,13 @@ struct SteadyResult {
 // Progress: called after every step on every rank (print on rank 0).
 using SteadyMonitor = std::function<void(const SteadyStep&, double residual_initial)>;
 
-SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const SteadyMonitor& monitor = {});
+// reference > 0: converge to reference * 10^-residual_drop (and ramp the CFL from it) instead of
+// the initial residual; for a start from a nearby solution, pass the free stream's residual.
+SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const SteadyMonitor& monitor = {},
+                          double reference = 0.0);
+
+// |R| of the uniform free stream on this grid: the scale of a steady solve from scratch.
+double freestream_residual(const Euler& E);
 
 // |R| as the solver measures it: the 2-norm over all cells and the four equations.
 double residual_norm(const Euler& E, Field& w, Field& R);

@@ -1,0 +1,118 @@
+#include "io/checkpoint.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "blocks/error.hpp"
+#include "io/h5.hpp"
+
+namespace hopf {
+namespace {
+
+// Test hook (fault injection): HOPF_KILL_DURING_CHECKPOINT=N kills the process with SIGKILL half way
+// through writing the N-th checkpoint of this process, to prove that the previous file survives.
+void maybe_die(int count) {
+  const char* k = std::getenv("HOPF_KILL_DURING_CHECKPOINT");
+  if (k && std::atoi(k) == count) ::kill(::getpid(), SIGKILL);
+}
+
+herr_t silent(hid_t, void*) { return 0; }
+
+}  // namespace
+
+void write_checkpoint(const std::string& path, const Checkpoint& c) {
+  static int count = 0;
+  ++count;
+  const std::string tmp = path + ".tmp";
+  {
+    h5::Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+    if (!file.ok()) throw Error("checkpoint '" + tmp + "': cannot create it");
+    h5::write_attr(file, "format", std::string("hopf sweep checkpoint 1"));
+    h5::write_attr(file, "points", double(c.points.size()));
+    {
+      h5::Handle s(H5Gcreate2(file, "settings", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+      for (const auto& [k, v] : c.settings) h5::write_attr(s, k, v);
+    }
+    for (size_t n = 0; n < c.points.size(); ++n) {
+      const SweepPoint& p = c.points[n];
+      char name[32];
+      std::snprintf(name, sizeof name, "point_%04zu", n);
+      h5::Handle g(H5Gcreate2(file, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+      h5::write_attr(g, "mach", p.mach);
+      h5::write_attr(g, "ubar", p.ubar);
+      h5::write_attr(g, "omega", p.omega);
+      h5::write_attr(g, "wall_s", p.wall_s);
+      h5::write_attr(g, "steady_wall_s", p.steady_wall_s);
+      h5::write_attr(g, "hopf_wall_s", p.hopf_wall_s);
+      h5::write_attr(g, "converged", p.converged ? 1.0 : 0.0);
+      h5::write_attr(g, "inserted", p.inserted ? 1.0 : 0.0);
+      h5::write_attr(g, "newton_iterations", double(p.newton_iterations));
+      h5::write_attr(g, "reason", p.reason);
+      if (!p.P1.empty()) {
+        h5::write(g, "P1", p.P1, {hsize_t(p.P1.size())});
+        h5::write(g, "P2", p.P2, {hsize_t(p.P2.size())});
+        h5::write(g, "state", p.state, {hsize_t(p.state.size())});
+      }
+      if (!p.residual_history.empty()) h5::write(g, "residual_history", p.residual_history, {hsize_t(p.residual_history.size())});
+      if (n + 1 == c.points.size()) maybe_die(count);
+    }
+    if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) throw Error("checkpoint '" + tmp + "': flush failed");
+  }
+  const int fd = ::open(tmp.c_str(), O_RDONLY);
+  if (fd >= 0) ::fsync(fd), ::close(fd);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error("checkpoint: cannot rename '" + tmp + "' to '" + path + "'");
+}
+
+Checkpoint read_checkpoint(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw Error("checkpoint '" + path + "': no such file (nothing to restart from)");
+  H5Eset_auto2(H5E_DEFAULT, silent, nullptr);  // our own messages instead of HDF5's stack dumps
+  h5::Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.ok()) throw Error("checkpoint '" + path + "': not a readable HDF5 file (truncated or corrupt)");
+  Checkpoint c;
+  if (h5::read_attr_string(file, "format", path) != "hopf sweep checkpoint 1")
+    throw Error("checkpoint '" + path + "': not a hopf sweep checkpoint");
+  const int n = int(h5::read_attr(file, "points", path));
+  {
+    h5::Handle s(H5Gopen2(file, "settings", H5P_DEFAULT), H5Gclose);
+    if (!s.ok()) throw Error("checkpoint '" + path + "': no settings group (corrupt)");
+    H5O_info_t info;
+    H5Oget_info2(s, &info, H5O_INFO_NUM_ATTRS);
+    for (hsize_t k = 0; k < info.num_attrs; ++k) {
+      char name[256];
+      H5Aget_name_by_idx(s, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name, H5P_DEFAULT);
+      c.settings[name] = h5::read_attr_string(s, name, path);
+    }
+  }
+  for (int k = 0; k < n; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "point_%04d", k);
+    h5::Handle g(H5Gopen2(file, name, H5P_DEFAULT), H5Gclose);
+    if (!g.ok()) throw Error("checkpoint '" + path + "': point " + std::to_string(k) + " is missing (corrupt)");
+    SweepPoint p;
+    p.mach = h5::read_attr(g, "mach", path);
+    p.ubar = h5::read_attr(g, "ubar", path);
+    p.omega = h5::read_attr(g, "omega", path);
+    p.wall_s = h5::read_attr(g, "wall_s", path);
+    p.steady_wall_s = h5::read_attr(g, "steady_wall_s", path);
+    p.hopf_wall_s = h5::read_attr(g, "hopf_wall_s", path);
+    p.converged = h5::read_attr(g, "converged", path) != 0.0;
+    p.inserted = h5::read_attr(g, "inserted", path) != 0.0;
+    p.newton_iterations = int(h5::read_attr(g, "newton_iterations", path));
+    p.reason = h5::read_attr_string(g, "reason", path);
+    if (H5Lexists(g, "P1", H5P_DEFAULT) > 0) {
+      p.P1 = h5::read(g, "P1", path);
+      p.P2 = h5::read(g, "P2", path);
+      p.state = h5::read(g, "state", path);
+    }
+    if (H5Lexists(g, "residual_history", H5P_DEFAULT) > 0) p.residual_history = h5::read(g, "residual_history", path);
+    c.points.push_back(std::move(p));
+  }
+  return c;
+}
+
+}  // namespace hopf

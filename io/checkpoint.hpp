@@ -1,0 +1,30 @@
+#pragma once
+// The sweep checkpoint (DESIGN.md s7): one HDF5 file holding every finished Mach point: Mach, Ubar,
+// omega, P1, P2 and the steady state in global layout (independent of the rank count), convergence
+// history, and the settings the sweep depends on. Written whole after every point to a new file,
+// flushed, fsync'd and renamed over the old one, so an interrupted write leaves the previous file.
+#include <map>
+#include <string>
+#include <vector>
+
+namespace hopf {
+
+struct SweepPoint {
+  double mach = 0, ubar = 0, omega = 0, wall_s = 0, steady_wall_s = 0, hopf_wall_s = 0;
+  bool converged = false, inserted = false;  // inserted: a point the step control added
+  int newton_iterations = 0;
+  std::string reason;
+  std::vector<double> P1, P2, state;   // global layout; empty for a failed point
+  std::vector<double> residual_history; // |R_A| per Newton step
+};
+
+struct Checkpoint {
+  std::map<std::string, std::string> settings;  // what a restart must match (grid, structure, ...)
+  std::vector<SweepPoint> points;
+};
+
+void write_checkpoint(const std::string& path, const Checkpoint& c);
+// Throws hopf::Error naming the file for a missing, truncated or corrupt checkpoint.
+Checkpoint read_checkpoint(const std::string& path);
+
+}  // namespace hopf
