@@ -65,7 +65,7 @@ bool plot_png(const std::string& png_path, const std::vector<PlotSpec>& panels) 
       }
   });
   write_file_atomic(script, [&](std::ostream& o) {
-    o << "set terminal pngcairo size 1200," << 800 + 400 * (panels.size() - 1) << " enhanced font 'sans,11'\n"
+    o << "set terminal pngcairo size 1200," << 800 + 400 * (panels.size() - 1) << " noenhanced font 'sans,11'\n"
       << "set output '" << png_path << "'\n";
     if (panels.size() > 1) o << "set multiplot layout " << panels.size() << ",1\n";
     int index = 0;

@@ -220,5 +220,5 @@ TEST(Euler, ResidualIndependentOfRankCount) {
       const double a = R.data()[E.cell_slot()[c] * 4 + k], b = R1.data()[E1.cell_slot()[where[E.cell_global()[c]]] * 4 + k];
       worst = std::max(worst, std::abs(a - b) / (1 + std::abs(b)));
     }
-  EXPECT_LT(comm.max(worst), 1e-12);
+  EXPECT_EQ(comm.max(worst), 0.0);  // summed cell by cell in a fixed face order: bitwise equal
 }

@@ -26,7 +26,8 @@ AeroSetup setup_aeroelastic(const Case& c, const Comm& comm, bool progress, cons
   s.w0 = std::make_unique<Field>(s.euler->make_field());
   s.euler->fill(*s.w0, s.euler->config().inf);
   SteadyParams sp = c.solver;
-  sp.residual_drop = std::max(sp.residual_drop, 11.0);
+  sp.residual_drop = std::max(sp.residual_drop, 12.0);
+  sp.polish = true;
   if (progress && comm.root())
     std::printf("steady state: M = %g, level %s (%d cells), %d ranks\n", c.flow.mach, c.level.c_str(), s.layout->cells(),
                 comm.size());

@@ -22,7 +22,7 @@ struct AeroSetup {
 FlowConfig flow_config(const Case& c);
 void print_steady_step(const SteadyStep& s, double r0);
 
-// Runs the steady solve (converged by at least 11 orders: the Hopf system uses A at w0), from
+// Runs the steady solve (converged by at least 12 orders: the Hopf system uses A at w0), from
 // initial_state (global layout, rank 0) when given and from the free stream otherwise or when that
 // fails, and builds the coupled problem. Throws hopf::Error when the steady solve fails.
 AeroSetup setup_aeroelastic(const Case& c, const Comm& comm, bool progress,

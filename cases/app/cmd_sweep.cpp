@@ -99,7 +99,7 @@ SweepPoint solve_point(const Case& base, double mach, const SweepPoint* good, co
 void write_results(const std::string& dir, const Case& c, const Checkpoint& ck, int ranks, double wall_s) {
   namespace fs = std::filesystem;
   write_file_atomic((fs::path(dir) / "boundary.csv").string(), [&](std::ostream& f) {
-    f.precision(12);
+    f.precision(15);
     f << "mach,ubar,omega,omega_over_omega_alpha,flutter_speed_index,newton_iterations,converged,seconds\n";
     for (const SweepPoint& p : ck.points)
       f << p.mach << "," << p.ubar << "," << p.omega << "," << p.omega * p.ubar / 2 << "," << p.ubar / std::sqrt(c.structure.mu_s)

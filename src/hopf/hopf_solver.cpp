@@ -82,18 +82,20 @@ HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const 
   kp.rtol = p.linear_tolerance;
   kp.max_iterations = p.max_linear_iterations;
   const double target = res.residual_initial * std::pow(10.0, -p.residual_drop);
-  int stalled = 0;
+  int stalled = 0, polished = 0;
   for (int it = 1; it <= p.max_iterations; ++it) {
     if (!std::isfinite(rn)) {
       res.reason = "R_A is not finite at Newton step " + std::to_string(it);
       break;
     }
-    // converged: R_A down by the orders asked for, and the last Ubar update below 1e-8 relative
+    // converged: R_A down by the orders asked for, and the last Ubar update below 1e-10 relative
     const double last_dmu = res.history.size() > 1 ? std::abs(res.history.back().mu - res.history[res.history.size() - 2].mu) : 1.0;
-    if (rn <= target && last_dmu <= 1e-8 * std::abs(s.mu)) {
+    if (rn <= target && last_dmu <= 1e-10 * std::abs(s.mu)) {
       res.converged = true;
       res.reason = "converged";
-      break;
+      // then on to round-off while a step still halves |R_A| (results independent of the rank count)
+      const size_t n = res.history.size();
+      if (n < 2 || !(res.history[n - 1].residual < 0.5 * res.history[n - 2].residual) || ++polished > 3) break;
     }
     const BorderedSystem sys(pb, s.mu, s.omega, s.P1, s.P2, opt);
     const VectorXd rhs = -sys.join(r1, r2, r3, r4);
@@ -132,7 +134,7 @@ HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const 
   }
   if (res.reason.empty()) {
     res.converged = rn <= target && res.history.size() > 1 &&
-                    std::abs(res.history.back().mu - res.history[res.history.size() - 2].mu) <= 1e-8 * std::abs(s.mu);
+                    std::abs(res.history.back().mu - res.history[res.history.size() - 2].mu) <= 1e-10 * std::abs(s.mu);
     res.reason = res.converged ? "converged" : "max_iterations reached";
   }
   res.residual_final = rn;

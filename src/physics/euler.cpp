@@ -52,6 +52,7 @@ void Euler::build_faces() {
       const Layout::Source src = layout_.ghost_source(shape_.local_subs()[k], li, lj);
       if (src.is_cell) slot_global_[shape_.slot(k, li, lj)] = layout_.global_id(layout_.to_block(src.sub, src.li, src.lj));
     });
+  cell_faces_.assign(cell_slot_.size(), {-1, -1, -1, -1});
   for (int k = 0; k < shape_.local_count(); ++k) {
     const int s = shape_.local_subs()[k];
     const SubBlock& sb = subs[s];
@@ -94,6 +95,8 @@ void Euler::build_faces() {
           else if (fc.kind[2] == kWall) fc.type = kWallGhostRight;
           else if (fc.kind[1] == kFar || fc.kind[2] == kFar) fc.type = kFarfield;
           faces_.push_back(fc);
+          if (fc.right >= 0) cell_faces_[fc.right][2 * dir] = int(faces_.size()) - 1;
+          if (fc.left >= 0) cell_faces_[fc.left][2 * dir + 1] = int(faces_.size()) - 1;
           const int pi = dir == 0 ? sb.i0 + f : sb.i0 + t, pj = dir == 0 ? sb.j0 + t : sb.j0 + f;
           face_origin_.push_back({sb.block, pi, pj});
           face_dir_.push_back(uint8_t(dir));
@@ -167,17 +170,20 @@ void Euler::residual(Field& w, Field& R) const {
   exchange_halo(halo_, w);
   std::fill(R.data(), R.data() + R.slots() * 4, 0.0);
   const double* W = w.data();
-  double* r = R.data();
-  for (const Face& f : faces_) {
+  std::vector<Cons<double>> F(faces_.size());
+  for (size_t n = 0; n < faces_.size(); ++n) {
+    const Face& f = faces_[n];
+    if (f.left < 0 && f.right < 0) continue;
     std::array<Cons<double>, 4> st;
     for (int p = 0; p < 4; ++p)
       for (int v = 0; v < 4; ++v) st[p][v] = W[f.slot[p] * 4 + v];
-    const Cons<double> F = face_flux(f, st);
-    // dw/dt = -(1/vol) sum of outward fluxes: the face normal points out of the left cell
-    if (f.left >= 0)
-      for (int v = 0; v < 4; ++v) r[cell_slot_[f.left] * 4 + v] -= F[v] / volume_[f.left];
-    if (f.right >= 0)
-      for (int v = 0; v < 4; ++v) r[cell_slot_[f.right] * 4 + v] += F[v] / volume_[f.right];
+    F[n] = face_flux(f, st);
+  }
+  // dw/dt = -(1/vol) sum of outward fluxes; the low faces' normals point into the cell
+  for (size_t c = 0; c < cell_faces_.size(); ++c) {
+    const auto& cf = cell_faces_[c];
+    double* r = R.data() + cell_slot_[c] * 4;
+    for (int v = 0; v < 4; ++v) r[v] = ((F[cf[0]][v] - F[cf[1]][v]) + (F[cf[2]][v] - F[cf[3]][v])) / volume_[c];
   }
 }
 
@@ -211,44 +217,66 @@ BlockMatrix<4> Euler::pattern_modified() const {
   return make_pattern<4>(rows, cell_slot_);
 }
 
+namespace {
+
+// Derivative blocks of one face's flux with respect to the cells (slots) it depends on.
+struct FaceBlocks {
+  int n = 0;
+  std::array<size_t, 4> slot;
+  std::array<BlockMatrix<4>::Block, 4> D;
+};
+
+// Adds the faces' blocks to each cell's row in the cell's fixed face order (bitwise the same on any
+// number of ranks): low faces with +1/vol, high faces with -1/vol.
+void assemble(BlockMatrix<4>& A, const std::vector<FaceBlocks>& fb, const std::vector<std::array<int, 4>>& cell_faces,
+              const std::vector<double>& volume) {
+  A.set_zero();
+  for (size_t c = 0; c < cell_faces.size(); ++c)
+    for (int q = 0; q < 4; ++q) {
+      const FaceBlocks& b = fb[cell_faces[c][q]];
+      const double s = (q % 2 == 0 ? 1.0 : -1.0) / volume[c];
+      for (int u = 0; u < b.n; ++u) add_block(A, int(c), b.slot[u], b.D[u], s);
+    }
+}
+
+}  // namespace
+
 void Euler::jacobian_exact(Field& w, BlockMatrix<4>& A) const {
   exchange_halo(halo_, w);
-  A.set_zero();
   const double* W = w.data();
   using D16 = Dual<16>;
-  for (const Face& f : faces_) {
+  std::vector<FaceBlocks> fb(faces_.size());
+  for (size_t n = 0; n < faces_.size(); ++n) {
+    const Face& f = faces_[n];
     if (f.left < 0 && f.right < 0) continue;
     // distinct cells among the four positions, each seeded with four derivative directions
-    std::array<size_t, 4> uniq;
+    FaceBlocks& b = fb[n];
     std::array<int, 4> which;
-    int nu = 0;
     for (int p = 0; p < 4; ++p) {
       int u = 0;
-      while (u < nu && uniq[u] != f.slot[p]) ++u;
-      if (u == nu) uniq[nu++] = f.slot[p];
+      while (u < b.n && b.slot[u] != f.slot[p]) ++u;
+      if (u == b.n) b.slot[b.n++] = f.slot[p];
       which[p] = u;
     }
     std::array<Cons<D16>, 4> st;
     for (int p = 0; p < 4; ++p)
       for (int v = 0; v < 4; ++v) st[p][v] = D16::seed(W[f.slot[p] * 4 + v], 4 * which[p] + v);
     const Cons<D16> F = face_flux(f, st);
-    for (int u = 0; u < nu; ++u) {
-      BlockMatrix<4>::Block D;
+    for (int u = 0; u < b.n; ++u)
       for (int a = 0; a < 4; ++a)
-        for (int b = 0; b < 4; ++b) D(a, b) = F[a].d[4 * u + b];
-      if (f.left >= 0) add_block(A, f.left, uniq[u], D, -1.0 / volume_[f.left]);
-      if (f.right >= 0) add_block(A, f.right, uniq[u], D, 1.0 / volume_[f.right]);
-    }
+        for (int c = 0; c < 4; ++c) b.D[u](a, c) = F[a].d[4 * u + c];
   }
+  assemble(A, fb, cell_faces_, volume_);
 }
 
 void Euler::jacobian_modified(Field& w, BlockMatrix<4>& A) const {
   exchange_halo(halo_, w);
-  A.set_zero();
   const double* W = w.data();
   using D8 = Dual<8>;
   const double g = cfg_.gamma;
-  for (const Face& f : faces_) {
+  std::vector<FaceBlocks> fb(faces_.size());
+  for (size_t n = 0; n < faces_.size(); ++n) {
+    const Face& f = faces_[n];
     if (f.left < 0 && f.right < 0) continue;
     std::array<Prim<double>, 4> q;
     for (int p = 0; p < 4; ++p) {
@@ -272,23 +300,17 @@ void Euler::jacobian_modified(Field& w, BlockMatrix<4>& A) const {
       if (f.kind[1] == kFar) qL = farfield_state(qR, face_inf_[f.bface], nx, ny, wn, g);
       else qR = farfield_state(qL, face_inf_[f.bface], nx, ny, wn, g);
     }
-    Cons<D8> F = osher_flux(qL, qR, f.nx, f.ny, f.wn, g);
+    const Cons<D8> F = osher_flux(qL, qR, f.nx, f.ny, f.wn, g);
     BlockMatrix<4>::Block DL, DR;
     for (int a = 0; a < 4; ++a)
       for (int c = 0; c < 4; ++c) DL(a, c) = F[a].d[c] * f.S, DR(a, c) = F[a].d[4 + c] * f.S;
     // assign to the cells beside the face; a boundary state's dependence goes to the interior cell
-    const bool ghost_left = f.kind[1] != kCell, ghost_right = f.kind[2] != kCell;
-    for (int row : {f.left, f.right}) {
-      if (row < 0) continue;
-      const double s = (row == f.left ? -1.0 : 1.0) / volume_[row];
-      if (ghost_left) add_block(A, row, f.slot[2], DL + DR, s);
-      else if (ghost_right) add_block(A, row, f.slot[1], DL + DR, s);
-      else {
-        add_block(A, row, f.slot[1], DL, s);
-        add_block(A, row, f.slot[2], DR, s);
-      }
-    }
+    FaceBlocks& fbn = fb[n];
+    if (f.kind[1] != kCell) fbn.n = 1, fbn.slot[0] = f.slot[2], fbn.D[0] = DL + DR;
+    else if (f.kind[2] != kCell) fbn.n = 1, fbn.slot[0] = f.slot[1], fbn.D[0] = DL + DR;
+    else fbn.n = 2, fbn.slot[0] = f.slot[1], fbn.D[0] = DL, fbn.slot[1] = f.slot[2], fbn.D[1] = DR;
   }
+  assemble(A, fb, cell_faces_, volume_);
 }
 
 void Euler::jvp(Field& w, Field& v, Field& Av) const {
@@ -297,8 +319,9 @@ void Euler::jvp(Field& w, Field& v, Field& Av) const {
   std::fill(Av.data(), Av.data() + Av.slots() * 4, 0.0);
   using D1 = Dual<1>;
   const double *W = w.data(), *V = v.data();
-  double* r = Av.data();
-  for (const Face& f : faces_) {
+  std::vector<Cons<double>> dF(faces_.size());
+  for (size_t n = 0; n < faces_.size(); ++n) {
+    const Face& f = faces_[n];
     if (f.left < 0 && f.right < 0) continue;
     std::array<Cons<D1>, 4> st;
     for (int p = 0; p < 4; ++p)
@@ -307,10 +330,12 @@ void Euler::jvp(Field& w, Field& v, Field& Av) const {
         st[p][c].d[0] = V[f.slot[p] * 4 + c];
       }
     const Cons<D1> F = face_flux(f, st);
-    if (f.left >= 0)
-      for (int c = 0; c < 4; ++c) r[cell_slot_[f.left] * 4 + c] -= F[c].d[0] / volume_[f.left];
-    if (f.right >= 0)
-      for (int c = 0; c < 4; ++c) r[cell_slot_[f.right] * 4 + c] += F[c].d[0] / volume_[f.right];
+    for (int c = 0; c < 4; ++c) dF[n][c] = F[c].d[0];
+  }
+  for (size_t c = 0; c < cell_faces_.size(); ++c) {
+    const auto& cf = cell_faces_[c];
+    double* r = Av.data() + cell_slot_[c] * 4;
+    for (int k = 0; k < 4; ++k) r[k] = ((dF[cf[0]][k] - dF[cf[1]][k]) + (dF[cf[2]][k] - dF[cf[3]][k])) / volume_[c];
   }
 }
 

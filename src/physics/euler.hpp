@@ -107,6 +107,9 @@ class Euler {
   std::vector<std::array<int, 3>> face_origin_;  // local sub-block, i, j of the face's first point (block indices)
   std::vector<uint8_t> face_dir_;                // 0: i-face, 1: j-face
   std::vector<Prim<double>> face_inf_;           // far-field reference state per face
+  // per local cell its four faces (i-low, i-high, j-low, j-high): residuals, products and Jacobians are
+  // summed cell by cell in this fixed order, so they are bitwise the same on any number of ranks
+  std::vector<std::array<int, 4>> cell_faces_;
 };
 
 }  // namespace hopf

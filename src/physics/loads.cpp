@@ -1,13 +1,36 @@
 #include "src/physics/loads.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace hopf {
 
+namespace {
+
+// Sums per-wall-face contributions (key, a, b, c) over all ranks in the order of the keys, so the
+// totals are bitwise the same on any number of ranks.
+std::array<double, 3> ordered_sum(const Comm& comm, const std::vector<double>& local) {
+  int n = int(local.size());
+  std::vector<int> counts(comm.size()), displs(comm.size(), 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm.raw());
+  for (int r = 1; r < comm.size(); ++r) displs[r] = displs[r - 1] + counts[r - 1];
+  std::vector<double> all(size_t(displs.back()) + counts.back());
+  MPI_Allgatherv(local.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm.raw());
+  std::vector<size_t> order(all.size() / 4);
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return all[4 * a] < all[4 * b]; });
+  std::array<double, 3> s{0, 0, 0};
+  for (size_t k : order)
+    for (int m = 0; m < 3; ++m) s[m] += all[4 * k + 1 + m];
+  return s;
+}
+
+}  // namespace
+
 Loads compute_loads(const Euler& E, const Field& w, double alpha_inf, double x_ea, double y_ea) {
   const double g = E.config().gamma, pinf = E.config().inf[3];
-  double fx = 0, fy = 0, mz = 0;
+  std::vector<double> parts;
   for (const Euler::WallFace& wf : E.wall_faces()) {
     const Euler::Face& f = E.faces()[wf.face];
     Cons<double> w0, w1;
@@ -16,10 +39,10 @@ Loads compute_loads(const Euler& E, const Field& w, double alpha_inf, double x_e
     const double dp = wall_pressure(w0, w1, g) - pinf;
     // pressure pushes the body along minus its outward normal (the normal into the fluid)
     const double dfx = -dp * wf.sign * f.nx * f.S, dfy = -dp * wf.sign * f.ny * f.S;
-    fx += dfx, fy += dfy;
-    mz += (f.mx - x_ea) * dfy - (f.my - y_ea) * dfx;  // counter-clockwise
+    const double key = 2.0 * E.cell_global()[wf.cell0] + (wf.sign > 0 ? 0 : 1);
+    parts.insert(parts.end(), {key, dfx, dfy, (f.mx - x_ea) * dfy - (f.my - y_ea) * dfx});  // moment counter-clockwise
   }
-  fx = E.comm().sum(fx), fy = E.comm().sum(fy), mz = E.comm().sum(mz);
+  const auto [fx, fy, mz] = ordered_sum(E.comm(), parts);
   const double q = 0.5;  // 1/2 rho U^2 c with rho = U = c = 1
   Loads L;
   L.CL = (-fx * std::sin(alpha_inf) + fy * std::cos(alpha_inf)) / q;

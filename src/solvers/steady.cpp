@@ -65,6 +65,7 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
   const double r_target = reference > 0 ? reference : rnorm;  // convergence: r_target * 10^-drop
   double r_ref = reference > 0 ? reference : rnorm;  // SER reference
   double cfl_scale = 1.0;
+  int polished = 0;
   for (int step = 1; step <= p.max_steps; ++step) {
     if (second_order && step == p.first_order_steps + 1 && p.first_order_steps > 0) {
       E.config().muscl.first_order = false;  // switch MUSCL on
@@ -78,7 +79,10 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
     if (rnorm <= r_target * std::pow(10.0, -p.residual_drop) && E.config().muscl.first_order == !second_order) {
       res.converged = true;
       res.reason = "converged";
-      break;
+      // polishing: the Hopf system uses A at w0, so take w0 to the round-off floor (rank-independent)
+      const size_t n = res.history.size();
+      const bool progressing = n < 2 || res.history[n - 1].residual < 0.5 * res.history[n - 2].residual;
+      if (!p.polish || !progressing || ++polished > 10) break;
     }
     const double cfl = std::min(p.cfl_max, cfl_scale * p.cfl_start * std::max(1.0, r_ref / rnorm));
     // M = I / dt - Abar

@@ -15,6 +15,7 @@ struct SteadyParams {
   double muscl_kappa = 0.0;       // 0 (Fromm) or 1/3 (third-order upwind-biased)
   int first_order_steps = 0;      // steps with first-order fluxes before MUSCL is switched on
   bool newton_krylov = true;      // Krylov on the exact Jacobian, Abar only in the preconditioner
+  bool polish = false;            // once converged, go on while a step still halves |R| (to round-off)
 };
 
 void check(const SteadyParams& p);
