@@ -12,6 +12,10 @@
 #include "src/hopf/hopf_solver.hpp"
 #include "src/hopf/linear_theory.hpp"
 
+#include <Eigen/Sparse>
+#include <Spectra/GenEigsComplexShiftSolver.h>
+#include <Spectra/MatOp/SparseGenComplexShiftSolve.h>
+
 namespace hopf {
 
 HopfState start_state(AeroSetup& s, const Comm& comm, PowerResult* power_out) {
@@ -116,16 +120,38 @@ int run_spectrum(const Options& o, const Comm& comm) {
   if (comm.root()) prepare_output_dir(o.out);
   AeroSetup s = setup_aeroelastic(c, comm, false);
   const int n = 4 * s.layout->cells() + 4;
-  if (n > 6000)
-    throw Error("hopf spectrum: " + std::to_string(n) + " unknowns; dense eigenvalues are limited to 6000 (level vcoarse or coarse)");
-  const Eigen::MatrixXd A = dense_coupled_jacobian(s, *o.ubar);
-  if (!comm.root()) return 0;
-  std::printf("dense eigenvalues of the exact coupled A (%d x %d) at Ubar = %g ...\n", n, n, *o.ubar);
-  std::fflush(stdout);
-  Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
   std::vector<std::pair<double, double>> ev;
-  for (int k = 0; k < n; ++k)
-    if (es.eigenvalues()[k].imag() >= 0) ev.push_back({es.eigenvalues()[k].real(), es.eigenvalues()[k].imag()});
+  std::string method;
+  if (n <= 6000) {  // small grids: every eigenvalue, by a dense solve
+    const Eigen::MatrixXd A = dense_coupled_jacobian(s, *o.ubar);
+    if (!comm.root()) return 0;
+    std::printf("dense eigenvalues of the exact coupled A (%d x %d) at Ubar = %g ...\n", n, n, *o.ubar);
+    std::fflush(stdout);
+    Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
+    for (int k = 0; k < n; ++k)
+      if (es.eigenvalues()[k].imag() >= 0) ev.push_back({es.eigenvalues()[k].real(), es.eigenvalues()[k].imag()});
+    method = "dense";
+  } else {  // larger grids: shift-invert Arnoldi (Spectra) about i omega_start, sparse LU on rank 0
+    const std::vector<Triplet> t = s.problem->triplets(*o.ubar, true);
+    if (!comm.root()) return 0;
+    std::vector<Eigen::Triplet<double>> et;
+    for (const Triplet& e : t) et.emplace_back(e.row, e.col, e.value);
+    Eigen::SparseMatrix<double> A(n, n);
+    A.setFromTriplets(et.begin(), et.end());
+    const double shift = o.shift ? *o.shift : (c.hopf.omega_start > 0 ? c.hopf.omega_start : 0.5);
+    std::printf("shift-invert Arnoldi on the exact coupled A (%d unknowns) about %g i at Ubar = %g ...\n", n, shift, *o.ubar);
+    std::fflush(stdout);
+    Spectra::SparseGenComplexShiftSolve<double> op(A);
+    const int nev = std::min(2 * count + 2, n - 3);
+    Spectra::GenEigsComplexShiftSolver<Spectra::SparseGenComplexShiftSolve<double>> eigs(op, nev, std::min(n - 1, 2 * nev + 20), 0.0, shift);
+    eigs.init();
+    eigs.compute(Spectra::SortRule::LargestMagn, 2000, 1e-12);
+    if (eigs.info() != Spectra::CompInfo::Successful) throw Error("hopf spectrum: shift-invert Arnoldi did not converge");
+    const Eigen::VectorXcd l = eigs.eigenvalues();
+    for (int k = 0; k < l.size(); ++k)
+      if (l[k].imag() >= 0) ev.push_back({l[k].real(), l[k].imag()});
+    method = "shift-invert Arnoldi about i*" + std::to_string(shift);
+  }
   std::sort(ev.begin(), ev.end(), [](auto& a, auto& b) { return a.first > b.first; });
   ev.resize(std::min<size_t>(ev.size(), count));
   nlohmann::json list = nlohmann::json::array();
@@ -136,7 +162,8 @@ int run_spectrum(const Options& o, const Comm& comm) {
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_json((std::filesystem::path(o.out) / "summary.json").string(),
              {{"command", "spectrum"}, {"case", c.path}, {"mach", c.flow.mach}, {"level", c.level}, {"ubar", *o.ubar},
-              {"unknowns", n}, {"eigenvalues", list}, {"note", "one of each conjugate pair (imaginary part >= 0), largest real part first"},
+              {"unknowns", n}, {"eigenvalues", list}, {"method", method},
+              {"note", "one of each conjugate pair (imaginary part >= 0), largest real part first"},
               {"wall_s", wall_s}});
   return 0;
 }

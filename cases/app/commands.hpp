@@ -11,7 +11,7 @@ namespace hopf {
 struct Options {
   std::string command, case_path, out;
   std::optional<std::string> level, mach_list;
-  std::optional<double> mach, alpha_deg, ubar;
+  std::optional<double> mach, alpha_deg, ubar, shift;
   std::optional<int> cycles, count;
   std::optional<std::string> bracket;
   bool restart = false;

@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
   sub["march"]->add_option("--bracket", o.bracket, "LO,HI: bisect on Ubar for the flutter speed");
   sub["spectrum"]->add_option("--ubar", o.ubar, "reduced velocity Ubar")->required();
   sub["spectrum"]->add_option("--count", o.count, "eigenvalues to report (default 10)");
+  sub["spectrum"]->add_option("--shift", o.shift, "grids over 6000 unknowns: eigenvalues nearest i*SHIFT (default hopf.omega_start)");
   sub["export"]->add_option("--ubar", o.ubar, "reduced velocity Ubar (default: the converged Hopf point)");
   try {
     app.parse(argc, argv);
