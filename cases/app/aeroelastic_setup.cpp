@@ -49,6 +49,28 @@ AeroSetup setup_aeroelastic(const Case& c, const Comm& comm, bool progress, cons
   return s;
 }
 
+std::vector<double> gather_a(AeroSetup& s, const VectorXd& v) {
+  Field f = s.euler->make_field();
+  s.euler->scatter(v.data(), f);
+  std::vector<double> g = gather_state(*s.euler, f);
+  if (s.euler->comm().root())
+    for (int k = 0; k < 4; ++k) g.push_back(v[s.problem->fluid_size() + k]);
+  return g;
+}
+
+VectorXd scatter_a(AeroSetup& s, std::vector<double> g) {
+  const Comm& comm = s.euler->comm();
+  const int nc = s.layout->cells();
+  g.resize(size_t(4) * nc + 4);
+  comm.broadcast(g);
+  VectorXd v(s.problem->a_size());
+  for (int c = 0; c < s.euler->local_cells(); ++c)
+    for (int k = 0; k < 4; ++k) v[4 * c + k] = g[size_t(4) * s.euler->cell_global()[c] + k];
+  if (comm.root())
+    for (int k = 0; k < 4; ++k) v[s.problem->fluid_size() + k] = g[size_t(4) * nc + k];
+  return v;
+}
+
 Eigen::MatrixXd dense_coupled_jacobian(AeroSetup& s, double ubar) { return s.problem->dense_A(ubar); }
 
 }  // namespace hopf

@@ -5,6 +5,7 @@
 
 #include "cases/app/commands.hpp"
 #include "src/hopf/aeroelastic.hpp"
+#include "src/hopf/hopf_solver.hpp"
 #include "src/solvers/steady.hpp"
 
 namespace hopf {
@@ -28,6 +29,15 @@ void print_steady_step(const SteadyStep& s, double r0);
 AeroSetup setup_aeroelastic(const Case& c, const Comm& comm, bool progress,
                             const std::vector<double>* initial_state = nullptr,
                             std::shared_ptr<Layout> layout = nullptr);  // reuse a grid layout (sweeps)
+
+// The Hopf start at one Mach number: hopf.ubar_start / omega_start (or the linear estimate) and the
+// eigenvector by inverse power iteration (cmd_point.cpp).
+HopfState start_state(AeroSetup& s, const Comm& comm, PowerResult* power_out);
+
+// A-layout vectors (this rank's fluid unknowns, then the structure on rank 0) to and from the global
+// layout (4 per cell by global cell id, then the 4 structural unknowns; rank 0). Collective.
+std::vector<double> gather_a(AeroSetup& s, const VectorXd& v);
+VectorXd scatter_a(AeroSetup& s, std::vector<double> global);
 
 // The dense exact coupled Jacobian A (cells x 4 + 4 unknowns, global order, structure last) on rank 0.
 Eigen::MatrixXd dense_coupled_jacobian(AeroSetup& s, double ubar);

@@ -15,19 +15,7 @@
 
 namespace hopf {
 
-HopfState start_state(AeroSetup& s, const Comm& comm, PowerResult* power_out);
-
 namespace {
-
-// An A-layout vector in global order (fluid 4 per cell by global cell id, then the structure), rank 0.
-std::vector<double> gather_a(AeroSetup& s, const VectorXd& v) {
-  Field f = s.euler->make_field();
-  s.euler->scatter(v.data(), f);
-  std::vector<double> g = gather_state(*s.euler, f);
-  if (s.euler->comm().root())
-    for (int k = 0; k < 4; ++k) g.push_back(v[s.problem->fluid_size() + k]);
-  return g;
-}
 
 void write_mtx(const std::string& path, int n, const std::vector<Triplet>& t) {
   write_file_atomic(path, [&](std::ostream& o) {
