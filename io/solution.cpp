@@ -19,15 +19,7 @@ std::vector<double> gather_state(const Euler& E, const Field& w) {
     for (int v = 0; v < 4; ++v) local[5 * c + 1 + v] = w.data()[E.cell_slot()[c] * 4 + v];
   }
   const Comm& comm = E.comm();
-  std::vector<int> counts(comm.size()), displs(comm.size(), 0);
-  const int m = int(local.size());
-  MPI_Gather(&m, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm.raw());
-  std::vector<double> all;
-  if (comm.root()) {
-    for (int r = 1; r < comm.size(); ++r) displs[r] = displs[r - 1] + counts[r - 1];
-    all.resize(size_t(displs.back()) + counts.back());
-  }
-  MPI_Gatherv(local.data(), m, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0, comm.raw());
+  const std::vector<double> all = comm.gather_root(local);
   std::vector<double> state;
   if (comm.root()) {
     state.assign(size_t(E.layout().cells()) * 4, 0.0);

@@ -50,6 +50,29 @@ void Comm::broadcast(std::vector<double>& v, int root) const {
   MPI_Bcast(v.data(), int(v.size()), MPI_DOUBLE, root, comm_);
 }
 
+std::vector<double> Comm::gather_root(const std::vector<double>& local) const {
+  int n = int(local.size());
+  std::vector<int> counts(size_), displs(size_, 0);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
+  std::vector<double> all;
+  if (root()) {
+    for (int r = 1; r < size_; ++r) displs[r] = displs[r - 1] + counts[r - 1];
+    all.resize(size_t(displs.back()) + counts.back());
+  }
+  MPI_Gatherv(local.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0, comm_);
+  return all;
+}
+
+std::vector<double> Comm::gather_all(const std::vector<double>& local) const {
+  int n = int(local.size());
+  std::vector<int> counts(size_), displs(size_, 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
+  for (int r = 1; r < size_; ++r) displs[r] = displs[r - 1] + counts[r - 1];
+  std::vector<double> all(size_t(displs.back()) + counts.back());
+  MPI_Allgatherv(local.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm_);
+  return all;
+}
+
 bool Comm::any(bool flag) const {
   int in = flag ? 1 : 0, out = 0;
   MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MAX, comm_);

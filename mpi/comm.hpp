@@ -30,6 +30,10 @@ class Comm {
   void sum(std::vector<double>& v) const;  // element-wise, in place
   void barrier() const;
   void broadcast(std::vector<double>& v, int root = 0) const;
+  // Every rank's values concatenated in rank order, on rank 0 (empty elsewhere).
+  std::vector<double> gather_root(const std::vector<double>& local) const;
+  // The same on every rank.
+  std::vector<double> gather_all(const std::vector<double>& local) const;
   // True on every rank when any rank passes true (to agree on a failure before acting on it).
   bool any(bool flag) const;
 

@@ -158,15 +158,7 @@ std::vector<Triplet> AeroelasticProblem::triplets(double ubar, bool exact) {
         if (A_sf()[j][4 * r + a] != 0.0) trip.insert(trip.end(), {double(4 * nc + j), double(4 * gr + a), A_sf()[j][4 * r + a]});
       }
   }
-  int m = int(trip.size());
-  std::vector<int> counts(comm.size()), displs(comm.size(), 0);
-  MPI_Gather(&m, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm.raw());
-  std::vector<double> all;
-  if (comm.root()) {
-    for (int r = 1; r < comm.size(); ++r) displs[r] = displs[r - 1] + counts[r - 1];
-    all.resize(size_t(displs.back()) + counts.back());
-  }
-  MPI_Gatherv(trip.data(), m, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0, comm.raw());
+  const std::vector<double> all = comm.gather_root(trip);
   std::vector<Triplet> out;
   if (!comm.root()) return out;
   for (size_t k = 0; k < all.size(); k += 3) out.push_back({int(all[k]), int(all[k + 1]), all[k + 2]});

@@ -11,12 +11,7 @@ namespace {
 // Sums per-wall-face contributions (key, a, b, c) over all ranks in the order of the keys, so the
 // totals are bitwise the same on any number of ranks.
 std::array<double, 3> ordered_sum(const Comm& comm, const std::vector<double>& local) {
-  int n = int(local.size());
-  std::vector<int> counts(comm.size()), displs(comm.size(), 0);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm.raw());
-  for (int r = 1; r < comm.size(); ++r) displs[r] = displs[r - 1] + counts[r - 1];
-  std::vector<double> all(size_t(displs.back()) + counts.back());
-  MPI_Allgatherv(local.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm.raw());
+  const std::vector<double> all = comm.gather_all(local);
   std::vector<size_t> order(all.size() / 4);
   for (size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return all[4 * a] < all[4 * b]; });
@@ -62,17 +57,7 @@ std::vector<WallPoint> wall_cp(const Euler& E, const Field& w) {
     // order key: the global id of the wall cell follows the C round the airfoil
     local.insert(local.end(), {f.mx, f.my, (wall_pressure(w0, w1, g) - pinf) / 0.5, double(E.cell_global()[wf.cell0])});
   }
-  // gather on rank 0
-  const MPI_Comm c = E.comm().raw();
-  int n = int(local.size());
-  std::vector<int> counts(E.comm().size()), displs(E.comm().size(), 0);
-  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, c);
-  std::vector<double> all;
-  if (E.comm().root()) {
-    for (int r = 1; r < E.comm().size(); ++r) displs[r] = displs[r - 1] + counts[r - 1];
-    all.resize(displs.back() + counts.back());
-  }
-  MPI_Gatherv(local.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0, c);
+  const std::vector<double> all = E.comm().gather_root(local);
   std::vector<WallPoint> out;
   for (size_t k = 0; k + 3 < all.size(); k += 4) out.push_back({all[k], all[k + 1], all[k + 2], int(all[k + 3])});
   std::sort(out.begin(), out.end(), [](const WallPoint& a, const WallPoint& b) { return a.global_face < b.global_face; });
