@@ -67,3 +67,36 @@ TEST(Plot3D, FoldedCellIsRejectedWithItsLocation) {
   const std::string e = error_of(tmp("folded.xyz"));
   EXPECT_NE(e.find("block 1 cell"), std::string::npos) << e;
 }
+
+// HDF5 + XDMF solution files: every dataset the XDMF names exists with the right size and values.
+#include <fstream>
+#include <regex>
+
+#include "io/h5.hpp"
+#include "io/solution.hpp"
+
+TEST(SolutionFiles, XdmfNamesDatasetsThatHoldTheState) {
+  const auto g = coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), 8);
+  int cells = 0;
+  for (const Block& b : g) cells += b.cells();
+  std::vector<double> state(4 * size_t(cells));
+  for (int c = 0; c < cells; ++c) {  // rho, rho u, rho v, rho E of a state with p = 1/1.4 + c/1e4
+    const double rho = 1.0 + 1e-3 * c, u = 0.5, v = -0.1, p = 1 / 1.4 + 1e-4 * c;
+    state[4 * c] = rho, state[4 * c + 1] = rho * u, state[4 * c + 2] = rho * v;
+    state[4 * c + 3] = p / 0.4 + 0.5 * rho * (u * u + v * v);
+  }
+  const std::string dir = testing::TempDir();
+  write_solution(dir, "sol", g, state, 1.4, 1 / 1.4);
+  std::ifstream x(dir + "/sol.xdmf");
+  const std::string text((std::istreambuf_iterator<char>(x)), std::istreambuf_iterator<char>());
+  const std::regex ref("sol\\.h5:/(block[0-9]+/[a-z]+)");
+  int refs = 0;
+  h5::Handle file(H5Fopen((dir + "/sol.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  ASSERT_TRUE(file.ok());
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), ref); it != std::sregex_iterator(); ++it, ++refs)
+    EXPECT_FALSE(h5::read(file, (*it)[1].str(), "sol.h5").empty()) << (*it)[1].str();
+  EXPECT_EQ(refs, 3 * 7);  // x, y and five cell fields per block
+  const std::vector<double> p = h5::read(file, "block2/pressure", "sol.h5");
+  ASSERT_EQ(p.size(), size_t(g[1].cells()));
+  EXPECT_NEAR(p[7], 1 / 1.4 + 1e-4 * (g[0].cells() + 7), 1e-12);  // block 2 starts after block 1's cells
+}
