@@ -1,17 +1,11 @@
 #include "src/hopf/hopf_params.hpp"
 
-#include <sstream>
-
 #include "blocks/error.hpp"
 
 namespace hopf {
 
 void check(const HopfParams& p) {
-  auto bad = [](const char* key, const auto& v, const char* allowed) {
-    std::ostringstream m;
-    m << "hopf." << key << " = " << v << ": " << allowed;
-    throw Error(m.str());
-  };
+  auto bad = [](const char* key, const auto& v, const char* allowed) { param_error("hopf", key, v, allowed); };
   if (p.ubar_start < 0) bad("ubar_start", p.ubar_start, "must be positive (or 0 for linear theory)");
   if (p.omega_start < 0) bad("omega_start", p.omega_start, "must be positive (or 0 for linear theory)");
   if (p.max_iterations < 1) bad("max_iterations", p.max_iterations, "must be at least 1");

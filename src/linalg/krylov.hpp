@@ -42,6 +42,23 @@ inline VectorXd shadow(const Comm& c, const VectorXd& r) {
   for (long k = 0; k < s.size(); ++k) s[k] += scale * std::sin(0.7 * double(k) + 1.3 * c.rank() + 0.1);
   return s;
 }
+// b = 0: x = 0 solves it; reports whether that was the case.
+inline bool zero_rhs(double bnorm, VectorXd& x, KrylovResult& res) {
+  if (bnorm != 0.0) return false;
+  x.setZero();
+  res.converged = true, res.reason = "converged";
+  return true;
+}
+// The true residual |b - A x| / |b| at the end (TFQMR's and CGS's recursive residuals are only estimates).
+template <class Op>
+void finish(const Op& A, const VectorXd& b, const VectorXd& x, double bnorm, const KrylovParams& p, const Comm& comm,
+            KrylovResult& res) {
+  VectorXd t(b.size());
+  A(x, t);
+  res.true_residual = norm(comm, b - t) / bnorm;
+  res.converged = res.true_residual <= p.rtol * (1 + 1e-9);
+  if (res.reason == "converged" && !res.converged) res.reason = "bound met but the true residual is above rtol";
+}
 }  // namespace krylov_detail
 
 // Transpose-free QMR (Freund 1993), as Saad's Algorithm 7.8 on A' = A M^-1. Its residual estimate
@@ -57,11 +74,7 @@ KrylovResult tfqmr(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, c
   A(x, t);
   VectorXd r = b - t;
   const double bnorm = norm(comm, b);
-  if (bnorm == 0.0) {
-    x.setZero();
-    res.converged = true, res.reason = "converged";
-    return res;
-  }
+  if (zero_rhs(bnorm, x, res)) return res;
   VectorXd w = r, u = r, Au(n), v(n), d = VectorXd::Zero(n), xp = VectorXd::Zero(n), rstar = shadow(comm, r);
   Ap(u, Au);
   v = Au;
@@ -106,10 +119,7 @@ KrylovResult tfqmr(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, c
   }
   M(xp, z);
   x += z;
-  A(x, t);
-  res.true_residual = norm(comm, b - t) / bnorm;
-  res.converged = res.true_residual <= p.rtol * (1 + 1e-9);
-  if (res.reason == "converged" && !res.converged) res.reason = "bound met but the true residual is above rtol";
+  finish(A, b, x, bnorm, p, comm, res);
   return res;
 }
 
@@ -122,11 +132,7 @@ KrylovResult gmres(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, c
   const long n = b.size();
   const int m = std::max(1, p.restart);
   const double bnorm = norm(comm, b);
-  if (bnorm == 0.0) {
-    x.setZero();
-    res.converged = true, res.reason = "converged";
-    return res;
-  }
+  if (zero_rhs(bnorm, x, res)) return res;
   VectorXd t(n), z(n);
   std::vector<VectorXd> V(m + 1, VectorXd(n));
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(m + 1, m);
@@ -180,9 +186,7 @@ KrylovResult gmres(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, c
       break;
     }
   }
-  A(x, t);
-  res.true_residual = norm(comm, b - t) / bnorm;
-  res.converged = res.true_residual <= p.rtol * 1.0000001;
+  finish(A, b, x, bnorm, p, comm, res);
   return res;
 }
 
@@ -198,11 +202,7 @@ KrylovResult cgs(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, con
   A(x, t);
   VectorXd r = b - t, rstar = shadow(comm, r), u = r, pv = r, q(n), v(n), xp = VectorXd::Zero(n), uq(n), Auq(n);
   const double bnorm = norm(comm, b);
-  if (bnorm == 0.0) {
-    x.setZero();
-    res.converged = true, res.reason = "converged";
-    return res;
-  }
+  if (zero_rhs(bnorm, x, res)) return res;
   double rho = dot(comm, rstar, r);
   res.reason = "max_iterations";
   while (res.iterations < p.max_iterations) {
@@ -233,9 +233,7 @@ KrylovResult cgs(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, con
   }
   M(xp, z);
   x += z;
-  A(x, t);
-  res.true_residual = norm(comm, b - t) / bnorm;
-  res.converged = res.true_residual <= p.rtol * 1.0000001;
+  finish(A, b, x, bnorm, p, comm, res);
   return res;
 }
 

@@ -1,17 +1,11 @@
 #include "src/solvers/steady_params.hpp"
 
-#include <sstream>
-
 #include "blocks/error.hpp"
 
 namespace hopf {
 
 void check(const SteadyParams& p) {
-  auto bad = [](const char* key, const auto& v, const char* allowed) {
-    std::ostringstream m;
-    m << "solver." << key << " = " << v << ": " << allowed;
-    throw Error(m.str());
-  };
+  auto bad = [](const char* key, const auto& v, const char* allowed) { param_error("solver", key, v, allowed); };
   if (!(p.cfl_start > 0.0)) bad("cfl_start", p.cfl_start, "must be positive");
   if (!(p.cfl_max >= p.cfl_start)) bad("cfl_max", p.cfl_max, "must be at least cfl_start");
   if (!(p.residual_drop > 0.0 && p.residual_drop <= 16.0)) bad("residual_drop", p.residual_drop, "must lie in (0, 16]");

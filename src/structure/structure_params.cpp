@@ -1,18 +1,12 @@
 #include "src/structure/structure_params.hpp"
 
 #include <cmath>
-#include <sstream>
-
 #include "blocks/error.hpp"
 
 namespace hopf {
 
 void check(const StructureParams& p) {
-  auto bad = [](const char* key, double v, const char* allowed) {
-    std::ostringstream m;
-    m << "structure." << key << " = " << v << ": " << allowed;
-    throw Error(m.str());
-  };
+  auto bad = [](const char* key, const auto& v, const char* allowed) { param_error("structure", key, v, allowed); };
   if (!(p.mu_s > 0.0)) bad("mu_s", p.mu_s, "the mass ratio must be positive");
   if (!(p.r_alpha > 0.0)) bad("r_alpha", p.r_alpha, "the radius of gyration must be positive");
   if (!(std::abs(p.x_alpha) < 2.0)) bad("x_alpha", p.x_alpha, "must lie in (-2, 2) semichords");
