@@ -47,6 +47,14 @@ cplx largest_entry(const Comm& comm, const VectorXd& P1, const VectorXd& P2) {
   return {v[0], v[1]};
 }
 
+// z = sys^-1 rhs from z = 0: Krylov on the whole bordered operator, BILU(0) + Schur preconditioner.
+KrylovResult solve_bordered(const BorderedSystem& sys, const VectorXd& rhs, VectorXd& z, const KrylovParams& kp,
+                            const Comm& comm) {
+  z = VectorXd::Zero(sys.size());
+  return krylov_solve([&](const VectorXd& x, VectorXd& y) { sys.apply(x, y); },
+                      [&](const VectorXd& r, VectorXd& q) { sys.precondition(r, q); }, rhs, z, kp, comm);
+}
+
 }  // namespace
 
 double hopf_residual(HopfProblem& pb, const HopfState& s, VectorXd* r1, VectorXd* r2, double* r3, double* r4) {
@@ -99,10 +107,8 @@ HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const 
     }
     const BorderedSystem sys(pb, s.mu, s.omega, s.P1, s.P2, opt);
     const VectorXd rhs = -sys.join(r1, r2, r3, r4);
-    VectorXd z = VectorXd::Zero(sys.size());
-    const KrylovResult kr = krylov_solve([&](const VectorXd& x, VectorXd& y) { sys.apply(x, y); },
-                                         [&](const VectorXd& r, VectorXd& q) { sys.precondition(r, q); }, rhs, z, kp,
-                                         pb.comm());
+    VectorXd z;
+    const KrylovResult kr = solve_bordered(sys, rhs, z, kp, pb.comm());
     res.linear_iterations += kr.iterations;
     VectorXd d1, d2;
     double dmu = 0, dw = 0;
@@ -160,10 +166,8 @@ PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, con
   for (int m = 1; m <= p.power_iterations; ++m) {
     // (Abar - i w_s I) P^m = x^{m-1}, in real form (eq. 29)
     const VectorXd rhs = sys.join(x1, x2, 0, 0);
-    VectorXd z = VectorXd::Zero(sys.size());
-    const KrylovResult kr = krylov_solve([&](const VectorXd& x, VectorXd& y) { sys.apply(x, y); },
-                                         [&](const VectorXd& r, VectorXd& q) { sys.precondition(r, q); }, rhs, z, kp,
-                                         pb.comm());
+    VectorXd z;
+    const KrylovResult kr = solve_bordered(sys, rhs, z, kp, pb.comm());
     pr.linear_iterations += kr.iterations;
     VectorXd P1, P2;
     double d0, d1;
