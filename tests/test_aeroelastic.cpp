@@ -125,7 +125,7 @@ TEST(Aeroelastic, HopfPointMatchesTheSpectrumAndThePaper) {
   const HopfResult r = solve_hopf(*s.pb, st, p);
   ASSERT_TRUE(r.converged) << r.reason;
   EXPECT_LE(r.residual_final, 1e-8 * r.residual_initial);
-  EXPECT_NEAR(st.mu, 1.6311, 0.05 * 1.6311);  // the paper's very coarse grid differs from ours in detail
+  EXPECT_NEAR(st.mu, 1.6311, 0.02 * 1.6311);  // measured 1.6236; the paper's grids differ from ours in detail
   // the eigenvalues of the dense exact A: the critical one on the axis at Ubar*, crossing with Ubar
   auto critical = [&](double ubar) {
     const Eigen::MatrixXd A = s.pb->dense_A(ubar);

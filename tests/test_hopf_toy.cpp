@@ -126,7 +126,9 @@ TEST(HopfToy, CoupledPointSatisfiesTheHopfEquationsWithEitherLeftHandSide) {
     EXPECT_LT(r.residual_final, 1e-10 * r.residual_initial) << lhs;
     EXPECT_GT(std::abs(s.mu - 3.25), 1e-4) << "the coupling should move the point";
     (std::string(lhs) == "exact" ? mu_ex : mu_mod) = s.mu;
-    if (std::string(lhs) == "exact") EXPECT_LT(r.iterations, 8) << "Newton with the exact A converges fast";
+    if (std::string(lhs) == "exact") {
+      EXPECT_LT(r.iterations, 8) << "Newton with the exact A converges fast";
+    }
   }
   EXPECT_NEAR(mu_mod, mu_ex, 1e-9 * mu_ex);  // same point, whatever drives the iteration
 }

@@ -1,9 +1,11 @@
 // The steady solver on the coarse NACA0012 grid: M = 0.8 at zero incidence converges by 10 orders
 // with zero lift, a symmetric solution and a shock near mid-chord on each surface; at 1.25 degrees
-// the lift does not depend on the number of ranks.
+// the lift does not depend on the number of ranks; subsonic drag (numerical entropy drag only) is
+// positive and falls under refinement.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "blocks/cmesh.hpp"
 #include "src/physics/loads.hpp"
@@ -27,9 +29,9 @@ struct SteadyRun {
   std::vector<WallPoint> cp;
 };
 
-SteadyRun solve(const Comm& comm, double alpha_deg, double drop) {
-  const Layout L(grid(4), comm.size());
-  Euler E(L, comm, config(0.8, alpha_deg));
+SteadyRun solve(const Comm& comm, double alpha_deg, double drop, double mach = 0.8, int stride = 4) {
+  const Layout L(grid(stride), comm.size());
+  Euler E(L, comm, config(mach, alpha_deg));
   Field w = E.make_field();
   E.fill(w, E.config().inf);
   SteadyParams p;
@@ -82,4 +84,21 @@ TEST(Steady, LiftIndependentOfRankCount) {
   EXPECT_GT(ser.loads.CL, 0.2);
   EXPECT_NEAR(par.loads.CL, ser.loads.CL, 1e-10 * ser.loads.CL);
   EXPECT_NEAR(par.loads.CD, ser.loads.CD, 1e-9 * ser.loads.CD);
+}
+
+// Subsonic Euler flow has no drag: what the scheme gives is the entropy its dissipation makes, which
+// is positive and falls with the grid (measured at M = 0.5, 1.25 deg: 0.083, 0.035, 0.012 on the very
+// coarse, coarse, medium grids; 0.004 on fine). The paper's wall extrapolation (3 p_0 - p_1) / 2 failed
+// this: negative drag (thrust) of -0.004 to -0.007 on the medium and fine grids.
+TEST(Steady, SubsonicDragPositiveAndFallingWithTheGrid) {
+  const Comm comm;
+  double previous = 1.0;
+  for (int stride : {8, 4, 2}) {
+    const SteadyRun r = solve(comm, 1.25, 10.0, 0.5, stride);
+    EXPECT_TRUE(r.res.converged) << r.res.reason;
+    if (comm.root()) std::printf("stride %d: CD %.5f\n", stride, r.loads.CD);
+    EXPECT_GT(r.loads.CD, 0.0) << "stride " << stride;
+    EXPECT_LT(r.loads.CD, 0.6 * previous) << "stride " << stride;
+    previous = r.loads.CD;
+  }
 }

@@ -42,7 +42,7 @@ AeroelasticProblem::AeroelasticProblem(Euler& E, const StructureModel& S, const 
   set_structure(Eigen::Vector4d::Zero());
   // A_sf: exact derivatives of C_l, C_m with respect to the two cells beside each wall face
   dCl_ = VectorXd::Zero(nf), dCm_ = VectorXd::Zero(nf);
-  const double g = E_.config().gamma, pinf = E_.config().inf[3];
+  const double pinf = E_.config().inf[3];
   const StructureParams& sp = S_.params();
   for (const Euler::WallFace& wf : E_.wall_faces()) {
     const Euler::Face& f = E_.faces()[wf.face];
@@ -51,7 +51,7 @@ AeroelasticProblem::AeroelasticProblem(Euler& E, const StructureModel& S, const 
       a[v] = Dual<8>::seed(w0_.data()[E_.cell_slot()[wf.cell0] * 4 + v], v);
       b[v] = Dual<8>::seed(w0_.data()[E_.cell_slot()[wf.cell1] * 4 + v], 4 + v);
     }
-    const Dual<8> dp = wall_pressure(a, b, g) - pinf;
+    const Dual<8> dp = E_.wall_pressure(wf, a, b) - pinf;
     const Dual<8> fx = -dp * (wf.sign * f.nx * f.S), fy = -dp * (wf.sign * f.ny * f.S);
     const Dual<8> cl = (-fx * std::sin(alpha_inf_) + fy * std::cos(alpha_inf_)) / 0.5;
     const Dual<8> cm = -((f.mx - sp.x_ea) * fy - (f.my - sp.y_ea) * fx) / 0.5;

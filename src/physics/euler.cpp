@@ -166,6 +166,16 @@ Cons<T> Euler::face_flux(const Face& f, const std::array<Cons<T>, 4>& w) const {
   return F;
 }
 
+template <class T>
+T Euler::wall_pressure(const WallFace& wf, const Cons<T>& w0, const Cons<T>& w1) const {
+  const Face& f = faces_[wf.face];
+  // stencil along the wall normal, either side: cell 1, cell 0 | cell 0, cell 1 (the wall side mirrored)
+  const Cons<T> F = face_flux(f, std::array<Cons<T>, 4>{w1, w0, w0, w1});
+  return (F[1] * f.nx + F[2] * f.ny) / f.S;
+}
+template double Euler::wall_pressure(const WallFace&, const Cons<double>&, const Cons<double>&) const;
+template Dual<8> Euler::wall_pressure(const WallFace&, const Cons<Dual<8>>&, const Cons<Dual<8>>&) const;
+
 void Euler::residual(Field& w, Field& R) const {
   exchange_halo(halo_, w);
   std::fill(R.data(), R.data() + R.slots() * 4, 0.0);

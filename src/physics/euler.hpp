@@ -79,12 +79,17 @@ class Euler {
   void gather(const Field& f, double* v) const;
   void scatter(const double* v, Field& f) const;
 
-  // Local cells' wall pressure p_w = (3 p_0 - p_1) / 2 from the two cells beside each wall face.
+  // The wall faces of the local cells, each with the two cells beside it along the wall normal.
   struct WallFace {
     int face, cell0, cell1;  // face index, local cell ids at depth 0 and 1
     double sign;             // +1 when the face normal points into the fluid
   };
   const std::vector<WallFace>& wall_faces() const { return walls_; }
+  // The scheme's own wall pressure: the normal momentum flux per unit length of the slip-wall face's
+  // mirrored Riemann problem (the same number the residual uses), from the conserved states of the
+  // two cells beside the face (its whole stencil). T = double or Dual<8> (seeds of w0 then w1).
+  template <class T>
+  T wall_pressure(const WallFace& wf, const Cons<T>& w0, const Cons<T>& w1) const;
 
  private:
   template <class T>

@@ -24,14 +24,14 @@ std::array<double, 3> ordered_sum(const Comm& comm, const std::vector<double>& l
 }  // namespace
 
 Loads compute_loads(const Euler& E, const Field& w, double alpha_inf, double x_ea, double y_ea) {
-  const double g = E.config().gamma, pinf = E.config().inf[3];
+  const double pinf = E.config().inf[3];
   std::vector<double> parts;
   for (const Euler::WallFace& wf : E.wall_faces()) {
     const Euler::Face& f = E.faces()[wf.face];
     Cons<double> w0, w1;
     for (int v = 0; v < 4; ++v)
       w0[v] = w.data()[E.cell_slot()[wf.cell0] * 4 + v], w1[v] = w.data()[E.cell_slot()[wf.cell1] * 4 + v];
-    const double dp = wall_pressure(w0, w1, g) - pinf;
+    const double dp = E.wall_pressure(wf, w0, w1) - pinf;
     // pressure pushes the body along minus its outward normal (the normal into the fluid)
     const double dfx = -dp * wf.sign * f.nx * f.S, dfy = -dp * wf.sign * f.ny * f.S;
     const double key = 2.0 * E.cell_global()[wf.cell0] + (wf.sign > 0 ? 0 : 1);
@@ -47,7 +47,7 @@ Loads compute_loads(const Euler& E, const Field& w, double alpha_inf, double x_e
 }
 
 std::vector<WallPoint> wall_cp(const Euler& E, const Field& w) {
-  const double g = E.config().gamma, pinf = E.config().inf[3];
+  const double pinf = E.config().inf[3];
   std::vector<double> local;
   for (const Euler::WallFace& wf : E.wall_faces()) {
     const Euler::Face& f = E.faces()[wf.face];
@@ -55,7 +55,7 @@ std::vector<WallPoint> wall_cp(const Euler& E, const Field& w) {
     for (int v = 0; v < 4; ++v)
       w0[v] = w.data()[E.cell_slot()[wf.cell0] * 4 + v], w1[v] = w.data()[E.cell_slot()[wf.cell1] * 4 + v];
     // order key: the global id of the wall cell follows the C round the airfoil
-    local.insert(local.end(), {f.mx, f.my, (wall_pressure(w0, w1, g) - pinf) / 0.5, double(E.cell_global()[wf.cell0])});
+    local.insert(local.end(), {f.mx, f.my, (E.wall_pressure(wf, w0, w1) - pinf) / 0.5, double(E.cell_global()[wf.cell0])});
   }
   const std::vector<double> all = E.comm().gather_root(local);
   std::vector<WallPoint> out;

@@ -1,6 +1,8 @@
 #pragma once
-// Aerodynamic loads from the wall pressures: p_w = (3 p_0 - p_1) / 2 from the two cells beside each
-// wall face (a linear combination of the two wall-adjacent cells, as the paper's section IV);
+// Aerodynamic loads from the wall pressures p_w = Euler::wall_pressure: the pressure of the scheme's
+// slip-wall flux (a function of the two cells beside each wall face, as the paper's section IV asks),
+// so the loads are the momentum the residual takes from the fluid. (The paper's linear extrapolation
+// (3 p_0 - p_1) / 2 carried a spurious drag of ~40 counts in subsonic flow here: README.)
 // C_l = L / (1/2 rho U^2 c) normal to the free stream, positive up; C_d along it;
 // C_m about the elastic axis (x_ea, y_ea), nose-up positive (DESIGN.md s1). rho = U = c = 1 here.
 #include <vector>
@@ -17,11 +19,6 @@ struct WallPoint {
   double x, y, cp;
   int global_face;  // for ordering round the airfoil
 };
-
-template <class T>
-T wall_pressure(const Cons<T>& w0, const Cons<T>& w1, double gamma) {
-  return 1.5 * to_prim(w0, gamma)[3] - 0.5 * to_prim(w1, gamma)[3];
-}
 
 // Sums over all ranks. alpha_inf: free-stream direction (radians); (x_ea, y_ea): the moment axis.
 Loads compute_loads(const Euler& E, const Field& w, double alpha_inf, double x_ea, double y_ea);
