@@ -177,6 +177,16 @@ Case read_case(const std::string& path) {
   r.get("hopf", "power_iterations", c.hopf.power_iterations);
   r.get("hopf", "omit_upper", c.hopf.omit_upper);
   r.get("hopf", "omit_lower", c.hopf.omit_lower);
+  r.get("march", "dt", c.march.dt);
+  r.get("march", "inner_drop", c.march.inner_drop);
+  r.get("march", "max_inner", c.march.max_inner);
+  r.get("march", "pseudo_cfl", c.march.pseudo_cfl);
+  r.get("march", "linear_tolerance", c.march.linear_tolerance);
+  r.get("march", "pitch_deg", c.march.pitch_deg);
+  r.get("march", "cycles", c.march.cycles);
+  r.get("march", "period_omega", c.march.period_omega);
+  r.get("march", "fit_skip_cycles", c.march.fit_skip_cycles);
+  r.get("march", "bracket_width", c.march.bracket_width);
   r.reject_unknown();
   const fs::path dir = fs::path(path).parent_path();
   if (!c.coordinates.empty() && fs::path(c.coordinates).is_relative()) c.coordinates = (dir / c.coordinates).string();
@@ -196,6 +206,7 @@ void check_case(const Case& c) {
   check(c.solver);
   check(c.sweep);
   check(c.hopf);
+  check(c.march);
   if (c.partition.subblocks_per_rank < 1) throw Error("mesh.subblocks_per_rank must be at least 1");
 }
 
@@ -229,6 +240,10 @@ std::string Case::echo() const {
     << "\"\nlinear_tolerance = " << hopf.linear_tolerance << "\nmax_linear_iterations = " << hopf.max_linear_iterations
     << "\nkrylov = \"" << hopf.krylov << "\"\npower_iterations = " << hopf.power_iterations
     << "\nomit_upper = " << (hopf.omit_upper ? "true" : "false") << "\nomit_lower = " << (hopf.omit_lower ? "true" : "false") << "\n";
+  s << "[march]\ndt = " << march.dt << "\ninner_drop = " << march.inner_drop << "\nmax_inner = " << march.max_inner
+    << "\npseudo_cfl = " << march.pseudo_cfl << "\nlinear_tolerance = " << march.linear_tolerance
+    << "\npitch_deg = " << march.pitch_deg << "\ncycles = " << march.cycles << "\nperiod_omega = " << march.period_omega
+    << "\nfit_skip_cycles = " << march.fit_skip_cycles << "\nbracket_width = " << march.bracket_width << "\n";
   return s.str();
 }
 

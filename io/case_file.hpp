@@ -8,6 +8,7 @@
 #include "blocks/partition.hpp"
 #include "src/hopf/hopf_params.hpp"
 #include "src/hopf/sweep_params.hpp"
+#include "src/march/march_params.hpp"
 #include "src/physics/flow_params.hpp"
 #include "src/solvers/steady_params.hpp"
 #include "src/structure/structure_params.hpp"
@@ -29,6 +30,7 @@ struct Case {
   SteadyParams solver;               // [solver]
   SweepParams sweep;                 // [sweep]
   HopfParams hopf;                   // [hopf]
+  MarchParams march;                 // [march]
 
   std::string echo() const;  // the effective values, as TOML
 };

@@ -30,6 +30,7 @@ hopf_test(test_steady SOURCES test_steady.cpp RANKS 1 2 3 LIBS hopf_core)
 hopf_test(test_hopf_toy SOURCES test_hopf_toy.cpp RANKS 1 2 3 LIBS hopf_core)
 hopf_test(test_structure SOURCES test_structure.cpp RANKS 1 LIBS hopf_core)
 hopf_test(test_aeroelastic SOURCES test_aeroelastic.cpp RANKS 1 2 LIBS hopf_core)
+hopf_test(test_march SOURCES test_march.cpp RANKS 2 LIBS hopf_core)
 hopf_test(test_io SOURCES test_case_file.cpp test_plot3d.cpp RANKS 1 LIBS hopf_io)
 
 # The command line: bad input gives one clear line and a non-zero exit; good input writes results.

@@ -44,7 +44,9 @@ expect_error "unknown level" "unknown grid level 'ultra'" "$hopf" mesh "$root/ca
 expect_error "missing Plot3D" "cannot open" "$hopf" mesh "$work/noplot3d.toml" --out "$work/res"
 expect_error "truncated Plot3D" "truncated" "$hopf" mesh "$work/trunc.toml" --out "$work/res"
 expect_error "unknown option" "" "$hopf" mesh "$root/cases/naca0012_light.toml" --colour red
-expect_error "not built yet" "not built yet" "$hopf" march "$root/cases/naca0012_light.toml" --ubar 1 --out "$work/res"
+expect_error "march without Ubar" "--ubar must be given" "$hopf" march "$root/cases/naca0012_light.toml" --out "$work/res"
+expect_error "march bad bracket" "--bracket '2,1'" "$hopf" march "$root/cases/naca0012_light.toml" --bracket 2,1 --out "$work/res"
+expect_error "march bad dt" "march.dt = -1" "$hopf" march "$root/cases/naca0012_light.toml" --ubar 1.6 --dt -1 --out "$work/res"
 sum_after=$(cd "$work/res" && sha256sum grid.xyz summary.json)
 [ "$sum_before" = "$sum_after" ] && ok || bad "earlier results changed"
 
@@ -78,6 +80,22 @@ grep -q '"eigenvalues"' "$work/sp/summary.json" && ok || bad "spectrum summary l
 # the leading eigenvalue sits on the imaginary axis at the Hopf point
 lead=$(grep -A2 '"eigenvalues"' "$work/sp/summary.json" | tail -1 | tr -d ' [,')
 awk -v x="$lead" 'BEGIN { exit !(x < 1e-6 && x > -1e-6) }' && ok || bad "leading eigenvalue real part $lead is not ~0 at Ubar*"
+# hopf march: one response, then the bisection; the time-marching flutter speed is the Hopf point's
+"$hopf" march "$root/cases/naca0012_light.toml" --level vcoarse --mach 0.5 --ubar "$ubar" --cycles 3 --out "$work/mr" \
+  >"$work/log" 2>&1 || { bad "march run failed"; tail -5 "$work/log"; }
+for f in summary.json history.csv response.png; do [ -s "$work/mr/$f" ] || bad "march did not write $f"; done
+for key in mach ubar dt steps_per_cycle cycles growth_rate frequency wall_s; do
+  grep -q "\"$key\":" "$work/mr/summary.json" && ok || bad "march summary lacks $key"
+done
+head -1 "$work/mr/history.csv" | grep -q "^t,h,alpha,CL,CM" && ok || bad "history.csv header"
+grep -q "step .* t .* alpha .* inner" "$work/log" && ok || bad "march printed no progress lines"
+lo=$(awk -v u="$ubar" 'BEGIN { print 0.95 * u }'); hi=$(awk -v u="$ubar" 'BEGIN { print 1.05 * u }')
+"$hopf" march "$root/cases/naca0012_light.toml" --level vcoarse --mach 0.5 --bracket "$lo,$hi" --cycles 3 --out "$work/mb" \
+  >"$work/log" 2>&1 || { bad "march --bracket failed"; tail -5 "$work/log"; }
+uf=$(sed -n 's/.*"ubar_flutter": \([0-9.e+-]*\).*/\1/p' "$work/mb/summary.json")
+awk -v a="$uf" -v b="$ubar" 'BEGIN { exit !(a > 0.995 * b && a < 1.005 * b) }' && ok \
+  || bad "time-marching flutter speed $uf is not the Hopf point $ubar within 0.5%"
+grep -q '"runs": ' "$work/mb/summary.json" && ok || bad "bracket summary lacks runs"
 "$hopf" export "$root/cases/naca0012_light.toml" --level vcoarse --mach 0.5 --out "$work/ex" >"$work/log" 2>&1 \
   || { bad "export run failed"; tail -5 "$work/log"; }
 for f in A.mtx Abar.mtx hopf_system.mtx hopf_rhs.mtx summary.json; do [ -s "$work/ex/$f" ] || bad "export did not write $f"; done

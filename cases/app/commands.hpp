@@ -11,7 +11,7 @@ namespace hopf {
 struct Options {
   std::string command, case_path, out;
   std::optional<std::string> level, mach_list;
-  std::optional<double> mach, alpha_deg, ubar, shift;
+  std::optional<double> mach, alpha_deg, ubar, shift, dt;
   std::optional<int> cycles, count;
   std::optional<std::string> bracket;
   bool restart = false;
@@ -26,5 +26,6 @@ int run_point(const Options& o, const Comm& comm);
 int run_spectrum(const Options& o, const Comm& comm);
 int run_export(const Options& o, const Comm& comm);
 int run_sweep(const Options& o, const Comm& comm);
+int run_march(const Options& o, const Comm& comm);
 
 }  // namespace hopf

@@ -42,7 +42,7 @@ const Command kCommands[] = {
     {"steady", "Steady Euler solution at one Mach number and incidence", nullptr},
     {"point", "Steady state, then the Hopf (flutter) point at one Mach number", nullptr},
     {"sweep", "Flutter boundary over a Mach list, with continuation and checkpoints", nullptr},
-    {"march", "Coupled time-marching response at a given Ubar (or a bisection on Ubar)", "issue 6 (time marching)"},
+    {"march", "Coupled time-marching response at a given Ubar (or a bisection on Ubar)", nullptr},
     {"spectrum", "Eigenvalues of the coupled Jacobian nearest the imaginary axis", nullptr},
     {"export", "Jacobians and the Hopf system as MatrixMarket files", nullptr},
 };
@@ -69,8 +69,9 @@ int main(int argc, char** argv) {
   sub["steady"]->add_option("--alpha", o.alpha_deg, "incidence in degrees (default: the case file's)");
   sub["sweep"]->add_option("--mach", o.mach_list, "Mach list: 0.5:0.95:0.05 or 0.8,0.81,0.82");
   sub["sweep"]->add_flag("--restart", o.restart, "continue after the last point of DIR/checkpoint.h5");
-  sub["march"]->add_option("--ubar", o.ubar, "reduced velocity Ubar")->required();
-  sub["march"]->add_option("--cycles", o.cycles, "pitch cycles to march (default 4)");
+  sub["march"]->add_option("--ubar", o.ubar, "reduced velocity Ubar (not with --bracket)");
+  sub["march"]->add_option("--cycles", o.cycles, "cycles of 2 pi / march.period_omega to march (default march.cycles = 4)");
+  sub["march"]->add_option("--dt", o.dt, "real time step in U t / c (default march.dt = 0.125)");
   sub["march"]->add_option("--bracket", o.bracket, "LO,HI: bisect on Ubar for the flutter speed");
   sub["spectrum"]->add_option("--ubar", o.ubar, "reduced velocity Ubar")->required();
   sub["spectrum"]->add_option("--count", o.count, "eigenvalues to report (default 10)");
@@ -95,7 +96,7 @@ int main(int argc, char** argv) {
     if (o.command == c.name && c.issue) {
       if (comm.root())
         std::cerr << "hopf " << c.name << ": not built yet; it arrives with " << c.issue
-                  << ". Available now: hopf mesh, steady, point, sweep, spectrum, export.\n";
+                  << ". Available now: hopf mesh, steady, point, sweep, march, spectrum, export.\n";
       return 3;
     }
   try {
@@ -105,6 +106,7 @@ int main(int argc, char** argv) {
     if (o.command == "spectrum") return hopf::run_spectrum(o, comm);
     if (o.command == "export") return hopf::run_export(o, comm);
     if (o.command == "sweep") return hopf::run_sweep(o, comm);
+    if (o.command == "march") return hopf::run_march(o, comm);
   } catch (const hopf::Error& e) {
     // Input errors are found identically on every rank before any collective work: report once.
     if (comm.root()) std::cerr << "hopf " << o.command << ": " << e.what() << "\n";

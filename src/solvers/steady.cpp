@@ -3,10 +3,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "src/linalg/bilu0.hpp"
-#include "src/linalg/krylov.hpp"
-#include "src/linalg/operator.hpp"
 #include "src/physics/loads.hpp"
+#include "src/solvers/implicit.hpp"
 
 namespace hopf {
 
@@ -18,8 +16,6 @@ double residual_norm(const Euler& E, Field& w, Field& R) {
   return std::sqrt(E.comm().sum(s));
 }
 
-namespace {
-
 bool physical(const Euler& E, const Field& w) {
   bool ok = true;
   for (size_t c : E.cell_slot()) {
@@ -30,8 +26,6 @@ bool physical(const Euler& E, const Field& w) {
   }
   return !E.comm().any(!ok);
 }
-
-}  // namespace
 
 double freestream_residual(const Euler& E) {
   Field w = E.make_field(), R = E.make_field();
@@ -46,14 +40,9 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
   SteadyResult res;
   Field R = E.make_field();
   const int n = E.local_cells() * 4;
-  BlockMatrix<4> M = E.pattern_modified();
-  BlockMatrix<4> Aex = p.newton_krylov ? E.pattern_exact() : BlockMatrix<4>{};
-  std::vector<double> dt;
+  ImplicitSystem sys(E, p);
+  std::vector<double> D;
   Eigen::VectorXd b(n), x(n), wv(n);
-  KrylovParams kp;
-  kp.method = p.krylov;
-  kp.rtol = p.linear_tolerance;
-  kp.max_iterations = p.max_linear_iterations;
   E.config().muscl.first_order = second_order ? p.first_order_steps > 0 : true;
   const double alpha_inf = std::atan2(E.config().inf[2], E.config().inf[1]);
   auto update_vortex = [&] {  // lagged by one step: the far field follows the current lift
@@ -85,33 +74,10 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
       if (!p.polish || !progressing || ++polished > 10) break;
     }
     const double cfl = std::min(p.cfl_max, cfl_scale * p.cfl_start * std::max(1.0, r_ref / rnorm));
-    // M = I / dt - Abar
-    E.jacobian_modified(w, M);
-    E.local_timestep(w, cfl, dt);
-    for (int r = 0; r < M.rows; ++r) {
-      M.val[M.diag[r]] *= -1.0;
-      M.val[M.diag[r]].diagonal().array() += 1.0 / dt[r];
-      for (int k = M.row_ptr[r]; k < M.row_ptr[r + 1]; ++k)
-        if (k != M.diag[r]) M.val[k] *= -1.0;
-    }
-    BILU0<4> ilu(M);
-    // The operator: the same modified-order matrix, or the exact Jacobian (Newton-Krylov with the
-    // modified-order matrix as preconditioner only).
-    if (p.newton_krylov) {
-      E.jacobian_exact(w, Aex);
-      for (int r = 0; r < Aex.rows; ++r) {
-        for (int k = Aex.row_ptr[r]; k < Aex.row_ptr[r + 1]; ++k) Aex.val[k] *= -1.0;
-        Aex.val[Aex.diag[r]].diagonal().array() += 1.0 / dt[r];
-      }
-    }
-    MatrixOperator<4> op(p.newton_krylov ? Aex : M, E.halo(), E.cell_slot(), E.make_field());
-    auto prec = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) {
-      z.resize(r.size());
-      ilu.apply(r.data(), z.data());
-    };
+    E.local_timestep(w, cfl, D);
+    for (double& d : D) d = 1.0 / d;  // D = I / dt
     E.gather(R, b.data());
-    x.setZero();
-    const KrylovResult kr = krylov_solve(op, prec, b, x, kp, E.comm());
+    const KrylovResult kr = sys.solve(E, w, D, b, x);
     res.linear_iterations += kr.iterations;
     // update, with a retry at a smaller CFL when the state turns unphysical
     Field wnew = w;

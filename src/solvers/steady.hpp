@@ -42,6 +42,9 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
 // |R| of the uniform free stream on this grid: the scale of a steady solve from scratch.
 double freestream_residual(const Euler& E);
 
+// Density and pressure positive in every cell of every rank. Collective.
+bool physical(const Euler& E, const Field& w);
+
 // |R| as the solver measures it: the 2-norm over all cells and the four equations.
 double residual_norm(const Euler& E, Field& w, Field& R);
 

@@ -1,0 +1,28 @@
+#pragma once
+// The linear system of one implicit (pseudo-)time step, (D - A(w)) x = b on this rank's cells, with D
+// diagonal per cell: D_i = 1 / dt_i for the steady solver, D_i = 1 / dtau_i + a_0 / dt for dual time
+// stepping. The Krylov operator is the exact Jacobian (Newton-Krylov, SteadyParams::newton_krylov) or
+// the modified-order Abar; BILU(0) of D - Abar preconditions either (paper section II).
+#include <Eigen/Dense>
+#include <vector>
+
+#include "src/linalg/krylov.hpp"
+#include "src/physics/euler.hpp"
+#include "src/solvers/steady_params.hpp"
+
+namespace hopf {
+
+class ImplicitSystem {
+ public:
+  ImplicitSystem(const Euler& E, const SteadyParams& p);
+  // Assembles the matrices at w (and the grid E holds), then solves from x = 0. Collective.
+  KrylovResult solve(const Euler& E, Field& w, const std::vector<double>& D, const Eigen::VectorXd& b,
+                     Eigen::VectorXd& x);
+
+ private:
+  bool newton_krylov_;
+  KrylovParams kp_;
+  BlockMatrix<4> M_, A_;
+};
+
+}  // namespace hopf
