@@ -1,6 +1,8 @@
 // hopf march: coupled time-marching responses at one Ubar, or a bisection on Ubar for the flutter speed
 // (DESIGN.md s8, s10).
+#include <algorithm>
 #include <chrono>
+#include <fstream>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +13,7 @@
 #include "cases/app/aeroelastic_setup.hpp"
 #include "io/output.hpp"
 #include "src/march/response_fit.hpp"
+#include "src/hopf/sweep_params.hpp"
 #include "src/march/time_march.hpp"
 
 namespace hopf {
@@ -99,6 +102,129 @@ std::vector<PlotSpec> response_plot(const std::vector<Response>& runs, const std
 
 }  // namespace
 
+namespace {
+
+struct BoundaryPoint {
+  double mach, ubar, omega;
+};
+
+// The converged points of a hopf sweep boundary.csv (columns by name).
+std::vector<BoundaryPoint> read_boundary(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error("--check '" + path + "': cannot open");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> cols;
+  {
+    std::istringstream h(line);
+    for (std::string c; std::getline(h, c, ',');) cols.push_back(c);
+  }
+  auto col = [&](const char* name) {
+    for (size_t k = 0; k < cols.size(); ++k)
+      if (cols[k] == name) return int(k);
+    throw Error("--check '" + path + "': no column '" + name + "' (not a hopf sweep boundary.csv)");
+  };
+  const int cm = col("mach"), cu = col("ubar"), co = col("omega"), cc = col("converged");
+  std::vector<BoundaryPoint> pts;
+  for (int row = 2; std::getline(in, line); ++row) {
+    std::vector<double> v;
+    std::istringstream r(line);
+    for (std::string f; std::getline(r, f, ',');) {
+      try {
+        v.push_back(std::stod(f));
+      } catch (...) {
+        throw Error("--check '" + path + "': line " + std::to_string(row) + ": '" + f + "' is not a number");
+      }
+    }
+    if (int(v.size()) != int(cols.size()))
+      throw Error("--check '" + path + "': line " + std::to_string(row) + " has " + std::to_string(v.size()) +
+                  " fields, the header " + std::to_string(cols.size()));
+    if (v[cc] == 1 && v[cu] > 0 && v[co] > 0) pts.push_back({v[cm], v[cu], v[co]});
+  }
+  if (pts.empty()) throw Error("--check '" + path + "': no converged point");
+  return pts;
+}
+
+// Time-marching responses either side of a computed boundary: the paper's Figs. 9 and 11.
+int run_check(const Options& o, const Comm& comm, Case c) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<BoundaryPoint> all = read_boundary(*o.check);
+  const double margin = o.margin.value_or(0.05);
+  if (!(margin > 0 && margin < 0.5)) throw Error("--margin " + std::to_string(margin) + ": must be in (0, 0.5)");
+  std::vector<BoundaryPoint> at;
+  if (o.check_mach) {
+    for (double m : parse_mach_list(*o.check_mach)) {
+      auto it = std::find_if(all.begin(), all.end(), [&](const BoundaryPoint& p) { return std::abs(p.mach - m) < 1e-9; });
+      if (it == all.end()) throw Error("--check-mach: M = " + std::to_string(m) + " is not a converged point of " + *o.check);
+      at.push_back(*it);
+    }
+  } else {
+    const size_t n = std::min<size_t>(5, all.size());
+    for (size_t k = 0; k < n; ++k) at.push_back(all[n == 1 ? 0 : k * (all.size() - 1) / (n - 1)]);
+  }
+  if (comm.root()) std::cout << c.echo() << std::flush;
+  if (comm.root()) prepare_output_dir(o.out);
+  struct Row {
+    BoundaryPoint b;
+    double ubar;
+    Response r;
+  };
+  std::vector<Row> rows;
+  std::shared_ptr<Layout> layout;
+  for (const BoundaryPoint& b : at) {
+    c.flow.mach = b.mach;
+    c.march.period_omega = b.omega;
+    const int per_cycle = int(std::lround(2 * M_PI / b.omega / c.march.dt));
+    if (comm.root()) std::printf("check at M = %g: Hopf Ubar = %.6f, omega = %.6f\n", b.mach, b.ubar, b.omega);
+    AeroSetup s = setup_aeroelastic(c, comm, false, nullptr, layout);
+    layout = s.layout;
+    const Field w0 = *s.w0;
+    for (double f : {1 - margin, 1 + margin})
+      rows.push_back({b, f * b.ubar, respond(s, w0, f * b.ubar, per_cycle * c.march.cycles, per_cycle, comm)});
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!comm.root()) return 0;
+  const fs::path dir(o.out);
+  int agree = 0, failed = 0;
+  write_file_atomic((dir / "check.csv").string(), [&](std::ostream& f) {
+    f.precision(10);
+    f << "mach,ubar_hopf,omega_hopf,ubar,growth_rate,frequency,stable,agrees_with_hopf,fit_ok\n";
+    for (const Row& r : rows) {
+      const bool ok = r.r.run.ok && r.r.fit.ok, stable = r.r.fit.growth_rate < 0;
+      const bool agrees = ok && stable == (r.ubar < r.b.ubar);
+      agree += agrees, failed += !ok;
+      f << r.b.mach << "," << r.b.ubar << "," << r.b.omega << "," << r.ubar << "," << r.r.fit.growth_rate << ","
+        << r.r.fit.frequency << "," << stable << "," << agrees << "," << ok << "\n";
+    }
+  });
+  Series line{"Hopf boundary (" + c.level + " grid)", {}, {}, "linespoints"};
+  for (const BoundaryPoint& b : all) line.x.push_back(b.mach), line.y.push_back(b.ubar);
+  Series st{"time marching: decays", {}, {}, "points pt 6 ps 2"}, un{"time marching: grows", {}, {}, "points pt 2 ps 2"};
+  for (const Row& r : rows)
+    if (r.r.fit.ok) (r.r.fit.growth_rate < 0 ? st : un).x.push_back(r.b.mach), (r.r.fit.growth_rate < 0 ? st : un).y.push_back(r.ubar);
+  std::ostringstream title;
+  title << "NACA0012, mu_s = " << c.structure.mu_s << ": Hopf boundary and time-marching responses at (1 -+ " << margin
+        << ") Ubar";
+  plot_png((dir / "check.png").string(), PlotSpec{title.str(), "Mach", "Ubar", {line, st, un}});
+  nlohmann::json list = nlohmann::json::array();
+  for (const Row& r : rows) {
+    nlohmann::json e = run_json(r.r);
+    e["mach"] = r.b.mach, e["ubar_hopf"] = r.b.ubar, e["omega_hopf"] = r.b.omega;
+    list.push_back(e);
+  }
+  write_json((dir / "summary.json").string(), {{"command", "march"}, {"mode", "check"}, {"case", c.path},
+                                              {"level", c.level}, {"boundary", *o.check}, {"margin", margin},
+                                              {"dt", c.march.dt}, {"cycles", c.march.cycles}, {"ranks", comm.size()},
+                                              {"responses", list}, {"agreeing", agree}, {"failed", failed},
+                                              {"wall_s", wall_s}});
+  std::printf("hopf march --check: %d of %zu responses agree with the Hopf boundary (decay below, growth above), "
+              "%d failed; wrote %s/check.csv, check.png, summary.json (%.1f s)\n",
+              agree, rows.size(), failed, o.out.c_str(), wall_s);
+  return agree == int(rows.size()) ? 0 : 1;
+}
+
+}  // namespace
+
 int run_march(const Options& o, const Comm& comm) {
   const auto t0 = std::chrono::steady_clock::now();
   Case c = load_case(o);
@@ -108,6 +234,10 @@ int run_march(const Options& o, const Comm& comm) {
     check(c.march);
   } catch (const Error& e) {
     throw Error(std::string("command line: ") + e.what());
+  }
+  if (o.check) {
+    if (o.bracket || o.ubar) throw Error("--check runs its own Ubar values: leave out --ubar and --bracket");
+    return run_check(o, comm, c);
   }
   double lo = 0, hi = 0;
   if (o.bracket) {

@@ -13,7 +13,8 @@ struct Options {
   std::optional<std::string> level, mach_list;
   std::optional<double> mach, alpha_deg, ubar, shift, dt;
   std::optional<int> cycles, count;
-  std::optional<std::string> bracket;
+  std::optional<std::string> bracket, check, check_mach;
+  std::optional<double> margin;
   bool restart = false;
 };
 

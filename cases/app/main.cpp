@@ -73,6 +73,9 @@ int main(int argc, char** argv) {
   sub["march"]->add_option("--cycles", o.cycles, "cycles of 2 pi / march.period_omega to march (default march.cycles = 4)");
   sub["march"]->add_option("--dt", o.dt, "real time step in U t / c (default march.dt = 0.125)");
   sub["march"]->add_option("--bracket", o.bracket, "LO,HI: bisect on Ubar for the flutter speed");
+  sub["march"]->add_option("--check", o.check, "BOUNDARY.csv of hopf sweep: responses either side of it (Figs. 9, 11)");
+  sub["march"]->add_option("--check-mach", o.check_mach, "with --check: the Mach numbers (default: 5 of the boundary's points)");
+  sub["march"]->add_option("--margin", o.margin, "with --check: responses at (1 -+ MARGIN) Ubar of the boundary (default 0.05)");
   sub["spectrum"]->add_option("--ubar", o.ubar, "reduced velocity Ubar")->required();
   sub["spectrum"]->add_option("--count", o.count, "eigenvalues to report (default 10)");
   sub["spectrum"]->add_option("--shift", o.shift, "grids over 6000 unknowns: eigenvalues nearest i*SHIFT (default hopf.omega_start)");

@@ -236,6 +236,15 @@ struct FaceBlocks {
   std::array<BlockMatrix<4>::Block, 4> D;
 };
 
+// Per-face scratch, kept between calls: a fresh megabyte-sized vector per Jacobian cost as much as the
+// Jacobian itself on the coarse grid (page faults and zeroing; measured with perf in hopf march).
+std::vector<FaceBlocks>& face_scratch(size_t faces) {
+  thread_local std::vector<FaceBlocks> fb;
+  fb.resize(faces);
+  for (FaceBlocks& b : fb) b.n = 0;
+  return fb;
+}
+
 // Adds the faces' blocks to each cell's row in the cell's fixed face order (bitwise the same on any
 // number of ranks): low faces with +1/vol, high faces with -1/vol.
 void assemble(BlockMatrix<4>& A, const std::vector<FaceBlocks>& fb, const std::vector<std::array<int, 4>>& cell_faces,
@@ -255,7 +264,7 @@ void Euler::jacobian_exact(Field& w, BlockMatrix<4>& A) const {
   exchange_halo(halo_, w);
   const double* W = w.data();
   using D16 = Dual<16>;
-  std::vector<FaceBlocks> fb(faces_.size());
+  std::vector<FaceBlocks>& fb = face_scratch(faces_.size());
   for (size_t n = 0; n < faces_.size(); ++n) {
     const Face& f = faces_[n];
     if (f.left < 0 && f.right < 0) continue;
@@ -284,7 +293,7 @@ void Euler::jacobian_modified(Field& w, BlockMatrix<4>& A) const {
   const double* W = w.data();
   using D8 = Dual<8>;
   const double g = cfg_.gamma;
-  std::vector<FaceBlocks> fb(faces_.size());
+  std::vector<FaceBlocks>& fb = face_scratch(faces_.size());
   for (size_t n = 0; n < faces_.size(); ++n) {
     const Face& f = faces_[n];
     if (f.left < 0 && f.right < 0) continue;
