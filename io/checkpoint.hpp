@@ -12,6 +12,7 @@ namespace hopf {
 struct SweepPoint {
   double mach = 0, ubar = 0, omega = 0, wall_s = 0, steady_wall_s = 0, hopf_wall_s = 0;
   bool converged = false, inserted = false;  // inserted: a point the step control added
+  bool spectral_restart = false;             // continuation failed; restarted from the spectrum (not stored)
   int newton_iterations = 0;
   std::string reason;
   std::vector<double> P1, P2, state;   // global layout; empty for a failed point

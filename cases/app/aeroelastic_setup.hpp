@@ -34,6 +34,15 @@ AeroSetup setup_aeroelastic(const Case& c, const Comm& comm, bool progress,
 // eigenvector by inverse power iteration (cmd_point.cpp).
 HopfState start_state(AeroSetup& s, const Comm& comm, PowerResult* power_out);
 
+// A restart where continuation fails (a mode switch: another mode becomes critical): Ubar is scanned
+// upwards from 0.6 times the last point's in steps of 8%; at each the least stable oscillating
+// eigenvalue is found by shift-invert Arnoldi (eigen_near); the state at the first crossing of the
+// imaginary axis starts Newton (cmd_point.cpp).
+HopfState spectral_start(AeroSetup& s, double ubar, const Comm& comm, PowerResult* chosen = nullptr);
+
+// Eigenvalues (re, im >= 0) of the exact coupled A at Ubar nearest i * shift, on every rank. Collective.
+std::vector<std::pair<double, double>> eigen_near(AeroSetup& s, double ubar, double shift, int nev, const Comm& comm);
+
 // A-layout vectors (this rank's fluid unknowns, then the structure on rank 0) to and from the global
 // layout (4 per cell by global cell id, then the 4 structural unknowns; rank 0). Collective.
 std::vector<double> gather_a(AeroSetup& s, const VectorXd& v);

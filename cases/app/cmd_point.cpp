@@ -40,6 +40,93 @@ HopfState start_state(AeroSetup& s, const Comm& comm, PowerResult* power_out) {
   return st;
 }
 
+// Eigenvalues of the exact coupled A at Ubar nearest i * shift (shift-invert Arnoldi, Spectra, sparse
+// LU of the gathered A on rank 0), one of each conjugate pair; on every rank. Collective.
+std::vector<std::pair<double, double>> eigen_near(AeroSetup& s, double ubar, double shift, int nev, const Comm& comm) {
+  const int n = 4 * s.layout->cells() + 4;
+  const std::vector<Triplet> t = s.problem->triplets(ubar, true);
+  std::vector<double> flat;
+  if (comm.root()) {
+    std::vector<Eigen::Triplet<double>> et;
+    for (const Triplet& e : t) et.emplace_back(e.row, e.col, e.value);
+    Eigen::SparseMatrix<double> A(n, n);
+    A.setFromTriplets(et.begin(), et.end());
+    Spectra::SparseGenComplexShiftSolve<double> op(A);
+    nev = std::min(nev, n - 3);
+    Spectra::GenEigsComplexShiftSolver<Spectra::SparseGenComplexShiftSolve<double>> eigs(op, nev, std::min(n - 1, 2 * nev + 20), 0.0, shift);
+    eigs.init();
+    eigs.compute(Spectra::SortRule::LargestMagn, 2000, 1e-12);
+    if (eigs.info() == Spectra::CompInfo::Successful) {
+      const Eigen::VectorXcd l = eigs.eigenvalues();
+      for (int k = 0; k < l.size(); ++k)
+        if (l[k].imag() >= 0) flat.insert(flat.end(), {l[k].real(), l[k].imag()});
+    }
+  }
+  std::vector<double> count{double(flat.size())};
+  comm.broadcast(count);
+  flat.resize(size_t(count[0]));
+  comm.broadcast(flat);
+  if (flat.empty()) throw Error("shift-invert Arnoldi about " + std::to_string(shift) + " i did not converge");
+  std::vector<std::pair<double, double>> ev;
+  for (size_t k = 0; k + 1 < flat.size(); k += 2) ev.push_back({flat[k], flat[k + 1]});
+  return ev;
+}
+
+namespace {
+
+// The least stable oscillating eigenvalue at Ubar among the ten nearest i 0.4 w_alpha and the ten
+// nearest i w_alpha (w_alpha = 2 / Ubar, the wind-off pitch frequency in U t / c time), and the state
+// that inverse power iteration gives for it.
+bool least_stable(AeroSetup& s, double ubar, HopfState& best, PowerResult& bp) {
+  const double w_alpha = 2.0 / ubar;
+  auto ev = eigen_near(s, ubar, 0.4 * w_alpha, 10, s.euler->comm());  // the plunge-like modes
+  const auto pitch = eigen_near(s, ubar, w_alpha, 10, s.euler->comm());  // the pitch-like modes
+  ev.insert(ev.end(), pitch.begin(), pitch.end());
+  double re = -1e300, im = 0;
+  for (auto [r, i] : ev)
+    if (i > 0.05 * w_alpha && r > re) re = r, im = i;
+  if (re == -1e300) return false;
+  HopfParams hp = s.c.hopf;
+  hp.power_iterations = std::max(hp.power_iterations, 12);
+  best = HopfState{};
+  best.mu = ubar;
+  bp = inverse_power(*s.problem, im, best, hp);
+  bp.re = re;  // the Arnoldi value (inverse power about i im converges to it)
+  return true;
+}
+
+}  // namespace
+
+HopfState spectral_start(AeroSetup& s, double ubar, const Comm& comm, PowerResult* chosen) {
+  // from a stable Ubar below the last point, scan upwards for the first crossing of the imaginary axis
+  HopfState prev, cur;
+  PowerResult pp, pc;
+  auto probe = [&](double u) {
+    const bool ok = least_stable(s, u, cur, pc);
+    if (ok && comm.root()) std::printf("  spectral restart: Ubar %.5f: least stable eigenvalue %+.5e %+.5f i\n", u, pc.re, pc.im);
+    std::fflush(stdout);
+    return ok;
+  };
+  double u = 0.6 * ubar;
+  while (probe(u) && pc.re > 0 && u > 0.15 * ubar) u /= 1.25;  // down to a stable start
+  if (!(pc.re < 0)) throw Error("spectral restart: no stable Ubar found below " + std::to_string(0.6 * ubar));
+  prev = cur, pp = pc;
+  for (u *= 1.05; u < 2.0 * ubar; u *= 1.05) {
+    if (!probe(u)) continue;
+    if (pc.re > 0) {
+      // the crossing lies between the last two values: start from the nearer, with its mode
+      const bool lower = std::abs(pp.re) < std::abs(pc.re);
+      HopfState st = lower ? prev : cur;
+      const PowerResult& pw = lower ? pp : pc;
+      st.omega = pw.im;
+      if (chosen) *chosen = pw;
+      return st;
+    }
+    prev = cur, pp = pc;
+  }
+  throw Error("spectral restart: no eigenvalue crosses the imaginary axis below Ubar = " + std::to_string(2.0 * ubar));
+}
+
 void print_hopf_step(const HopfStep& h) {
   std::printf("  newton %3d  |R_A| %10.4e  Ubar %.10f  omega %.10f  krylov %4d (%.1e)  %7.2f s\n", h.iteration,
               h.residual, h.mu, h.omega, h.linear_iterations, h.linear_residual, h.wall_s);
@@ -132,24 +219,12 @@ int run_spectrum(const Options& o, const Comm& comm) {
       if (es.eigenvalues()[k].imag() >= 0) ev.push_back({es.eigenvalues()[k].real(), es.eigenvalues()[k].imag()});
     method = "dense";
   } else {  // larger grids: shift-invert Arnoldi (Spectra) about i omega_start, sparse LU on rank 0
-    const std::vector<Triplet> t = s.problem->triplets(*o.ubar, true);
-    if (!comm.root()) return 0;
-    std::vector<Eigen::Triplet<double>> et;
-    for (const Triplet& e : t) et.emplace_back(e.row, e.col, e.value);
-    Eigen::SparseMatrix<double> A(n, n);
-    A.setFromTriplets(et.begin(), et.end());
     const double shift = o.shift ? *o.shift : (c.hopf.omega_start > 0 ? c.hopf.omega_start : 0.5);
-    std::printf("shift-invert Arnoldi on the exact coupled A (%d unknowns) about %g i at Ubar = %g ...\n", n, shift, *o.ubar);
+    if (comm.root())
+      std::printf("shift-invert Arnoldi on the exact coupled A (%d unknowns) about %g i at Ubar = %g ...\n", n, shift, *o.ubar);
     std::fflush(stdout);
-    Spectra::SparseGenComplexShiftSolve<double> op(A);
-    const int nev = std::min(2 * count + 2, n - 3);
-    Spectra::GenEigsComplexShiftSolver<Spectra::SparseGenComplexShiftSolve<double>> eigs(op, nev, std::min(n - 1, 2 * nev + 20), 0.0, shift);
-    eigs.init();
-    eigs.compute(Spectra::SortRule::LargestMagn, 2000, 1e-12);
-    if (eigs.info() != Spectra::CompInfo::Successful) throw Error("hopf spectrum: shift-invert Arnoldi did not converge");
-    const Eigen::VectorXcd l = eigs.eigenvalues();
-    for (int k = 0; k < l.size(); ++k)
-      if (l[k].imag() >= 0) ev.push_back({l[k].real(), l[k].imag()});
+    ev = eigen_near(s, *o.ubar, shift, 2 * count + 2, comm);
+    if (!comm.root()) return 0;
     method = "shift-invert Arnoldi about i*" + std::to_string(shift);
   }
   std::sort(ev.begin(), ev.end(), [](auto& a, auto& b) { return a.first > b.first; });

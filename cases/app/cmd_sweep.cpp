@@ -4,6 +4,7 @@
 // step halved, down to sweep.min_mach_step; then a point that does not converge is recorded as failed
 // and the sweep carries on, while a converged point that still jumps is kept (flagged in its reason).
 // After every finished point the checkpoint is rewritten atomically; --restart continues after it.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -55,13 +56,23 @@ SweepPoint solve_point(const Case& base, double mach, const SweepPoint* good, co
       st.P1 = scatter_a(s, good->P1), st.P2 = scatter_a(s, good->P2);
       st.mu = good->ubar, st.omega = good->omega;
     } else st = start_state(s, comm, nullptr);
-    const HopfResult r = solve_hopf(*s.problem, st, c.hopf);
+    HopfResult r = solve_hopf(*s.problem, st, c.hopf);
+    if (good && !(r.converged && st.mu > 0 && st.omega > 0)) {
+      // continuation failed: start again from the least stable mode of the spectrum at the last Ubar
+      if (comm.root()) std::printf("sweep M = %.4f: continuation failed (%s); spectral restart\n", mach, r.reason.c_str());
+      const double wall = r.wall_s;
+      st = spectral_start(s, good->ubar, comm);
+      r = solve_hopf(*s.problem, st, c.hopf);
+      r.wall_s += wall;
+      pt.spectral_restart = true;
+    }
     pt.hopf_wall_s = r.wall_s;
     pt.newton_iterations = r.iterations;
     for (const HopfStep& h : r.history) pt.residual_history.push_back(h.residual);
     pt.ubar = st.mu, pt.omega = st.omega;
     pt.converged = r.converged && st.mu > 0 && st.omega > 0;
     pt.reason = r.converged && !pt.converged ? "converged to a non-physical point (Ubar or omega <= 0)" : r.reason;
+    if (pt.spectral_restart) pt.reason += " (after a spectral restart: a mode switch)";
     if (pt.converged) {
       pt.P1 = gather_a(s, st.P1), pt.P2 = gather_a(s, st.P2);
       pt.state = gather_state(*s.euler, *s.w0);
@@ -74,8 +85,10 @@ SweepPoint solve_point(const Case& base, double mach, const SweepPoint* good, co
   return pt;
 }
 
-void write_results(const std::string& dir, const Case& c, const Checkpoint& ck, int ranks, double wall_s) {
+void write_results(const std::string& dir, const Case& c, const Checkpoint& unsorted, int ranks, double wall_s) {
   namespace fs = std::filesystem;
+  Checkpoint ck = unsorted;  // in Mach order (the step control finishes inserted points late)
+  std::stable_sort(ck.points.begin(), ck.points.end(), [](const SweepPoint& a, const SweepPoint& b) { return a.mach < b.mach; });
   write_file_atomic((fs::path(dir) / "boundary.csv").string(), [&](std::ostream& f) {
     f.precision(15);
     f << "mach,ubar,omega,omega_over_omega_alpha,flutter_speed_index,newton_iterations,converged,seconds\n";
@@ -165,7 +178,8 @@ int run_sweep(const Options& o, const Comm& comm) {
     while (true) {
       SweepPoint p = solve_point(c, attempt, have_good ? &good_copy : nullptr, comm, layout);
       const double jump = have_good && p.converged ? std::abs(p.ubar - good_copy.ubar) / good_copy.ubar : 0.0;
-      if (p.converged && jump <= c.sweep.max_ubar_jump) {
+      // after a spectral restart the jump is the mode switch itself: accept it
+      if (p.converged && (jump <= c.sweep.max_ubar_jump || p.spectral_restart)) {
         p.inserted = attempt != target;
         good_copy = p;
         have_good = true;
