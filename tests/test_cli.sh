@@ -112,6 +112,16 @@ done
 
 # Two ranks: same grid, a balanced split.
 if [ -n "${MPIEXEC:-}" ]; then
+  # a NaN injected into rank 1's residual from its 8th evaluation on: the whole job ends promptly, exit 1,
+  # and the message names the rank, block and cell
+  start=$(date +%s)
+  HOPF_INJECT_NAN=1:8 timeout 120 "$MPIEXEC" -n 2 -x HOPF_INJECT_NAN "$hopf" steady "$root/cases/naca0012_light.toml" \
+    --level coarse --mach 0.8 --out "$work/nan" >"$work/log" 2>&1; rc=$?
+  took=$(( $(date +%s) - start ))
+  [ $rc -eq 1 ] && ok || { bad "NaN injection: exit $rc (expected 1)"; tail -5 "$work/log"; }
+  [ $took -lt 30 ] && ok || bad "NaN injection: the job took $took s to end"
+  grep -q "rank 1, block [0-9]*, cell ([0-9]*, [0-9]*), mass residual: nan" "$work/log" && ok \
+    || { bad "NaN injection: no message naming rank, block and cell"; grep "hopf steady" "$work/log"; }
   "$MPIEXEC" -n 2 "$hopf" mesh "$root/cases/naca0012_light.toml" --level medium --out "$work/np2" >"$work/log" 2>&1 \
     || { bad "mesh on 2 ranks failed"; cat "$work/log"; }
   grep -q '"ranks": 2' "$work/np2/summary.json" && grep -q '"cells": 4096' "$work/np2/summary.json" && ok \

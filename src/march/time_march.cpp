@@ -66,7 +66,7 @@ MarchResult time_march(Euler& E, const StructureModel& S, const std::vector<Bloc
       rf = norm(E, r);
       if (!std::isfinite(rf) || !std::isfinite(rs)) {
         res.reason = "unsteady residual not finite at real step " + std::to_string(step) + ", inner iteration " +
-                     std::to_string(k);
+                     std::to_string(k) + ": " + first_bad_cell(E, R, false);
         break;
       }
       if (k == 0) rf0 = rf, rs0 = rs;

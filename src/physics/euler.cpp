@@ -1,6 +1,8 @@
 #include "src/physics/euler.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "src/physics/boundary.hpp"
 #include "src/physics/dual.hpp"
@@ -13,6 +15,7 @@ Euler::Euler(const Layout& layout, const Comm& comm, FlowConfig cfg)
   build_faces();
   set_grid(GridState::at_rest(layout.blocks()));
   face_inf_.assign(faces_.size(), cfg_.inf);
+  if (const char* e = std::getenv("HOPF_INJECT_NAN")) std::sscanf(e, "%d:%ld", &inject_rank_, &inject_call_);
 }
 
 void Euler::set_farfield_circulation(double CL) {
@@ -127,11 +130,15 @@ void Euler::set_grid(const GridState& g) {
     f.wn = vx * f.nx + vy * f.ny;
   }
   volume_.resize(cell_slot_.size());
+  cell_ij_.resize(cell_slot_.size());
   int c = 0;
   for (int k = 0; k < shape_.local_count(); ++k) {
     const SubBlock& sb = layout_.subs()[shape_.local_subs()[k]];
     for (int lj = 0; lj < sb.ncj(); ++lj)
-      for (int li = 0; li < sb.nci(); ++li) volume_[c++] = g.points[sb.block].cell_area(sb.i0 + li, sb.j0 + lj);
+      for (int li = 0; li < sb.nci(); ++li) {
+        cell_ij_[c] = {sb.block, sb.i0 + li, sb.j0 + lj};
+        volume_[c++] = g.points[sb.block].cell_area(sb.i0 + li, sb.j0 + lj);
+      }
   }
 }
 
@@ -195,6 +202,9 @@ void Euler::residual(Field& w, Field& R) const {
     double* r = R.data() + cell_slot_[c] * 4;
     for (int v = 0; v < 4; ++v) r[v] = ((F[cf[0]][v] - F[cf[1]][v]) + (F[cf[2]][v] - F[cf[3]][v])) / volume_[c];
   }
+  // test hook: from the CALL-th residual on, a NaN in rank RANK's first cell (tests of fault handling)
+  if (inject_rank_ == comm_.rank() && ++residual_calls_ >= inject_call_ && !cell_slot_.empty())
+    R.data()[cell_slot_[0] * 4] = std::nan("");
 }
 
 namespace {

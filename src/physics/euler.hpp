@@ -75,6 +75,9 @@ class Euler {
   // Local pseudo-time steps dt_i = cfl vol_i / sum_faces (|q| + a) S.
   void local_timestep(const Field& w, double cfl, std::vector<double>& dt) const;
 
+  // Block number and cell indices (i, j) within the block of local cell c (for messages).
+  std::array<int, 3> cell_block_ij(int c) const { return cell_ij_[c]; }
+
   // Field <-> vector over local cells (4 per cell).
   void gather(const Field& f, double* v) const;
   void scatter(const double* v, Field& f) const;
@@ -109,6 +112,10 @@ class Euler {
   std::vector<int> cell_global_, slot_global_;
   std::vector<double> volume_;
   std::vector<WallFace> walls_;
+  std::vector<std::array<int, 3>> cell_ij_;  // per local cell: block, i, j
+  int inject_rank_ = -1;                      // test hook HOPF_INJECT_NAN=RANK:CALL (residual.cpp)
+  long inject_call_ = 0;
+  mutable long residual_calls_ = 0;
   std::vector<std::array<int, 3>> face_origin_;  // local sub-block, i, j of the face's first point (block indices)
   std::vector<uint8_t> face_dir_;                // 0: i-face, 1: j-face
   std::vector<Prim<double>> face_inf_;           // far-field reference state per face

@@ -27,6 +27,36 @@ bool physical(const Euler& E, const Field& w) {
   return !E.comm().any(!ok);
 }
 
+std::string first_bad_cell(const Euler& E, const Field& f, bool state) {
+  std::vector<double> mine{1e300, 0, 0, 0, 0, 0, 0};  // global id, rank, block, i, j, equation, value
+  for (int c = 0; c < E.local_cells() && mine[0] == 1e300; ++c) {
+    const double* u = f.data() + E.cell_slot()[c] * 4;
+    int bad = -1;
+    for (int v = 0; v < 4 && bad < 0; ++v)
+      if (!std::isfinite(u[v])) bad = v;
+    double value = bad >= 0 ? u[bad] : 0.0;
+    if (bad < 0 && state) {
+      const Prim<double> q = to_prim(Cons<double>{u[0], u[1], u[2], u[3]}, E.config().gamma);
+      if (!(q[0] > 0)) bad = 0, value = q[0];
+      else if (!(q[3] > 0)) bad = 3, value = q[3];
+    }
+    if (bad < 0) continue;
+    const auto [b, i, j] = E.cell_block_ij(c);
+    mine = {double(E.cell_global()[c]), double(E.comm().rank()), double(b), double(i), double(j), double(bad), value};
+  }
+  const std::vector<double> all = E.comm().gather_all(mine);
+  size_t best = 0;
+  for (size_t k = 0; k < all.size(); k += 7)
+    if (all[k] < all[best]) best = k;
+  if (all[best] == 1e300) return "";
+  static const char* eq[2][4] = {{"mass", "x-momentum", "y-momentum", "energy"}, {"density", "x-momentum", "y-momentum", "pressure"}};
+  char text[200];
+  std::snprintf(text, sizeof text, "rank %d, block %d, cell (%d, %d), %s%s: %g", int(all[best + 1]), int(all[best + 2]),
+                int(all[best + 3]), int(all[best + 4]), eq[state][int(all[best + 5])], state ? "" : " residual",
+                all[best + 6]);
+  return text;
+}
+
 double freestream_residual(const Euler& E) {
   Field w = E.make_field(), R = E.make_field();
   E.fill(w, E.config().inf);
@@ -62,7 +92,7 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
       if (reference <= 0) r_ref = rnorm;
     }
     if (!std::isfinite(rnorm)) {
-      res.reason = "residual is not finite at step " + std::to_string(step);
+      res.reason = "residual is not finite at step " + std::to_string(step) + ": " + first_bad_cell(E, R, false);
       break;
     }
     if (rnorm <= r_target * std::pow(10.0, -p.residual_drop) && E.config().muscl.first_order == !second_order) {
@@ -88,7 +118,10 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
     if (!std::isfinite(rnew)) {
       cfl_scale *= 0.25;
       if (cfl_scale < 1e-6) {
-        res.reason = "no admissible step even at a tiny CFL (step " + std::to_string(step) + ")";
+        std::string where = first_bad_cell(E, R, false);  // the residual first: it is where a NaN starts
+        if (where.empty()) where = first_bad_cell(E, wnew, true);
+        res.reason = "no admissible step even at a tiny CFL (step " + std::to_string(step) + ", |R| " +
+                     std::to_string(rnorm) + "): " + where;
         break;
       }
       residual_norm(E, w, R);  // restore R for the retry

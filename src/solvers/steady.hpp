@@ -45,6 +45,11 @@ double freestream_residual(const Euler& E);
 // Density and pressure positive in every cell of every rank. Collective.
 bool physical(const Euler& E, const Field& w);
 
+// Where a field goes wrong: the cell with the smallest global id holding a non-finite value (or, with
+// state = true, a non-positive density or pressure), as "rank R, block B, cell (i, j), equation V:
+// VALUE"; empty when there is none. Collective; every rank gets the same text.
+std::string first_bad_cell(const Euler& E, const Field& f, bool state);
+
 // |R| as the solver measures it: the 2-norm over all cells and the four equations.
 double residual_norm(const Euler& E, Field& w, Field& R);
 
