@@ -37,9 +37,7 @@ Response respond(Euler& E, const StructureModel& S, const std::vector<Block>& gr
   Field wf = w0;
   Response r;
   r.m = time_march(E, S, grid, wf, Eigen::Vector4d(0, 0, mp.pitch_deg * M_PI / 180, 0), 0.0, ubar, steps, mp, sp);
-  std::vector<std::vector<double>> ch(2);
-  for (const MarchSample& s : r.m.history) ch[0].push_back(s.alpha), ch[1].push_back(s.h);
-  r.fit = fit_response(ch, mp.dt, 0.0, mp.fit_skip_cycles * per_cycle * mp.dt, per_cycle * mp.dt);
+  r.fit = fit_march(r.m, mp, per_cycle * mp.dt);
   return r;
 }
 

@@ -99,9 +99,7 @@ void responses_either_side(const Check& c) {
                                      f * hs.mu, steps, mp, sp);
     ASSERT_TRUE(m.ok) << m.reason;
     EXPECT_EQ(m.steps_not_converged, 0);
-    std::vector<std::vector<double>> ch(2);
-    for (const MarchSample& s : m.history) ch[0].push_back(s.alpha), ch[1].push_back(s.h);
-    const ResponseFit fit = fit_response(ch, mp.dt, 0.0, mp.fit_skip_cycles * per_cycle * mp.dt, per_cycle * mp.dt);
+    const ResponseFit fit = fit_march(m, mp, per_cycle * mp.dt);
     ASSERT_TRUE(fit.ok) << fit.reason;
     HopfState at = hs;
     at.mu = f * hs.mu;

@@ -49,10 +49,7 @@ Response respond(AeroSetup& s, const Field& w0, double ubar, int steps, int per_
                        std::fflush(stdout);
                      });
   if (!r.run.ok) return r;
-  std::vector<std::vector<double>> ch(2);
-  for (const MarchSample& m : r.run.history) ch[0].push_back(m.alpha), ch[1].push_back(m.h);
-  const double period = mp.dt * per_cycle;
-  r.fit = fit_response(ch, mp.dt, 0.0, mp.fit_skip_cycles * period, period);
+  r.fit = fit_march(r.run, mp, mp.dt * per_cycle);
   if (comm.root())
     std::printf("  response at Ubar = %.6g: growth rate %+.5e, frequency %.6f (%d modes; peaks: %+.5e, %.6f, %d), %s; "
                 "%lld inner iterations (%.2f per step), %.1f s\n",

@@ -115,6 +115,12 @@ MarchResult time_march(Euler& E, const StructureModel& S, const std::vector<Bloc
   return res;
 }
 
+ResponseFit fit_march(const MarchResult& m, const MarchParams& p, double period) {
+  std::vector<std::vector<double>> ch(2);
+  for (const MarchSample& s : m.history) ch[0].push_back(s.alpha), ch[1].push_back(s.h);
+  return fit_response(ch, p.dt, 0.0, p.fit_skip_cycles * period, period);
+}
+
 BracketResult bisect_flutter(double lo, double hi, double width, const std::function<double(double)>& growth) {
   BracketResult b;
   auto run = [&](double u) {

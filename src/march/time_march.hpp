@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "src/march/march_params.hpp"
+#include "src/march/response_fit.hpp"
 #include "src/physics/euler.hpp"
 #include "src/solvers/steady_params.hpp"
 #include "src/structure/structure_model.hpp"
@@ -46,6 +47,10 @@ using MarchMonitor = std::function<void(int step, const MarchSample&)>;
 MarchResult time_march(Euler& E, const StructureModel& S, const std::vector<Block>& reference, Field& wf,
                        Eigen::Vector4d ws0, double alpha_inf, double ubar, int steps, const MarchParams& p,
                        const SteadyParams& sp, const MarchMonitor& monitor = {});
+
+// The growth rate and frequency of a response: fit_response on its pitch and plunge histories, the
+// first p.fit_skip_cycles cycles of length `period` left out.
+ResponseFit fit_march(const MarchResult& m, const MarchParams& p, double period);
 
 // Bisection for the flutter speed: growth(ubar) > 0 unstable. The ends are evaluated first and must
 // bracket (growth(lo) < 0 < growth(hi)); halves until (hi - lo) / lo < width; ubar_flutter is the
