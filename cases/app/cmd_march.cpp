@@ -292,15 +292,13 @@ int run_march(const Options& o, const Comm& comm) {
                         {"steps", steps},
                         {"inner_drop", c.march.inner_drop},
                         {"pitch_deg", c.march.pitch_deg},
-                        {"growth_rate", last.fit.growth_rate},
-                        {"frequency", last.fit.frequency},
-                        {"growth_rate_peaks", last.fit.growth_rate_peaks},
-                        {"frequency_peaks", last.fit.frequency_peaks},
                         {"fit_window", {last.fit.t_from, last.fit.t_to}},
                         {"converged", ok},
                         {"reason", o.bracket ? br.reason : (last.run.ok ? last.fit.reason : last.run.reason)},
                         {"steady_wall_s", s.steady.wall_s},
                         {"wall_s", wall_s}};
+    const nlohmann::json lj = run_json(last);  // the (last) response's figures at the top level too
+    for (const char* k : {"growth_rate", "frequency", "growth_rate_peaks", "frequency_peaks"}) j[k] = lj[k];
     if (o.bracket) {
       nlohmann::json list = nlohmann::json::array();
       for (const Response& r : runs) list.push_back(run_json(r));
