@@ -15,8 +15,12 @@
 namespace hopf {
 namespace fs = std::filesystem;
 
-void prepare_output_dir(const std::string& dir) {
+void prepare_output_dir(const std::string& dir, bool overwrite) {
   std::error_code ec;
+  for (const char* f : {"summary.json", "checkpoint.h5"})
+    if (!overwrite && fs::exists(fs::path(dir) / f))
+      throw Error("output folder '" + dir + "' already holds results (" + f +
+                  "): choose another --out, or pass --overwrite to replace them");
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) throw Error("output folder '" + dir + "': cannot create it (" + ec.message() + ")");
   const std::string probe = (fs::path(dir) / ".hopf-write-test").string();

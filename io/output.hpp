@@ -10,8 +10,9 @@
 
 namespace hopf {
 
-// Creates the folder (and parents) if needed; throws naming the folder if it cannot be written.
-void prepare_output_dir(const std::string& dir);
+// Creates the folder (and parents) if needed; throws naming the folder if it cannot be written, or if
+// it already holds results (a summary.json or checkpoint.h5) and overwrite is false.
+void prepare_output_dir(const std::string& dir, bool overwrite);
 
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write);
 void write_json(const std::string& path, const nlohmann::json& j);

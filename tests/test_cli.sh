@@ -44,6 +44,8 @@ expect_error "unknown level" "unknown grid level 'ultra'" "$hopf" mesh "$root/ca
 expect_error "missing Plot3D" "cannot open" "$hopf" mesh "$work/noplot3d.toml" --out "$work/res"
 expect_error "truncated Plot3D" "truncated" "$hopf" mesh "$work/trunc.toml" --out "$work/res"
 expect_error "unknown option" "" "$hopf" mesh "$root/cases/naca0012_light.toml" --colour red
+expect_error "results already there" "output folder '$work/res' already holds results (summary.json)" \
+  "$hopf" mesh "$root/cases/naca0012_light.toml" --level coarse --out "$work/res"
 expect_error "march without Ubar" "--ubar must be given" "$hopf" march "$root/cases/naca0012_light.toml" --out "$work/res"
 expect_error "march bad bracket" "--bracket '2,1'" "$hopf" march "$root/cases/naca0012_light.toml" --bracket 2,1 --out "$work/res"
 expect_error "march bad dt" "march.dt = -1" "$hopf" march "$root/cases/naca0012_light.toml" --ubar 1.6 --dt -1 --out "$work/res"
@@ -110,8 +112,18 @@ for c in mesh steady point sweep march spectrum export; do
   "$hopf" $c --help >"$work/help" 2>&1 && grep -q "CASE" "$work/help" && ok || bad "hopf $c --help"
 done
 
+# --overwrite replaces an earlier run's results
+"$hopf" mesh "$root/cases/naca0012_light.toml" --level vcoarse --out "$work/ow" >/dev/null 2>&1 \
+  && "$hopf" mesh "$root/cases/naca0012_light.toml" --level coarse --out "$work/ow" --overwrite >/dev/null 2>&1 \
+  && grep -q '"cells": 1024' "$work/ow/summary.json" && ok || bad "--overwrite did not replace the results"
+
 # Two ranks: same grid, a balanced split.
 if [ -n "${MPIEXEC:-}" ]; then
+  # the refusal is agreed by every rank: no rank is left waiting
+  timeout 60 "$MPIEXEC" -n 2 "$hopf" steady "$root/cases/naca0012_light.toml" --level vcoarse --out "$work/res" \
+    >"$work/log" 2>&1; rc=$?
+  [ $rc -ne 0 ] && [ $rc -ne 124 ] && grep -q "already holds results" "$work/log" && ok \
+    || { bad "2-rank refusal of an occupied folder: exit $rc"; tail -3 "$work/log"; }
   # a NaN injected into rank 1's residual from its 8th evaluation on: the whole job ends promptly, exit 1,
   # and the message names the rank, block and cell
   start=$(date +%s)

@@ -32,7 +32,7 @@ int run_export(const Options& o, const Comm& comm) {
   const auto t0 = std::chrono::steady_clock::now();
   const Case c = load_case(o);
   if (comm.root()) std::cout << c.echo() << std::flush;
-  if (comm.root()) prepare_output_dir(o.out);
+  prepare_output(o, comm);
   AeroSetup s = setup_aeroelastic(c, comm, false);
   HopfState st;
   bool converged = false;

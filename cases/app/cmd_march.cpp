@@ -160,7 +160,7 @@ int run_check(const Options& o, const Comm& comm, Case c) {
     for (size_t k = 0; k < n; ++k) at.push_back(all[n == 1 ? 0 : k * (all.size() - 1) / (n - 1)]);
   }
   if (comm.root()) std::cout << c.echo() << std::flush;
-  if (comm.root()) prepare_output_dir(o.out);
+  prepare_output(o, comm);
   struct Row {
     BoundaryPoint b;
     double ubar;
@@ -251,7 +251,7 @@ int run_march(const Options& o, const Comm& comm) {
   if (per_cycle < 8) throw Error("march.dt = " + std::to_string(c.march.dt) + ": fewer than 8 steps per cycle");
   const int steps = per_cycle * c.march.cycles;
   if (comm.root()) std::cout << c.echo() << std::flush;
-  if (comm.root()) prepare_output_dir(o.out);
+  prepare_output(o, comm);
   AeroSetup s = setup_aeroelastic(c, comm, true);
   const Field w0 = *s.w0;
   std::vector<Response> runs;

@@ -75,8 +75,8 @@ int run_mesh(const Options& o, const Comm& comm) {
   const Layout layout(grid, comm.size(), c.partition);
   const GridQuality q = grid_quality(grid);
   const WallStats w = wall_stats(layout);
+  prepare_output(o, comm);
   if (!comm.root()) return 0;
-  prepare_output_dir(o.out);
   namespace fs = std::filesystem;
   write_plot3d((fs::path(o.out) / "grid.xyz").string(), grid);
   nlohmann::json blocks = nlohmann::json::array(), subs = nlohmann::json::array();

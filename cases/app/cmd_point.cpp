@@ -137,7 +137,7 @@ int run_point(const Options& o, const Comm& comm) {
   const auto t0 = std::chrono::steady_clock::now();
   const Case c = load_case(o);
   if (comm.root()) std::cout << c.echo() << std::flush;
-  if (comm.root()) prepare_output_dir(o.out);
+  prepare_output(o, comm);
   AeroSetup s = setup_aeroelastic(c, comm, true);
   PowerResult pw;
   HopfState st = start_state(s, comm, &pw);
@@ -204,7 +204,7 @@ int run_spectrum(const Options& o, const Comm& comm) {
   const int count = o.count.value_or(10);
   if (count < 1) throw Error("--count must be at least 1");
   if (comm.root()) std::cout << c.echo() << std::flush;
-  if (comm.root()) prepare_output_dir(o.out);
+  prepare_output(o, comm);
   AeroSetup s = setup_aeroelastic(c, comm, false);
   const int n = 4 * s.layout->cells() + 4;
   std::vector<std::pair<double, double>> ev;

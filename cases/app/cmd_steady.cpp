@@ -34,7 +34,7 @@ int run_steady(const Options& o, const Comm& comm) {
   const auto t0 = std::chrono::steady_clock::now();
   const Case c = load_case(o);
   if (comm.root()) std::cout << c.echo() << std::flush;
-  if (comm.root()) prepare_output_dir(o.out);
+  prepare_output(o, comm);
   const std::vector<Block> grid = case_grid(c);
   const Layout layout(grid, comm.size(), c.partition);
   Euler E(layout, comm, flow_config(c));

@@ -140,12 +140,13 @@ int run_sweep(const Options& o, const Comm& comm) {
                     (it == old.settings.end() ? std::string("(missing)") : it->second) + "', here '" + v + "'");
     }
     ck.points = old.points;
-  } else if (comm.root() && fs::exists(ckpath)) {
-    // a new sweep replaces a finished one only explicitly: keep the old one beside it
-    fs::rename(ckpath, ckpath + ".previous");
-    std::printf("hopf sweep: an earlier checkpoint was moved to %s.previous (use --restart to continue it)\n", ckpath.c_str());
   }
-  if (comm.root()) prepare_output_dir(o.out);
+  prepare_output(o, comm, o.restart);  // a folder with results only with --restart or --overwrite
+  if (!o.restart && comm.root() && fs::exists(ckpath)) {
+    // --overwrite: keep the old checkpoint beside the new one
+    fs::rename(ckpath, ckpath + ".previous");
+    std::printf("hopf sweep: the earlier checkpoint was moved to %s.previous\n", ckpath.c_str());
+  }
   const auto layout = std::make_shared<Layout>(case_grid(c), comm.size(), c.partition);
   const SweepPoint* good = nullptr;
   double last_done = -1.0;

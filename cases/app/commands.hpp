@@ -15,11 +15,15 @@ struct Options {
   std::optional<int> cycles, count;
   std::optional<std::string> bracket, check, check_mach;
   std::optional<double> margin;
-  bool restart = false;
+  bool restart = false, overwrite = false;
 };
 
 // Reads the case file and applies the command-line overrides; throws hopf::Error.
 Case load_case(const Options& o);
+
+// prepare_output_dir on rank 0 (o.out; o.overwrite), the outcome agreed by every rank: throws
+// hopf::Error on all of them (the message on rank 0) when it fails. Collective.
+void prepare_output(const Options& o, const Comm& comm, bool overwrite_ok = false);
 
 int run_mesh(const Options& o, const Comm& comm);
 int run_steady(const Options& o, const Comm& comm);

@@ -9,6 +9,7 @@
 
 #include "blocks/error.hpp"
 #include "cases/app/commands.hpp"
+#include "io/output.hpp"
 #include "src/hopf/sweep_params.hpp"
 
 namespace hopf {
@@ -25,6 +26,18 @@ Case load_case(const Options& o) {
     throw Error(std::string("command line: ") + e.what());
   }
   return c;
+}
+
+void prepare_output(const Options& o, const Comm& comm, bool overwrite_ok) {
+  std::string err;
+  if (comm.root()) {
+    try {
+      prepare_output_dir(o.out, o.overwrite || overwrite_ok);
+    } catch (const Error& e) {
+      err = e.what();
+    }
+  }
+  if (comm.any(!err.empty())) throw Error(err);  // reported by rank 0 only
 }
 
 }  // namespace hopf
@@ -63,6 +76,7 @@ int main(int argc, char** argv) {
     s->add_option("CASE", o.case_path, "case file (TOML), e.g. cases/naca0012_light.toml")->required();
     s->add_option("--level", o.level, "grid level: vcoarse, coarse, medium, fine (default: the case file's)");
     s->add_option("--out", o.out, "output folder (default: out/<case>_<command>)");
+    s->add_flag("--overwrite", o.overwrite, "replace the results of an earlier run in the output folder");
   }
   for (const char* n : {"steady", "point", "march", "spectrum", "export"})
     sub[n]->add_option("--mach", o.mach, "free-stream Mach number (default: the case file's)");
