@@ -29,12 +29,12 @@ struct SteadyRun {
   std::vector<WallPoint> cp;
 };
 
-SteadyRun solve(const Comm& comm, double alpha_deg, double drop, double mach = 0.8, int stride = 4) {
+SteadyRun solve(const Comm& comm, double alpha_deg, double drop, double mach = 0.8, int stride = 4,
+                SteadyParams p = SteadyParams{}) {
   const Layout L(grid(stride), comm.size());
   Euler E(L, comm, config(mach, alpha_deg));
   Field w = E.make_field();
   E.fill(w, E.config().inf);
-  SteadyParams p;
   p.residual_drop = drop;
   SteadyRun r;
   r.res = solve_steady(E, w, p);
@@ -101,4 +101,25 @@ TEST(Steady, SubsonicDragPositiveAndFallingWithTheGrid) {
     EXPECT_LT(r.loads.CD, 0.6 * previous) << "stride " << stride;
     previous = r.loads.CD;
   }
+}
+
+TEST(Steady, AnInadmissibleUpdateIsRetriedAtASmallerCflAndTheSolutionIsTheSame) {
+  // M = 0.95 from the free stream at CFL 1e7 with loose linear solves: early updates make the
+  // pressure negative near the wall; each is rejected and retried at a quarter of the CFL
+  const Comm comm;
+  SteadyParams rough;
+  rough.cfl_start = 1e7;
+  rough.cfl_max = 1e8;
+  rough.linear_tolerance = 0.5;
+  const SteadyRun r = solve(comm, 0.0, 10.0, 0.95, 4, rough);
+  ASSERT_TRUE(r.res.converged) << r.res.reason;
+  EXPECT_GT(r.res.retries, 0);
+  bool named = false;
+  for (const SteadyStep& s : r.res.history)
+    named |= s.retries > 0 && s.retry_reason.find("pressure") != std::string::npos &&
+             s.retry_reason.find("block") != std::string::npos && s.retry_reason.find("cell (") != std::string::npos;
+  EXPECT_TRUE(named) << "a rejected update names the cell and the variable";
+  const SteadyRun ref = solve(comm, 0.0, 10.0, 0.95, 4);
+  EXPECT_EQ(ref.res.retries, 0);
+  EXPECT_NEAR(r.loads.CD, ref.loads.CD, 1e-7);
 }

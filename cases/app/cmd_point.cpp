@@ -128,8 +128,9 @@ HopfState spectral_start(AeroSetup& s, double ubar, const Comm& comm, PowerResul
 }
 
 void print_hopf_step(const HopfStep& h) {
-  std::printf("  newton %3d  |R_A| %10.4e  Ubar %.10f  omega %.10f  krylov %4d (%.1e)  %7.2f s\n", h.iteration,
-              h.residual, h.mu, h.omega, h.linear_iterations, h.linear_residual, h.wall_s);
+  std::printf("  newton %3d  |R_A| %10.4e  Ubar %.10f  omega %.10f  krylov %4d (%.1e)  %7.2f s%s\n", h.iteration,
+              h.residual, h.mu, h.omega, h.linear_iterations, h.linear_residual, h.wall_s,
+              h.attempt > 1 || h.relaxation < 1 ? ("  psi " + std::to_string(h.relaxation) + (h.attempt > 1 ? " (retry)" : "")).c_str() : "");
   std::fflush(stdout);
 }
 

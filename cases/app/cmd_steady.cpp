@@ -27,6 +27,9 @@ FlowConfig flow_config(const Case& c) {
 void print_steady_step(const SteadyStep& s, double r0) {
   std::printf("  step %4d  CFL %9.3g  |R| %10.4e  drop %6.2f  krylov %4d (%.1e)  %7.2f s\n", s.step, s.cfl, s.residual,
               std::log10(r0 / s.residual), s.linear_iterations, s.linear_residual, s.wall_s);
+  if (s.retries > 0)
+    std::printf("             (%d update%s rejected first, the CFL cut 4x each: %s)\n", s.retries, s.retries > 1 ? "s" : "",
+                s.retry_reason.c_str());
   std::fflush(stdout);
 }
 
@@ -94,6 +97,7 @@ int run_steady(const Options& o, const Comm& comm) {
                         {"residual_drop_orders", res.drop_orders()},
                         {"nonlinear_iterations", res.steps},
                         {"linear_iterations", res.linear_iterations},
+                        {"rejected_updates", res.retries},
                         {"farfield_vortex", c.flow.farfield_vortex},
                         {"wall_s", wall_s}};
     write_json((dir / "summary.json").string(), j);

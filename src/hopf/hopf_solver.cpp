@@ -73,7 +73,10 @@ double hopf_residual(HopfProblem& pb, const HopfState& s, VectorXd* r1, VectorXd
   return n;
 }
 
-HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const HopfMonitor& monitor) {
+namespace {
+
+// One Newton run (eq. 26) from s with the relaxation p.relaxation.
+HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const HopfMonitor& monitor, int attempt) {
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   HopfResult res;
@@ -130,7 +133,7 @@ HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const 
     s = trial;
     rn = rnew;
     res.iterations = it;
-    res.history.push_back({it, rn, s.mu, s.omega, kr.iterations, kr.true_residual, seconds()});
+    res.history.push_back({it, rn, s.mu, s.omega, kr.iterations, kr.true_residual, seconds(), psi, attempt});
     if (monitor) monitor(res.history.back());
     if (stalled >= 2) {  // at round-off: further steps do not reduce R_A
       res.converged = true;
@@ -145,6 +148,37 @@ HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const 
   }
   res.residual_final = rn;
   res.wall_s = seconds();
+  return res;
+}
+
+}  // namespace
+
+HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const HopfMonitor& monitor) {
+  const HopfState start = s;
+  HopfParams q = p;
+  HopfResult res;
+  std::string first_failure;
+  for (int attempt = 1; attempt <= 2; ++attempt, q.relaxation *= 0.5) {
+    if (attempt > 1) s = start;  // the retry starts where the first attempt did, with half the relaxation
+    HopfResult r = newton_hopf(pb, s, q, monitor, attempt);
+    r.attempts = attempt;
+    r.linear_iterations += res.linear_iterations;
+    r.wall_s += res.wall_s;
+    if (!first_failure.empty()) r.reason += " (after a retry with relaxation " + std::to_string(q.relaxation) + ": " + first_failure + ")";
+    res = std::move(r);
+    if (res.converged) break;
+    if (!std::isfinite(res.residual_initial)) break;  // a non-finite start: no relaxation helps
+    first_failure = res.reason;
+  }
+  if (!res.converged) return res;
+  // the conjugate pair: P1 - i P2 at -w is the same point; keep w > 0 with S^T P = i (P1 -> -P1)
+  if (s.omega < 0) s.omega = -s.omega, s.P1 = -s.P1;
+  // w -> 0 is a real eigenvalue crossing the axis (static divergence), not a Hopf point
+  if (!(s.omega > 1e-6)) {
+    res.converged = false;
+    res.reason = "Newton converged to omega = " + std::to_string(s.omega) +
+                 ": a real eigenvalue on the axis (static divergence), not a Hopf point";
+  }
   return res;
 }
 

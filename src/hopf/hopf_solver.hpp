@@ -24,12 +24,15 @@ struct HopfStep {
   double residual, mu, omega;
   int linear_iterations;
   double linear_residual, wall_s;
+  double relaxation;  // psi of the step taken (after halvings of the line search)
+  int attempt;        // 1; 2 on the retry with half the relaxation
 };
 
 struct HopfResult {
   bool converged = false;
   std::string reason;
   int iterations = 0;
+  int attempts = 1;  // 2 when the first Newton run failed and was retried with half the relaxation
   long long linear_iterations = 0;
   double residual_initial = 0, residual_final = 0, wall_s = 0;
   std::vector<HopfStep> history;
@@ -41,6 +44,9 @@ using HopfMonitor = std::function<void(const HopfStep&)>;
 double hopf_residual(HopfProblem& pb, const HopfState& s, VectorXd* r1 = nullptr, VectorXd* r2 = nullptr,
                      double* r3 = nullptr, double* r4 = nullptr);
 
+// A failed Newton run (divergence, non-finite R_A, no convergence in max_iterations) is retried once
+// from the same start with half the relaxation. On return omega > 0 (the conjugate point is mapped to
+// it); a point with omega -> 0 (a real eigenvalue, static divergence) is reported as not converged.
 HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const HopfMonitor& monitor = {});
 
 // Inverse power iteration with the shift i w_s (eq. 29-30), on Abar as the paper (p.lhs = "modified")
@@ -50,6 +56,7 @@ HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const 
 struct PowerResult {
   double re = 0, im = 0, change = 0;  // change: last relative change of the eigenvector
   int iterations = 0;
+  int attempts = 1;  // 2 when the first Newton run failed and was retried with half the relaxation
   long long linear_iterations = 0;
 };
 PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, const HopfParams& p);

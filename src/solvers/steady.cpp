@@ -85,6 +85,8 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
   double r_ref = reference > 0 ? reference : rnorm;  // SER reference
   double cfl_scale = 1.0;
   int polished = 0;
+  int retries = 0;  // rejected updates since the last accepted one
+  std::string retry_reason;
   for (int step = 1; step <= p.max_steps; ++step) {
     if (second_order && step == p.first_order_steps + 1 && p.first_order_steps > 0) {
       E.config().muscl.first_order = false;  // switch MUSCL on
@@ -114,13 +116,19 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
     E.gather(w, wv.data());
     wv += x;
     E.scatter(wv.data(), wnew);
-    double rnew = physical(E, wnew) ? residual_norm(E, wnew, R) : NAN;
+    const bool admissible = physical(E, wnew);
+    double rnew = admissible ? residual_norm(E, wnew, R) : NAN;
     if (!std::isfinite(rnew)) {
+      // say why, for the progress line of the step that is finally taken
+      const std::string krylov = kr.reason.rfind("breakdown", 0) == 0 ? "Krylov " + kr.reason + "; " : "";
+      retry_reason = krylov + (admissible ? "residual not finite at " + first_bad_cell(E, R, false)
+                                          : "update not admissible at " + first_bad_cell(E, wnew, true));
+      ++retries;
       cfl_scale *= 0.25;
-      if (cfl_scale < 1e-6) {
+      if (0.25 * cfl < 1e-2) {  // the next try would be below CFL 0.01: give up
         std::string where = first_bad_cell(E, R, false);  // the residual first: it is where a NaN starts
         if (where.empty()) where = first_bad_cell(E, wnew, true);
-        res.reason = "no admissible step even at a tiny CFL (step " + std::to_string(step) + ", |R| " +
+        res.reason = "no admissible step even at CFL 0.01 (step " + std::to_string(step) + ", |R| " +
                      std::to_string(rnorm) + "): " + where;
         break;
       }
@@ -136,7 +144,10 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
     }
     rnorm = rnew;
     res.steps = step;
-    res.history.push_back({step, cfl, rnorm, kr.true_residual, seconds(), kr.iterations});
+    res.history.push_back({step, cfl, rnorm, kr.true_residual, seconds(), kr.iterations, retries, retry_reason});
+    res.retries += retries;
+    retries = 0;
+    retry_reason.clear();
     if (monitor) monitor(res.history.back(), res.residual_initial);
   }
   if (res.reason.empty()) {

@@ -19,6 +19,8 @@ struct SteadyStep {
   int step;
   double cfl, residual, linear_residual, wall_s;
   int linear_iterations;
+  int retries = 0;           // updates rejected before this one (each at a quarter of the CFL)
+  std::string retry_reason;  // why the last of them was rejected (where, what)
 };
 
 struct SteadyResult {
@@ -26,6 +28,7 @@ struct SteadyResult {
   std::string reason;
   int steps = 0;
   long long linear_iterations = 0;
+  int retries = 0;  // rejected updates in all
   double residual_initial = 0, residual_final = 0, wall_s = 0;
   std::vector<SteadyStep> history;
   double drop_orders() const { return std::log10(residual_initial / residual_final); }
