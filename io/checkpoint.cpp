@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -23,6 +24,24 @@ void maybe_die(int count) {
 
 herr_t silent(hid_t, void*) { return 0; }
 
+const char* const kFormat = "hopf sweep checkpoint 2";
+
+// FNV-1a over a point's numbers: a flipped byte in the state or the eigenvector is found on reading
+// even where HDF5's own structure is intact.
+std::string checksum(const SweepPoint& p) {
+  uint64_t h = 1469598103934665603ull;
+  auto add = [&](const double* v, size_t n) {
+    const auto* b = reinterpret_cast<const unsigned char*>(v);
+    for (size_t k = 0; k < n * sizeof(double); ++k) h = (h ^ b[k]) * 1099511628211ull;
+  };
+  const double head[3] = {p.mach, p.ubar, p.omega};
+  add(head, 3);
+  for (const std::vector<double>* v : {&p.P1, &p.P2, &p.state}) add(v->data(), v->size());
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
 }  // namespace
 
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
@@ -32,7 +51,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   {
     h5::Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
     if (!file.ok()) throw Error("checkpoint '" + tmp + "': cannot create it");
-    h5::write_attr(file, "format", std::string("hopf sweep checkpoint 1"));
+    h5::write_attr(file, "format", std::string(kFormat));
     h5::write_attr(file, "points", double(c.points.size()));
     {
       h5::Handle s(H5Gcreate2(file, "settings", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
@@ -53,6 +72,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
       h5::write_attr(g, "inserted", p.inserted ? 1.0 : 0.0);
       h5::write_attr(g, "newton_iterations", double(p.newton_iterations));
       h5::write_attr(g, "reason", p.reason);
+      h5::write_attr(g, "checksum", checksum(p));
       if (!p.P1.empty()) {
         h5::write(g, "P1", p.P1, {hsize_t(p.P1.size())});
         h5::write(g, "P2", p.P2, {hsize_t(p.P2.size())});
@@ -74,8 +94,9 @@ Checkpoint read_checkpoint(const std::string& path) {
   h5::Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.ok()) throw Error("checkpoint '" + path + "': not a readable HDF5 file (truncated or corrupt)");
   Checkpoint c;
-  if (h5::read_attr_string(file, "format", path) != "hopf sweep checkpoint 1")
-    throw Error("checkpoint '" + path + "': not a hopf sweep checkpoint");
+  const std::string format = h5::read_attr_string(file, "format", path);
+  if (format != kFormat)
+    throw Error("checkpoint '" + path + "': format '" + format + "' is not '" + kFormat + "' (not this version's sweep checkpoint)");
   const int n = int(h5::read_attr(file, "points", path));
   {
     h5::Handle s(H5Gopen2(file, "settings", H5P_DEFAULT), H5Gclose);
@@ -110,6 +131,9 @@ Checkpoint read_checkpoint(const std::string& path) {
       p.state = h5::read(g, "state", path);
     }
     if (H5Lexists(g, "residual_history", H5P_DEFAULT) > 0) p.residual_history = h5::read(g, "residual_history", path);
+    if (h5::read_attr_string(g, "checksum", path) != checksum(p))
+      throw Error("checkpoint '" + path + "': point " + std::to_string(k) + " (M = " + std::to_string(p.mach) +
+                  ") fails its checksum (corrupt)");
     c.points.push_back(std::move(p));
   }
   return c;

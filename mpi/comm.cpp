@@ -1,5 +1,7 @@
 #include "mpi/comm.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
 
 namespace hopf {
@@ -71,6 +73,19 @@ std::vector<double> Comm::gather_all(const std::vector<double>& local) const {
   std::vector<double> all(size_t(displs.back()) + counts.back());
   MPI_Allgatherv(local.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm_);
   return all;
+}
+
+bool Comm::all_arrive_within(double seconds) const {
+  MPI_Request req;
+  MPI_Ibarrier(comm_, &req);
+  const double t0 = MPI_Wtime();
+  int done = 0;
+  while (true) {
+    MPI_Test(&req, &done, MPI_STATUS_IGNORE);
+    if (done) return true;
+    if (MPI_Wtime() - t0 > seconds) return false;  // the request is left pending: the job is about to end
+    usleep(1000);
+  }
 }
 
 bool Comm::any(bool flag) const {

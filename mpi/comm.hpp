@@ -37,6 +37,10 @@ class Comm {
   // True on every rank when any rank passes true (to agree on a failure before acting on it).
   bool any(bool flag) const;
 
+  // A barrier that gives up: true when every rank has reached it within `seconds`. For the error path
+  // (is this failure shared by all ranks, or is some rank still busy elsewhere?).
+  bool all_arrive_within(double seconds) const;
+
   // Ends the whole job from any one rank, with "rank R: message" on stderr.
   [[noreturn]] void abort(const std::string& message, int code = 1) const;
 

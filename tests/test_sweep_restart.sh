@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sweep checkpoint/restart on the coarse grid: a sweep killed with SIGKILL after some points and
 # restarted with --restart gives the same boundary as an uninterrupted run: Ubar to 1e-10 relative on
-# the same number of ranks, to 1e-8 on a different one (measured: up to 2e-9); a kill during a checkpoint write leaves the previous
+# the same number of ranks, to 1e-9 on a different one (two uninterrupted sweeps on 1 and 2 ranks differ
+# by 1e-10 to 5e-10 already: the round-off floor of the steady state moves Ubar that much); a kill during a checkpoint write leaves the previous
 # checkpoint readable and the restart still ends with the same boundary.
 set -u
 hopf=$1; root=$2; mpiexec=${MPIEXEC:-mpiexec}
@@ -11,26 +12,32 @@ ok() { passes=$((passes + 1)); }
 bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
 case=$root/cases/naca0012_light.toml
 list=0.5,0.55,0.6,0.65,0.7
-run() { "$hopf" sweep "$case" --level coarse --mach "$list" "$@" >>"$work/log" 2>&1; }
+sweep=("$hopf" sweep "$case" --level coarse --mach "$list")
+run() { "${sweep[@]}" "$@" >>"$work/log" 2>&1; }
+# (a sweep to be killed is started as "${sweep[@]}" ... &, never through a shell function: $! would be
+# the function's subshell, and SIGKILL to it would leave the sweep running)
 
 # mach,ubar of each line of two boundary.csv files agree to TOL relative (default 1e-10)
 same_boundary() {
   awk -F, -v tol="${3:-1e-10}" 'NR == FNR { if (FNR > 1) u[$1] = $2; next }
            FNR > 1 { n++; if (!($1 in u)) { print "missing M = " $1; bad = 1; next }
-                     d = $2 - u[$1]; if (d < 0) d = -d; if (d > tol * u[$1]) { print "M = " $1 ": " $2 " vs " u[$1]; bad = 1 } }
-           END { if (n != length(u)) { print n " points vs " length(u); bad = 1 }; exit bad }' "$1" "$2"
+                     d = $2 - u[$1]; if (d < 0) d = -d; if (d > tol * u[$1]) { print "M = " $1 ": " $2 " vs " u[$1]; bad = 1 }
+                     if (d / u[$1] > m) m = d / u[$1] }
+           END { printf "  largest relative Ubar difference %.2e (tolerance %s)\n", m, tol
+                 if (n != length(u)) { print n " points vs " length(u); bad = 1 }; exit bad }' "$1" "$2"
 }
 
 # kill_after N DIR [extra args]: start a sweep, SIGKILL it once boundary.csv holds N points
 kill_after() {
   local n=$1 dir=$2; shift 2
-  run --out "$dir" "$@" &
+  "${sweep[@]}" --out "$dir" "$@" >>"$work/log" 2>&1 &
   local pid=$! t=0
   while [ $t -lt 600 ]; do
     if [ -f "$dir/boundary.csv" ] && [ "$(($(wc -l <"$dir/boundary.csv") - 1))" -ge "$n" ]; then break; fi
     sleep 0.1; t=$((t + 1))
   done
   kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
+  [ "$(($(wc -l <"$dir/boundary.csv") - 1))" -lt 5 ] && ok || bad "the sweep in $dir was not killed before it finished"
 }
 
 run --out "$work/full" || bad "uninterrupted sweep failed"
@@ -47,16 +54,41 @@ grep -q "restart after M = " "$work/log" && ok || bad "restart did not resume af
 kill_after 3 "$work/k2"
 "$mpiexec" -n 2 "$hopf" sweep "$case" --level coarse --mach "$list" --out "$work/k2" --restart >>"$work/log" 2>&1 \
   || bad "restart on 2 ranks failed"
-# on another rank count the steady state's round-off floor differs: measured up to 2e-9 relative
-same_boundary "$work/full/boundary.csv" "$work/k2/boundary.csv" 1e-8 && ok || bad "restart on 2 ranks differs"
+# on another rank count the steady state's round-off floor differs: 1e-10 to 5e-10 relative
+same_boundary "$work/full/boundary.csv" "$work/k2/boundary.csv" 1e-9 && ok || bad "restart on 2 ranks differs"
 
 # 3. killed in the middle of the 3rd checkpoint write: the 2-point checkpoint survives
-HOPF_KILL_DURING_CHECKPOINT=3 run --out "$work/k3"
+HOPF_KILL_DURING_CHECKPOINT=3 "${sweep[@]}" --out "$work/k3" >>"$work/log" 2>&1
 [ -f "$work/k3/checkpoint.h5.tmp" ] && ok || bad "the kill did not happen during a checkpoint write"
 "$hopf" sweep "$case" --level coarse --mach "$list" --out "$work/k3" --restart >"$work/k3.log" 2>&1 \
   || { bad "restart after a kill during the write failed"; tail -3 "$work/k3.log"; }
 grep -q "(2 points in the checkpoint)" "$work/k3.log" && ok || bad "the previous (2-point) checkpoint was not the one read"
 same_boundary "$work/full/boundary.csv" "$work/k3/boundary.csv" && ok || bad "restart after a torn write differs"
+
+# 5. one sweep killed again and again at different moments, each time restarted with --restart: in the
+#    first steady solve (nothing finished yet), during the 2nd checkpoint write of a run, at a time in
+#    the middle of a point, right after a finished point; no finished point is ever lost and the final
+#    boundary is the uninterrupted one
+d=$work/k5; rows() { [ -f "$d/boundary.csv" ] && echo $(($(wc -l <"$d/boundary.csv") - 1)) || echo 0; }
+resumed() {  # resumed WHAT N: the checkpoint the restart read held the N points finished before it
+  local n; n=$(sed -n 's/.*(\([0-9]*\) points in the checkpoint).*/\1/p' "$work/k5.log" | tail -1)
+  grep -q "holds no checkpoint yet" "$work/k5.log" && [ -z "$n" ] && n=0
+  [ -n "$n" ] && [ "$n" -ge "$2" ] && ok || bad "restart $1 read ${n:-no} points, $2 were finished"
+}
+"${sweep[@]}" --out "$d" >"$work/k5.log" 2>&1 & pid=$!; sleep 0.4; kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
+[ -f "$d/checkpoint.h5" ] && bad "killed at 0.4 s, yet a point was finished (too fast a machine for this test?)" || ok
+n=$(rows); HOPF_KILL_DURING_CHECKPOINT=2 "${sweep[@]}" --out "$d" --restart >"$work/k5.log" 2>&1
+resumed "after the kill in the first solve" "$n"
+[ -f "$d/checkpoint.h5.tmp" ] && ok || bad "the 2nd checkpoint write of the restart was not interrupted"
+n=$(rows); "${sweep[@]}" --out "$d" --restart >"$work/k5.log" 2>&1 & pid=$!; sleep 1.7; kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
+resumed "after the kill during the write" "$n"
+n=$(rows); "${sweep[@]}" --out "$d" --restart >"$work/k5.log" 2>&1 & pid=$!  # killed as soon as one more point is finished
+t=0; while [ $t -lt 6000 ] && [ "$(rows)" -le "$n" ]; do sleep 0.01; t=$((t + 1)); done
+kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
+resumed "after the timed kill" "$n"
+n=$(rows); "${sweep[@]}" --out "$d" --restart >"$work/k5.log" 2>&1 || bad "the last restart failed"
+resumed "after the kill right after a point" "$n"
+same_boundary "$work/full/boundary.csv" "$d/boundary.csv" && ok || bad "the boundary after four kills differs"
 
 # 4. a checkpoint made with other settings is refused, and a corrupt one named
 printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 100\n[hopf]\nubar_start = 4.9\nomega_start = 0.21\n' >"$work/heavy.toml"

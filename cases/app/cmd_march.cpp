@@ -260,8 +260,7 @@ int run_march(const Options& o, const Comm& comm) {
     br = bisect_flutter(lo, hi, c.march.bracket_width, [&](double u) {
       runs.push_back(respond(s, w0, u, steps, per_cycle, comm));
       const Response& r = runs.back();
-      if (comm.root())
-        write_history((fs::path(o.out) / ("history_" + std::to_string(runs.size()) + ".csv")).string(), r.run);
+      on_root(comm, [&] { write_history((fs::path(o.out) / ("history_" + std::to_string(runs.size()) + ".csv")).string(), r.run); });
       return r.run.ok && r.fit.ok ? r.fit.growth_rate : NAN;
     });
     if (comm.root())

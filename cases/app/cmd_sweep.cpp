@@ -131,7 +131,10 @@ int run_sweep(const Options& o, const Comm& comm) {
   const std::string ckpath = (fs::path(o.out) / "checkpoint.h5").string();
   Checkpoint ck;
   ck.settings = sweep_settings(c);
-  if (o.restart) {
+  const bool resume = o.restart && fs::exists(ckpath);
+  if (o.restart && !resume && comm.root())  // killed before its first point was finished
+    std::printf("hopf sweep: --restart, but %s holds no checkpoint yet: starting from the first point\n", o.out.c_str());
+  if (resume) {
     const Checkpoint old = read_checkpoint(ckpath);
     for (const auto& [k, v] : ck.settings) {
       auto it = old.settings.find(k);
@@ -141,13 +144,16 @@ int run_sweep(const Options& o, const Comm& comm) {
     }
     ck.points = old.points;
   }
-  prepare_output(o, comm, o.restart);  // a folder with results only with --restart or --overwrite
-  if (!o.restart && comm.root() && fs::exists(ckpath)) {
-    // --overwrite: keep the old checkpoint beside the new one
-    fs::rename(ckpath, ckpath + ".previous");
-    std::printf("hopf sweep: the earlier checkpoint was moved to %s.previous\n", ckpath.c_str());
-  }
+  // every input is read (the grid too) before anything in the output folder is touched
   const auto layout = std::make_shared<Layout>(case_grid(c), comm.size(), c.partition);
+  prepare_output(o, comm, o.restart);  // a folder with results only with --restart or --overwrite
+  on_root(comm, [&] {
+    if (!o.restart && fs::exists(ckpath)) {
+      // --overwrite: keep the old checkpoint beside the new one
+      fs::rename(ckpath, ckpath + ".previous");
+      std::printf("hopf sweep: the earlier checkpoint was moved to %s.previous\n", ckpath.c_str());
+    }
+  });
   const SweepPoint* good = nullptr;
   double last_done = -1.0;
   for (const SweepPoint& p : ck.points) {
@@ -157,7 +163,7 @@ int run_sweep(const Options& o, const Comm& comm) {
   SweepPoint good_copy;
   if (good) good_copy = *good;
   bool have_good = good != nullptr;
-  if (comm.root() && o.restart)
+  if (comm.root() && resume)
     std::printf("hopf sweep: restart after M = %.6g (%zu points in the checkpoint)\n", last_done, ck.points.size());
   auto finish_point = [&](SweepPoint p) {
     if (comm.root())
@@ -167,11 +173,10 @@ int run_sweep(const Options& o, const Comm& comm) {
                   p.steady_wall_s, p.hopf_wall_s, p.converged ? "" : ("  (" + p.reason + ")").c_str());
     std::fflush(stdout);
     ck.points.push_back(std::move(p));
-    if (comm.root()) {
+    on_root(comm, [&] {
       write_checkpoint(ckpath, ck);
       write_results(o.out, c, ck, comm.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    }
-    comm.barrier();
+    });
   };
   for (double target : c.sweep.mach) {
     if (target <= last_done + 1e-12) continue;

@@ -1,6 +1,7 @@
 #pragma once
 // The hopf subcommands (DESIGN.md s10). Each takes the parsed options and returns the exit code.
 #include <optional>
+#include <functional>
 #include <string>
 
 #include "io/case_file.hpp"
@@ -24,6 +25,10 @@ Case load_case(const Options& o);
 // prepare_output_dir on rank 0 (o.out; o.overwrite), the outcome agreed by every rank: throws
 // hopf::Error on all of them (the message on rank 0) when it fails. Collective.
 void prepare_output(const Options& o, const Comm& comm, bool overwrite_ok = false);
+
+// Runs work on rank 0; an exception there is thrown as hopf::Error on every rank (the text on rank 0).
+// For files rank 0 writes between collective steps: no rank is left waiting when a write fails.
+void on_root(const Comm& comm, const std::function<void()>& work);
 
 int run_mesh(const Options& o, const Comm& comm);
 int run_steady(const Options& o, const Comm& comm);

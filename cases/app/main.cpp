@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <map>
 
@@ -28,16 +29,37 @@ Case load_case(const Options& o) {
   return c;
 }
 
-void prepare_output(const Options& o, const Comm& comm, bool overwrite_ok) {
+void on_root(const Comm& comm, const std::function<void()>& work) {
   std::string err;
   if (comm.root()) {
     try {
-      prepare_output_dir(o.out, o.overwrite || overwrite_ok);
-    } catch (const Error& e) {
+      work();
+    } catch (const std::exception& e) {
       err = e.what();
+      if (err.empty()) err = "unknown error";
     }
   }
   if (comm.any(!err.empty())) throw Error(err);  // reported by rank 0 only
+}
+
+void prepare_output(const Options& o, const Comm& comm, bool overwrite_ok) {
+  on_root(comm, [&] { prepare_output_dir(o.out, o.overwrite || overwrite_ok); });
+}
+
+// Input errors are found identically on every rank before any collective work, and the solvers agree
+// on a failure before they throw: then every rank arrives here, rank 0 says it once and all return.
+// An error on some ranks only (a file rank 0 cannot write, an internal fault) leaves the others in a
+// collective: after a short wait the rank that failed says what and where, and ends the whole job.
+int fail(const Comm& comm, const std::string& command, const std::string& what, int code) {
+  if (comm.size() == 1 || comm.all_arrive_within(5.0)) {
+    if (comm.root()) std::cerr << "hopf " << command << ": " << what << "\n";
+    return code;
+  }
+  std::cerr << "hopf " << command << ": rank " << comm.rank() << " of " << comm.size() << ": " << what
+            << " (the other ranks are ended)\n";
+  std::cerr.flush();
+  MPI_Abort(comm.raw(), code);
+  return code;
 }
 
 }  // namespace hopf
@@ -125,9 +147,9 @@ int main(int argc, char** argv) {
     if (o.command == "sweep") return hopf::run_sweep(o, comm);
     if (o.command == "march") return hopf::run_march(o, comm);
   } catch (const hopf::Error& e) {
-    // Input errors are found identically on every rank before any collective work: report once.
-    if (comm.root()) std::cerr << "hopf " << o.command << ": " << e.what() << "\n";
-    return 2;
+    return hopf::fail(comm, o.command, e.what(), 2);
+  } catch (const std::exception& e) {
+    return hopf::fail(comm, o.command, std::string("internal error: ") + e.what(), 1);
   }
   return 3;
 }

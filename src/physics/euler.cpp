@@ -1,8 +1,10 @@
 #include "src/physics/euler.hpp"
 
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 
 #include "src/physics/boundary.hpp"
 #include "src/physics/dual.hpp"
@@ -16,6 +18,10 @@ Euler::Euler(const Layout& layout, const Comm& comm, FlowConfig cfg)
   set_grid(GridState::at_rest(layout.blocks()));
   face_inf_.assign(faces_.size(), cfg_.inf);
   if (const char* e = std::getenv("HOPF_INJECT_NAN")) std::sscanf(e, "%d:%ld", &inject_rank_, &inject_call_);
+  if (const char* e = std::getenv("HOPF_INJECT_THROW")) {
+    std::sscanf(e, "%d:%ld", &inject_rank_, &inject_call_);
+    inject_throw_ = true;
+  }
 }
 
 void Euler::set_farfield_circulation(double CL) {
@@ -203,8 +209,11 @@ void Euler::residual(Field& w, Field& R) const {
     for (int v = 0; v < 4; ++v) r[v] = ((F[cf[0]][v] - F[cf[1]][v]) + (F[cf[2]][v] - F[cf[3]][v])) / volume_[c];
   }
   // test hook: from the CALL-th residual on, a NaN in rank RANK's first cell (tests of fault handling)
-  if (inject_rank_ == comm_.rank() && ++residual_calls_ >= inject_call_ && !cell_slot_.empty())
+  // HOPF_INJECT_THROW: instead, at the CALL-th residual, an exception on that rank only (an MPI fault)
+  if (inject_rank_ == comm_.rank() && ++residual_calls_ >= inject_call_ && !cell_slot_.empty()) {
+    if (inject_throw_) throw std::runtime_error("injected fault in the residual (HOPF_INJECT_THROW)");
     R.data()[cell_slot_[0] * 4] = std::nan("");
+  }
 }
 
 namespace {

@@ -115,6 +115,7 @@ class Euler {
   std::vector<std::array<int, 3>> cell_ij_;  // per local cell: block, i, j
   int inject_rank_ = -1;                      // test hook HOPF_INJECT_NAN=RANK:CALL (residual.cpp)
   long inject_call_ = 0;
+  bool inject_throw_ = false;                 // HOPF_INJECT_THROW=RANK:CALL: throw instead
   mutable long residual_calls_ = 0;
   std::vector<std::array<int, 3>> face_origin_;  // local sub-block, i, j of the face's first point (block indices)
   std::vector<uint8_t> face_dir_;                // 0: i-face, 1: j-face
