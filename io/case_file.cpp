@@ -207,7 +207,8 @@ void check_case(const Case& c) {
   check(c.sweep);
   check(c.hopf);
   check(c.march);
-  if (c.partition.subblocks_per_rank < 1) throw Error("mesh.subblocks_per_rank must be at least 1");
+  if (c.partition.subblocks_per_rank < 1)
+    throw Error("mesh.subblocks_per_rank = " + std::to_string(c.partition.subblocks_per_rank) + ": must be at least 1");
 }
 
 std::string Case::echo() const {

@@ -1,6 +1,7 @@
 #include "io/output.hpp"
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <sstream>
 
 #include "blocks/error.hpp"
+#include "mpi/comm.hpp"
 
 namespace hopf {
 namespace fs = std::filesystem;
@@ -100,4 +102,21 @@ bool plot_png(const std::string& png_path, const std::vector<PlotSpec>& panels) 
   }
   return true;
 }
+nlohmann::json run_figures(const Comm& comm, double wall_s) {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  const double rss_mib = double(ru.ru_maxrss) / 1024.0;  // Linux: KiB
+  const MpiStats& m = mpi_stats();
+  const double per = m.halo_exchanges > 0 ? 1.0 / double(m.halo_exchanges) : 0.0;
+  const double mpi_max = comm.max(m.seconds);
+  return {{"peak_rss_mib_max_rank", comm.max(rss_mib)},
+          {"peak_rss_mib_all_ranks", comm.sum(rss_mib)},
+          {"mpi_seconds_max_rank", mpi_max},
+          {"mpi_share", wall_s > 0 ? mpi_max / wall_s : 0.0},
+          {"mpi_collectives", m.reductions},
+          {"halo_exchanges", m.halo_exchanges},
+          {"halo_messages_per_exchange_max_rank", comm.max(double(m.halo_messages) * per)},
+          {"halo_bytes_per_exchange_max_rank", comm.max(double(m.halo_bytes) * per)}};
+}
+
 }  // namespace hopf

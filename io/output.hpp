@@ -17,6 +17,13 @@ void prepare_output_dir(const std::string& dir, bool overwrite);
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write);
 void write_json(const std::string& path, const nlohmann::json& j);
 
+class Comm;
+// What a run cost the machine, for summary.json (collective; every rank gets the same object):
+// peak resident memory per rank (max and sum over ranks, MiB) and the MPI figures of mpi_stats():
+// seconds in MPI calls (max over ranks) and their share of wall_s, collective calls, halo exchanges,
+// and per exchange the messages and bytes a rank sends (max over ranks).
+nlohmann::json run_figures(const Comm& comm, double wall_s);
+
 // A line plot as PNG through gnuplot: series of (x, y) with a title each. Returns false (with a
 // warning on stderr) when gnuplot is not installed; the data files are written either way.
 struct Series {

@@ -6,6 +6,23 @@
 
 namespace hopf {
 
+MpiStats& mpi_stats() {
+  static MpiStats s;
+  return s;
+}
+
+namespace {
+
+// One collective call, timed and counted.
+template <class Call>
+void collective(Call call) {
+  MpiTimer t;
+  ++mpi_stats().reductions;
+  call();
+}
+
+}  // namespace
+
 MpiSession::MpiSession(int& argc, char**& argv) {
   int ok = 0;
   MPI_Initialized(&ok);
@@ -26,52 +43,54 @@ Comm::Comm(MPI_Comm c) : comm_(c) {
 
 double Comm::sum(double v) const {
   double r = 0;
-  MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_SUM, comm_);
+  collective([&] { MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_SUM, comm_); });
   return r;
 }
 
 double Comm::max(double v) const {
   double r = 0;
-  MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  collective([&] { MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MAX, comm_); });
   return r;
 }
 
 long long Comm::sum(long long v) const {
   long long r = 0;
-  MPI_Allreduce(&v, &r, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+  collective([&] { MPI_Allreduce(&v, &r, 1, MPI_LONG_LONG, MPI_SUM, comm_); });
   return r;
 }
 
 void Comm::sum(std::vector<double>& v) const {
-  MPI_Allreduce(MPI_IN_PLACE, v.data(), int(v.size()), MPI_DOUBLE, MPI_SUM, comm_);
+  collective([&] { MPI_Allreduce(MPI_IN_PLACE, v.data(), int(v.size()), MPI_DOUBLE, MPI_SUM, comm_); });
 }
 
-void Comm::barrier() const { MPI_Barrier(comm_); }
+void Comm::barrier() const {
+  collective([&] { MPI_Barrier(comm_); });
+}
 
 void Comm::broadcast(std::vector<double>& v, int root) const {
-  MPI_Bcast(v.data(), int(v.size()), MPI_DOUBLE, root, comm_);
+  collective([&] { MPI_Bcast(v.data(), int(v.size()), MPI_DOUBLE, root, comm_); });
 }
 
 std::vector<double> Comm::gather_root(const std::vector<double>& local) const {
   int n = int(local.size());
   std::vector<int> counts(size_), displs(size_, 0);
-  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
+  collective([&] { MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_); });
   std::vector<double> all;
   if (root()) {
     for (int r = 1; r < size_; ++r) displs[r] = displs[r - 1] + counts[r - 1];
     all.resize(size_t(displs.back()) + counts.back());
   }
-  MPI_Gatherv(local.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0, comm_);
+  collective([&] { MPI_Gatherv(local.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0, comm_); });
   return all;
 }
 
 std::vector<double> Comm::gather_all(const std::vector<double>& local) const {
   int n = int(local.size());
   std::vector<int> counts(size_), displs(size_, 0);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
+  collective([&] { MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_); });
   for (int r = 1; r < size_; ++r) displs[r] = displs[r - 1] + counts[r - 1];
   std::vector<double> all(size_t(displs.back()) + counts.back());
-  MPI_Allgatherv(local.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm_);
+  collective([&] { MPI_Allgatherv(local.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm_); });
   return all;
 }
 
@@ -90,7 +109,7 @@ bool Comm::all_arrive_within(double seconds) const {
 
 bool Comm::any(bool flag) const {
   int in = flag ? 1 : 0, out = 0;
-  MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MAX, comm_);
+  collective([&] { MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MAX, comm_); });
   return out != 0;
 }
 

@@ -16,6 +16,29 @@ class MpiSession {
   MpiSession& operator=(const MpiSession&) = delete;
 };
 
+// Time and traffic of this rank's MPI calls since the start (reductions, halo exchanges): for the
+// benchmarks' communication figures. Wall time inside the calls, waiting for other ranks included.
+struct MpiStats {
+  double seconds = 0;               // in MPI calls
+  long long reductions = 0;         // collective calls (allreduce, broadcast, gather)
+  long long halo_exchanges = 0;     // HaloExchange::begin calls
+  long long halo_messages = 0;      // point-to-point messages sent
+  long long halo_bytes = 0;         // bytes sent in them
+};
+MpiStats& mpi_stats();
+
+// Adds the time from construction to destruction to mpi_stats().seconds.
+class MpiTimer {
+ public:
+  MpiTimer() : t0_(MPI_Wtime()) {}
+  ~MpiTimer() { mpi_stats().seconds += MPI_Wtime() - t0_; }
+  MpiTimer(const MpiTimer&) = delete;
+  MpiTimer& operator=(const MpiTimer&) = delete;
+
+ private:
+  double t0_;
+};
+
 class Comm {
  public:
   explicit Comm(MPI_Comm c = MPI_COMM_WORLD);

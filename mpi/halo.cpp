@@ -63,8 +63,11 @@ void HaloExchange::begin() {
   const MPI_Comm comm = field_.comm().raw();
   const auto& peers = plan_.peers();
   requests_.assign(2 * peers.size(), MPI_REQUEST_NULL);
+  MpiStats& st = mpi_stats();
+  ++st.halo_exchanges;
   for (size_t p = 0; p < peers.size(); ++p) {
     recvbuf_[p].resize(peers[p].recv.size() * nv);
+    MpiTimer t;
     MPI_Irecv(recvbuf_[p].data(), int(recvbuf_[p].size()), MPI_DOUBLE, peers[p].rank, kHaloTag, comm,
               &requests_[p]);
   }
@@ -73,6 +76,9 @@ void HaloExchange::begin() {
     buf.resize(peers[p].send.size() * nv);
     double* out = buf.data();
     for (const HaloPlan::Slot& s : peers[p].send) out = std::copy_n(field_.sub(s.sub).data() + s.cell * nv, nv, out);
+    ++st.halo_messages;
+    st.halo_bytes += (long long)(buf.size() * sizeof(double));
+    MpiTimer t;
     MPI_Isend(buf.data(), int(buf.size()), MPI_DOUBLE, peers[p].rank, kHaloTag, comm,
               &requests_[peers.size() + p]);
   }
@@ -84,7 +90,10 @@ void HaloExchange::begin() {
 void HaloExchange::finish() {
   if (!in_flight_) return;
   const int nv = field_.nvar();
-  MPI_Waitall(int(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
+  {
+    MpiTimer t;
+    MPI_Waitall(int(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
+  }
   const auto& peers = plan_.peers();
   for (size_t p = 0; p < peers.size(); ++p) {
     const double* in = recvbuf_[p].data();

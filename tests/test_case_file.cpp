@@ -2,6 +2,7 @@
 // impossible values are errors naming the file and the key; Mach lists.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 
 #include "blocks/error.hpp"
@@ -104,4 +105,84 @@ TEST(MachList, RangesListsAndErrors) {
   EXPECT_THROW(parse_mach_list("0.5:0.9"), Error);
   EXPECT_THROW(parse_mach_list("0.5,abc"), Error);
   EXPECT_THROW(parse_mach_list("0,0.5"), Error);
+}
+
+// Fuzz: many mutations of the shipped case files (characters deleted, inserted, replaced; lines
+// dropped, repeated, swapped; numbers made extreme; the file cut short). Each either reads as a case
+// that passes check_case, or throws hopf::Error naming the file: never another exception or a crash.
+TEST(CaseFile, FuzzedFilesGiveACaseOrOneErrorNamingTheFile) {
+  std::string seed_text[2];
+  for (int k = 0; k < 2; ++k) {
+    std::ifstream in(k == 0 ? "../cases/naca0012_light.toml" : "../cases/naca0012_heavy.toml");
+    ASSERT_TRUE(in) << "run from tests/ (ctest does)";
+    seed_text[k].assign(std::istreambuf_iterator<char>(in), {});
+  }
+  uint64_t rng = 12345;
+  auto next = [&](uint64_t n) {  // xorshift64*, reproducible on every machine
+    rng ^= rng >> 12, rng ^= rng << 25, rng ^= rng >> 27;
+    return (rng * 2685821657736338717ull) % n;
+  };
+  const std::string alphabet = "[]=\"'.,-+e0123456789 \n#abcxyz{}_\\\t\x01\xff";
+  const char* extremes[] = {"1e308", "-1e308", "nan", "inf", "-inf", "0", "-0.0", "1e-320", "99999999999999999999",
+                            "-1", "\"\"", "[]", "true", "1979-05-27", "{a = 1}", "0x7fffffff"};
+  auto lines_of = [](const std::string& s) {
+    std::vector<std::string> v;
+    size_t a = 0;
+    while (a < s.size()) {
+      size_t b = s.find('\n', a);
+      if (b == std::string::npos) b = s.size();
+      v.push_back(s.substr(a, b - a));
+      a = b + 1;
+    }
+    return v;
+  };
+  int valid = 0, errors = 0;
+  const std::string path = testing::TempDir() + "/fuzz.toml";
+  for (int n = 0; n < 3000; ++n) {
+    std::string t = seed_text[n % 2];
+    const int edits = 1 + int(next(3));
+    for (int e = 0; e < edits && !t.empty(); ++e) {
+      const size_t at = next(t.size());
+      switch (next(7)) {
+        case 0: t.erase(at, 1 + next(3)); break;
+        case 1: t.insert(at, 1, alphabet[next(alphabet.size())]); break;
+        case 2: t[at] = alphabet[next(alphabet.size())]; break;
+        case 3: t.resize(at); break;
+        case 4: case 5: {  // a line dropped, repeated or swapped
+          std::vector<std::string> v = lines_of(t);
+          const size_t i = next(v.size()), j = next(v.size());
+          const uint64_t how = next(3);
+          if (how == 0) v.erase(v.begin() + i);
+          else if (how == 1) v.insert(v.begin() + i, v[j]);
+          else std::swap(v[i], v[j]);
+          t.clear();
+          for (const std::string& l : v) t += l + "\n";
+          break;
+        }
+        default: {  // a value made extreme
+          const size_t eq = t.find(" = ", at);
+          if (eq == std::string::npos) break;
+          const size_t end = t.find('\n', eq);
+          t.replace(eq + 3, (end == std::string::npos ? t.size() : end) - eq - 3, extremes[next(std::size(extremes))]);
+        }
+      }
+    }
+    std::ofstream(path, std::ios::trunc) << t;
+    try {
+      const Case c = read_case(path);
+      EXPECT_NO_THROW(check_case(c)) << "mutant " << n << " read but is not a valid case:\n" << t;
+      ++valid;
+    } catch (const Error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(path), std::string::npos) << "mutant " << n << ": the error does not name the file: " << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << "mutant " << n << ": the error is not one line: " << what;
+      ++errors;
+      if (std::getenv("HOPF_FUZZ_SHOW")) std::printf("%s\n", what.c_str());
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "mutant " << n << " threw " << typeid(e).name() << ": " << e.what() << "\n" << t;
+    }
+  }
+  std::printf("fuzz: %d mutants read as valid cases, %d rejected with an error\n", valid, errors);
+  EXPECT_GT(valid, 100);  // harmless edits (comments, blanks, a repeated table line) must still read
+  EXPECT_GT(errors, 1000);
 }

@@ -1,5 +1,7 @@
 #include "cases/app/aeroelastic_setup.hpp"
 
+#include <chrono>
+
 #include <cstdio>
 
 #include "blocks/error.hpp"
@@ -45,7 +47,9 @@ AeroSetup setup_aeroelastic(const Case& c, const Comm& comm, bool progress, cons
   if (!initial_state || !s.steady.converged) s.steady = solve_steady(*s.euler, *s.w0, sp, monitor);
   if (!s.steady.converged)
     throw Error("steady state at M = " + std::to_string(c.flow.mach) + " did not converge: " + s.steady.reason);
+  const auto tp = std::chrono::steady_clock::now();
   s.problem = std::make_unique<AeroelasticProblem>(*s.euler, StructureModel(c.structure), *s.w0, 0.0, c.hopf.products);
+  s.problem_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
   return s;
 }
 

@@ -18,6 +18,7 @@ struct AeroSetup {
   std::unique_ptr<Field> w0;
   SteadyResult steady;
   std::unique_ptr<AeroelasticProblem> problem;
+  double problem_wall_s = 0;  // building the coupled problem after the steady solve (A_fs, A_sf columns)
 };
 
 FlowConfig flow_config(const Case& c);

@@ -141,11 +141,14 @@ int run_point(const Options& o, const Comm& comm) {
   prepare_output(o, comm);
   AeroSetup s = setup_aeroelastic(c, comm, true);
   PowerResult pw;
+  const auto tp = std::chrono::steady_clock::now();
   HopfState st = start_state(s, comm, &pw);
+  const double power_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
   const HopfResult r = solve_hopf(*s.problem, st, c.hopf, [&](const HopfStep& h) {
     if (comm.root()) print_hopf_step(h);
   });
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const nlohmann::json figures = run_figures(comm, wall_s);
   // the mode's fluid parts in global order
   Field f1 = s.euler->make_field(), f2 = s.euler->make_field();
   s.euler->scatter(st.P1.data(), f1);
@@ -188,7 +191,12 @@ int run_point(const Options& o, const Comm& comm) {
                         {"structural_mode", ps},
                         {"steady_wall_s", s.steady.wall_s},
                         {"hopf_wall_s", r.wall_s},
-                        {"wall_s", wall_s}};
+                        {"power_wall_s", power_wall_s},
+                        {"problem_wall_s", s.problem_wall_s},
+                        {"hopf_total_wall_s", s.problem_wall_s + power_wall_s + r.wall_s},
+                        {"hopf_attempts", r.attempts},
+                        {"wall_s", wall_s},
+                        {"machine", figures}};
     write_json((dir / "summary.json").string(), j);
     std::printf("hopf point: %s after %d Newton steps (|R_A| %.3e -> %.3e), Ubar = %.8f, omega = %.8f "
                 "(omega/omega_alpha = %.5f); steady %.1f s, Hopf %.1f s\n  wrote %s/summary.json, newton.csv, mode.h5, mode.xdmf\n",

@@ -53,6 +53,7 @@ int run_steady(const Options& o, const Comm& comm) {
   const std::vector<WallPoint> cp = wall_cp(E, w);
   const std::vector<double> state = gather_state(E, w);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const nlohmann::json figures = run_figures(comm, wall_s);
   if (comm.root()) {
     namespace fs = std::filesystem;
     const fs::path dir(o.out);
@@ -99,7 +100,8 @@ int run_steady(const Options& o, const Comm& comm) {
                         {"linear_iterations", res.linear_iterations},
                         {"rejected_updates", res.retries},
                         {"farfield_vortex", c.flow.farfield_vortex},
-                        {"wall_s", wall_s}};
+                        {"wall_s", wall_s},
+                        {"machine", figures}};
     write_json((dir / "summary.json").string(), j);
     std::printf("hopf steady: %s after %d steps (residual down %.2f orders, %lld Krylov iterations), "
                 "CL = %.10f, CD = %.6f, CM = %.6f, %.1f s\n  wrote %s/summary.json, convergence.csv, cp.csv, cp.png, "

@@ -51,6 +51,7 @@ SweepPoint solve_point(const Case& base, double mach, const SweepPoint* good, co
   try {
     AeroSetup s = setup_aeroelastic(c, comm, false, good ? &good->state : nullptr, layout);
     pt.steady_wall_s = s.steady.wall_s;
+    const auto th = std::chrono::steady_clock::now();  // the Hopf point's cost: from here, and the problem's set-up
     HopfState st;
     if (good) {
       st.P1 = scatter_a(s, good->P1), st.P2 = scatter_a(s, good->P2);
@@ -66,7 +67,7 @@ SweepPoint solve_point(const Case& base, double mach, const SweepPoint* good, co
       r.wall_s += wall;
       pt.spectral_restart = true;
     }
-    pt.hopf_wall_s = r.wall_s;
+    pt.hopf_wall_s = s.problem_wall_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - th).count();
     pt.newton_iterations = r.iterations;
     for (const HopfStep& h : r.history) pt.residual_history.push_back(h.residual);
     pt.ubar = st.mu, pt.omega = st.omega;
@@ -134,6 +135,7 @@ int run_sweep(const Options& o, const Comm& comm) {
   const bool resume = o.restart && fs::exists(ckpath);
   if (o.restart && !resume && comm.root())  // killed before its first point was finished
     std::printf("hopf sweep: --restart, but %s holds no checkpoint yet: starting from the first point\n", o.out.c_str());
+  std::fflush(stdout);
   if (resume) {
     const Checkpoint old = read_checkpoint(ckpath);
     for (const auto& [k, v] : ck.settings) {
@@ -165,6 +167,7 @@ int run_sweep(const Options& o, const Comm& comm) {
   bool have_good = good != nullptr;
   if (comm.root() && resume)
     std::printf("hopf sweep: restart after M = %.6g (%zu points in the checkpoint)\n", last_done, ck.points.size());
+  std::fflush(stdout);
   auto finish_point = [&](SweepPoint p) {
     if (comm.root())
       std::printf("sweep M = %.4f: %s  Ubar = %.8f  omega = %.8f  (omega/omega_alpha %.5f)  newton %2d  "

@@ -40,10 +40,13 @@ cplx largest_entry(const Comm& comm, const VectorXd& P1, const VectorXd& P2) {
     const double m = std::hypot(P1[k], P2[k]);
     if (m > in.mod) in.mod = m, at = int(k);
   }
-  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm.raw());
   std::vector<double> v(2, 0.0);
-  if (comm.rank() == out.rank && at >= 0) v = {P1[at], P2[at]};
-  MPI_Bcast(v.data(), 2, MPI_DOUBLE, out.rank, comm.raw());
+  {
+    MpiTimer t;
+    MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm.raw());
+    if (comm.rank() == out.rank && at >= 0) v = {P1[at], P2[at]};
+    MPI_Bcast(v.data(), 2, MPI_DOUBLE, out.rank, comm.raw());
+  }
   return {v[0], v[1]};
 }
 

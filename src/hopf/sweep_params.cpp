@@ -69,8 +69,13 @@ void check_mach_list(const std::vector<double>& mach) {
 
 void check(const SweepParams& p) {
   check_mach_list(p.mach);
-  if (!(p.max_ubar_jump > 0.0)) throw Error("sweep.max_ubar_jump must be positive");
-  if (!(p.min_mach_step > 0.0)) throw Error("sweep.min_mach_step must be positive");
+  auto bad = [](const char* key, double v) {
+    std::ostringstream s;
+    s << "sweep." << key << " = " << v << ": must be positive";
+    throw Error(s.str());
+  };
+  if (!(p.max_ubar_jump > 0.0)) bad("max_ubar_jump", p.max_ubar_jump);
+  if (!(p.min_mach_step > 0.0)) bad("min_mach_step", p.min_mach_step);
 }
 
 }  // namespace hopf
