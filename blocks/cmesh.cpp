@@ -7,14 +7,25 @@
 
 namespace hopf {
 
-const char* const kLevelNames = "vcoarse, coarse, medium, fine";
+const char* const kLevelNames = "vcoarse, coarse, medium, fine, xfine";
 
 int level_stride(const std::string& level) {
-  if (level == "fine") return 1;
+  if (level == "fine" || level == "xfine") return 1;
   if (level == "medium") return 2;
   if (level == "coarse") return 4;
   if (level == "vcoarse") return 8;
   throw Error("unknown grid level '" + level + "' (allowed: " + kLevelNames + ")");
+}
+
+MeshParams refined(const MeshParams& p) {
+  MeshParams r = p;
+  r.points_airfoil = 2 * (p.points_airfoil - 1) + 1;
+  r.points_wake = 2 * (p.points_wake - 1) + 1;
+  r.points_normal = 2 * (p.points_normal - 1) + 1;
+  r.wall_spacing = 0.5 * p.wall_spacing;
+  r.le_spacing = 0.5 * p.le_spacing;
+  r.te_spacing = 0.5 * p.te_spacing;
+  return r;
 }
 
 namespace {

@@ -21,9 +21,14 @@ struct MeshParams {
   double te_spacing = 0.008;     // surface spacing at the trailing edge (and first wake spacing)
 };
 
-// Levels by name: fine = 1, medium = 2, coarse = 4, vcoarse = 8 (the stride through fine points).
+// Levels by name: fine = 1, medium = 2, coarse = 4, vcoarse = 8 (the stride through fine points);
+// xfine (benchmarks of growth with the grid) is generated with refined(params): stride 1 through it.
 int level_stride(const std::string& level);  // throws hopf::Error naming the level if unknown
-extern const char* const kLevelNames;        // "vcoarse, coarse, medium, fine"
+extern const char* const kLevelNames;        // "vcoarse, coarse, medium, fine, xfine"
+
+// Twice the points each way (2 (n - 1) + 1 per direction) and half the spacings: the next finer grid
+// of the same family: every 2nd point of it lies within 8% of a cell of fine's (test_cmesh).
+MeshParams refined(const MeshParams& p);
 
 // The three fine-level blocks: [0] lower wake, [1] airfoil wrap, [2] upper wake. In every block
 // j = 0 is the wall or the wake cut and j = nj - 1 the far field; i runs clockwise round the C.

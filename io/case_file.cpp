@@ -175,6 +175,7 @@ Case read_case(const std::string& path) {
   r.get("hopf", "max_linear_iterations", c.hopf.max_linear_iterations);
   r.get("hopf", "krylov", c.hopf.krylov);
   r.get("hopf", "power_iterations", c.hopf.power_iterations);
+  r.get("hopf", "power_tolerance", c.hopf.power_tolerance);
   r.get("hopf", "omit_upper", c.hopf.omit_upper);
   r.get("hopf", "omit_lower", c.hopf.omit_lower);
   r.get("march", "dt", c.march.dt);
@@ -239,7 +240,7 @@ std::string Case::echo() const {
     << "\nmax_iterations = " << hopf.max_iterations << "\nresidual_drop = " << hopf.residual_drop
     << "\nrelaxation = " << hopf.relaxation << "\nlhs = \"" << hopf.lhs << "\"\nproducts = \"" << hopf.products
     << "\"\nlinear_tolerance = " << hopf.linear_tolerance << "\nmax_linear_iterations = " << hopf.max_linear_iterations
-    << "\nkrylov = \"" << hopf.krylov << "\"\npower_iterations = " << hopf.power_iterations
+    << "\nkrylov = \"" << hopf.krylov << "\"\npower_iterations = " << hopf.power_iterations << "\npower_tolerance = " << hopf.power_tolerance
     << "\nomit_upper = " << (hopf.omit_upper ? "true" : "false") << "\nomit_lower = " << (hopf.omit_lower ? "true" : "false") << "\n";
   s << "[march]\ndt = " << march.dt << "\ninner_drop = " << march.inner_drop << "\nmax_inner = " << march.max_inner
     << "\npseudo_cfl = " << march.pseudo_cfl << "\nlinear_tolerance = " << march.linear_tolerance

@@ -115,6 +115,18 @@ TEST(Aeroelastic, MatrixFreeProductsAgreeWithExactOnes) {
   EXPECT_LT(std::sqrt(comm.sum((ya - yb).squaredNorm()) / comm.sum(ya.squaredNorm())), 1e-6);
 }
 
+TEST(Aeroelastic, AssembledExactProductsEqualTheDualNumberOnes) {
+  const Comm comm;
+  Coupled a = make(comm, "exact"), b = make(comm, "dual");
+  for (bool fluid : {true, false}) {
+    const VectorXd x = direction(a, fluid, true);
+    VectorXd ya, yb;
+    a.pb->apply_A(1.6, x, ya);
+    b.pb->apply_A(1.6, x, yb);
+    EXPECT_LT(std::sqrt(comm.sum((ya - yb).squaredNorm()) / comm.sum(ya.squaredNorm())), 1e-13);
+  }
+}
+
 TEST(Aeroelastic, HopfPointMatchesTheSpectrumAndThePaper) {
   const Comm comm;
   Coupled s = make(comm);

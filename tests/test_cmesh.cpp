@@ -85,3 +85,31 @@ TEST(CMesh, BadParametersAreErrors) {
   p.wall_spacing = -1;
   EXPECT_THROW(make_cmesh(Airfoil::naca4("naca0012"), p), Error);
 }
+
+TEST(CMesh, XfineHasTwiceThePointsEachWayAndNoFoldedCells) {
+  const auto x = make_cmesh(Airfoil::naca4("naca0012"), refined(MeshParams{}));
+  const auto& f = fine();
+  size_t cells_x = 0, cells_f = 0;
+  for (size_t b = 0; b < 3; ++b) {
+    EXPECT_EQ(x[b].ni, 2 * (f[b].ni - 1) + 1);
+    EXPECT_EQ(x[b].nj, 2 * (f[b].nj - 1) + 1);
+    cells_x += size_t(x[b].ni - 1) * (x[b].nj - 1), cells_f += size_t(f[b].ni - 1) * (f[b].nj - 1);
+  }
+  EXPECT_EQ(cells_x, 4 * cells_f);
+  EXPECT_EQ(grid_quality(x).negative_cells, 0);
+  // every 2nd point of xfine lies near fine's: the same family of grids
+  const auto c = coarsen(x, 2);
+  double worst = 0;
+  for (size_t b = 0; b < 3; ++b)
+    for (int j = 0; j < f[b].nj; ++j)
+      for (int i = 0; i < f[b].ni; ++i) {
+        const double d = std::hypot(c[b].X(i, j) - f[b].X(i, j), c[b].Y(i, j) - f[b].Y(i, j));
+        const double h = std::hypot(f[b].X(std::min(i + 1, f[b].ni - 1), j) - f[b].X(std::max(i - 1, 0), j),
+                                    f[b].Y(std::min(i + 1, f[b].ni - 1), j) - f[b].Y(std::max(i - 1, 0), j)) +
+                         std::hypot(f[b].X(i, std::min(j + 1, f[b].nj - 1)) - f[b].X(i, std::max(j - 1, 0)),
+                                    f[b].Y(i, std::min(j + 1, f[b].nj - 1)) - f[b].Y(i, std::max(j - 1, 0)));
+        worst = std::max(worst, d / h);
+      }
+  std::printf("xfine: every 2nd point within %.3f local cell sizes of fine's\n", worst);
+  EXPECT_LT(worst, 0.5);
+}

@@ -15,6 +15,12 @@ AeroelasticProblem::AeroelasticProblem(Euler& E, const StructureModel& S, const 
   const int nf = fluid_size();
   E_.set_grid(GridState::at_rest(reference_));
   E_.jacobian_modified(w0_, Abar_);
+  // A_ff, exact: w0 does not change during a Hopf solve, so it is assembled once here and every product
+  // A_ff x is a block SpMV (the dual-number product "dual" gives the same to round-off, ~20x dearer)
+  if (products_ == "exact") {
+    Aff_ = E_.pattern_exact();
+    E_.jacobian_exact(w0_, Aff_);
+  }
   // A_fs: R_f(w_f0) with the grid moved by +-eps along each structural unknown (eq. 9-10)
   Field R = E_.make_field();
   VectorXd rp(nf), rm(nf);
@@ -107,7 +113,10 @@ void AeroelasticProblem::apply_A(double ubar, const VectorXd& x, VectorXd& y) {
       E_.gather(Av, b.data());
       yf = (a - b) / (2 * h);
     } else yf.setZero();
-  } else {
+  } else if (products_ == "exact") {
+    exchange_halo(E_.halo(), v);
+    multiply(Aff_, v.data(), yf.data());
+  } else {  // "dual": matrix-free, one dual-number residual evaluation
     E_.jvp(w0_, v, Av);
     E_.gather(Av, yf.data());
   }

@@ -69,7 +69,7 @@ class AeroelasticProblem : public HopfProblem {
   double alpha_inf_;
   std::string products_;
   std::vector<Block> reference_;
-  BlockMatrix<4> Abar_;
+  BlockMatrix<4> Abar_, Aff_;  // Aff_: the exact A_ff at w0 (products "exact")
   std::vector<VectorXd> Afs_, Asf_;
   VectorXd dCl_, dCm_;
   Eigen::Vector4d dCl_ds_, dCm_ds_;

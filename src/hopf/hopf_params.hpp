@@ -11,11 +11,13 @@ struct HopfParams {
   double residual_drop = 8.0;     // orders to reduce |R_A| by (or round-off)
   double relaxation = 1.0;        // psi in (0, 1]
   std::string lhs = "exact";      // exact: eq. (20) with the exact A (Abar preconditions); modified: eq. (27)
-  std::string products = "exact"; // A P1, A P2 on the right: exact (dual numbers) or fd (eq. 23)
+  std::string products = "exact"; // A x products: exact (assembled exact A_ff), dual (matrix-free dual
+                                  // numbers, the same to round-off) or fd (central differences, eq. 23)
   double linear_tolerance = 1e-3; // relative residual of each Newton step's linear solve
   int max_linear_iterations = 400;
   std::string krylov = "tfqmr";
-  int power_iterations = 6;       // inverse power steps (eq. 29-30) for the first eigenvector
+  int power_iterations = 6;       // inverse power steps (eq. 29-30) at most (fewer once the direction settles)
+  double power_tolerance = 1e-5;  // relative residual of each inverse power solve
   bool omit_upper = false;        // Fig. 3 experiment: drop + omega I from the left-hand side
   bool omit_lower = false;        // ... drop - omega I
 };

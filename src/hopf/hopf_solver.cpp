@@ -197,7 +197,7 @@ PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, con
   else if (pb.comm().root()) x1[pb.fluid_size() + pb.normalisation_index()] = 1.0;  // a pure pitch start
   KrylovParams kp;
   kp.method = p.krylov;
-  kp.rtol = 1e-8;
+  kp.rtol = p.power_tolerance;
   kp.max_iterations = p.max_linear_iterations;
   cplx lambda;
   for (int m = 1; m <= p.power_iterations; ++m) {
@@ -209,16 +209,20 @@ PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, con
     VectorXd P1, P2;
     double d0, d1;
     sys.split(z, P1, P2, d0, d1);
-    // x^m = P^m / (its largest entry) (eq. 30, with the phase fixed so successive iterates compare);
-    // then P^m = x^{m-1} / (lambda - i w_s) at that entry gives the eigenvalue estimate
-    const cplx big = largest_entry(pb.comm(), P1, P2);
-    const cplx xprev = largest_entry(pb.comm(), x1, x2);  // 1 after the first step
-    scale(P1, P2, 1.0 / big);
-    const VectorXd e1 = P1 - x1, e2 = P2 - x2;
-    pr.change = std::sqrt((sq_norm(pb.comm(), e1) + sq_norm(pb.comm(), e2)) / (sq_norm(pb.comm(), P1) + sq_norm(pb.comm(), P2)));
-    lambda = cplx(0.0, omega_shift) + 1.0 / big * (m == 1 ? xprev : cplx(1.0));
+    // the eigenvalue: P^m ~ x^{m-1} / (lambda - i w_s), so 1 / (lambda - i w_s) = <x^{m-1}, P^m> / <x^{m-1}, x^{m-1}>
+    // (complex inner products: a Rayleigh-type estimate, whatever entry is largest)
+    std::vector<double> d = {x1.dot(P1) + x2.dot(P2), x1.dot(P2) - x2.dot(P1), x1.squaredNorm() + x2.squaredNorm(),
+                             P1.squaredNorm() + P2.squaredNorm()};
+    pb.comm().sum(d);
+    const cplx q = cplx(d[0], d[1]) / d[2];
+    lambda = cplx(0.0, omega_shift) + 1.0 / q;
+    // the change of direction, whatever the phase: 1 - |<x, P>| / (|x| |P|)
+    pr.change = 1.0 - std::abs(cplx(d[0], d[1])) / std::sqrt(d[2] * d[3]);
+    // x^m = P^m / (its largest entry) (eq. 30)
+    scale(P1, P2, 1.0 / largest_entry(pb.comm(), P1, P2));
     x1 = P1, x2 = P2;
     pr.iterations = m;
+    if (pr.change < 1e-9) break;  // the direction no longer moves: converged
   }
   // normalise so that S^T P = i: S^T P1 = 0, S^T P2 = 1
   const cplx sp = s_component(pb, x1, x2);

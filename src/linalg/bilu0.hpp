@@ -39,13 +39,13 @@ class BILU0 {
       if (diag_[i] < 0) throw std::runtime_error("BILU0: row " + std::to_string(i) + " has no diagonal block");
       for (int p = row_ptr_[i]; p < diag_[i]; ++p) {
         const int k = col_[p];
-        val_[p] = val_[p] * val_[diag_[k]];  // A_ik D_k^-1 (D_k stored inverted)
+        val_[p] = val_[p].lazyProduct(val_[diag_[k]]).eval();  // A_ik D_k^-1 (D_k stored inverted); eval: aliasing
         // A_ij -= A_ik A_kj for j > k present in both rows (both sorted by column)
         int q = diag_[k] + 1, s = p + 1;
         while (q < row_ptr_[k + 1] && s < row_ptr_[i + 1]) {
           if (col_[q] < col_[s]) ++q;
           else if (col_[q] > col_[s]) ++s;
-          else val_[s].noalias() -= val_[p] * val_[q], ++q, ++s;
+          else val_[s].noalias() -= val_[p].lazyProduct(val_[q]), ++q, ++s;
         }
       }
       const Block d = val_[diag_[i]];
@@ -60,14 +60,14 @@ class BILU0 {
   void apply(const double* r, double* z) const {
     for (int i = 0; i < n_; ++i) {  // L y = r
       Vec acc = Eigen::Map<const Vec>(r + size_t(i) * B);
-      for (int p = row_ptr_[i]; p < diag_[i]; ++p) acc.noalias() -= val_[p] * Eigen::Map<const Vec>(z + size_t(col_[p]) * B);
+      for (int p = row_ptr_[i]; p < diag_[i]; ++p) acc.noalias() -= val_[p].lazyProduct(Eigen::Map<const Vec>(z + size_t(col_[p]) * B));
       Eigen::Map<Vec>(z + size_t(i) * B) = acc;
     }
     for (int i = n_ - 1; i >= 0; --i) {  // U z = y
       Vec acc = Eigen::Map<const Vec>(z + size_t(i) * B);
       for (int p = diag_[i] + 1; p < row_ptr_[i + 1]; ++p)
-        acc.noalias() -= val_[p] * Eigen::Map<const Vec>(z + size_t(col_[p]) * B);
-      Eigen::Map<Vec>(z + size_t(i) * B) = val_[diag_[i]] * acc;
+        acc.noalias() -= val_[p].lazyProduct(Eigen::Map<const Vec>(z + size_t(col_[p]) * B));
+      Eigen::Map<Vec>(z + size_t(i) * B) = val_[diag_[i]].lazyProduct(acc);
     }
   }
 

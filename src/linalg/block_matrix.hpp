@@ -81,7 +81,7 @@ void multiply(const BlockMatrix<B>& A, const double* x_slots, double* y) {
   for (int r = 0; r < A.rows; ++r) {
     Vec acc = Vec::Zero();
     for (int k = A.row_ptr[r]; k < A.row_ptr[r + 1]; ++k)
-      acc.noalias() += A.val[k] * Eigen::Map<const Vec>(x_slots + A.col_slot[k] * B);
+      acc.noalias() += A.val[k].lazyProduct(Eigen::Map<const Vec>(x_slots + A.col_slot[k] * B));
     Eigen::Map<Vec>(y + size_t(r) * B) = acc;
   }
 }
