@@ -216,13 +216,14 @@ PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, con
     pb.comm().sum(d);
     const cplx q = cplx(d[0], d[1]) / d[2];
     lambda = cplx(0.0, omega_shift) + 1.0 / q;
-    // the change of direction, whatever the phase: 1 - |<x, P>| / (|x| |P|)
-    pr.change = 1.0 - std::abs(cplx(d[0], d[1])) / std::sqrt(d[2] * d[3]);
+    // the change of direction, whatever the phase: the sine of the angle between x^{m-1} and P^m
+    const double cosine = std::min(1.0, std::abs(cplx(d[0], d[1])) / std::sqrt(d[2] * d[3]));
+    pr.change = std::sqrt(1.0 - cosine * cosine);
     // x^m = P^m / (its largest entry) (eq. 30)
     scale(P1, P2, 1.0 / largest_entry(pb.comm(), P1, P2));
     x1 = P1, x2 = P2;
     pr.iterations = m;
-    if (pr.change < 1e-9) break;  // the direction no longer moves: converged
+    if (pr.change < 1e-7) break;  // the direction no longer moves (the floor of this measure is ~1e-8)
   }
   // normalise so that S^T P = i: S^T P1 = 0, S^T P2 = 1
   const cplx sp = s_component(pb, x1, x2);
