@@ -19,6 +19,7 @@ case=cases/naca0012_light.toml
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+keep() { cp "$1" "/tmp/bench_solvers_failed.log" 2>/dev/null; echo "  (log kept in /tmp/bench_solvers_failed.log)" >&2; }
 levels="vcoarse coarse medium fine xfine"
 level=medium
 machs="0.5 0.55 0.6 0.65 0.7 0.75 0.8 0.85 0.9 0.95"
@@ -32,18 +33,21 @@ fi
 jget() { sed -n "s/^ *\"$2\": \([-0-9.eE+]*\),\{0,1\}$/\1/p" "$1" | head -1; }
 point() {  # point RANKS LEVEL MACH DIR [case]: hopf point, quietly
   mpirun -n "$1" "$hopf" point "${5:-$case}" --level "$2" --mach "$3" --out "$4" --overwrite >"$4.log" 2>&1 \
-    || { echo "bench_solvers: hopf point $2 M = $3 on $1 ranks failed:" >&2; tail -3 "$4.log" >&2; exit 1; }
+    || { echo "bench_solvers: hopf point $2 M = $3 on $1 ranks failed:" >&2; grep "hopf point" "$4.log" >&2; keep "$4.log"; exit 1; }
 }
 json_rows=()
 
-echo "1. growth with the grid (light case, M = 0.5, 2 ranks)"
+# the growth runs allow more Krylov iterations: BILU(0) weakens as the grid grows, and on xfine the
+# default limits (200 steady, 400 Hopf) are reached before the tolerances
+sed -e '/^\[solver\]/a max_linear_iterations = 1000' -e '/^\[hopf\]/a max_linear_iterations = 3000' "$case" >"$work/growth.toml"
+echo "1. growth with the grid (light case, M = 0.5, 2 ranks, hopf.max_linear_iterations = 3000)"
 printf "%-8s %7s %9s %9s %9s %8s %6s %9s %9s %7s %10s %9s\n" level cells steady_s hopf_s ratio power_s newton \
   rss_st_MiB rss_pt_MiB mpi_% halo_B/exch msgs/exch
 growth=()
 for L in $levels; do
-  mpirun -n 2 "$hopf" steady "$case" --level "$L" --mach 0.5 --alpha 0 --out "$work/s_$L" --overwrite >"$work/s_$L.log" 2>&1 \
+  mpirun -n 2 "$hopf" steady "$work/growth.toml" --level "$L" --mach 0.5 --alpha 0 --out "$work/s_$L" --overwrite >"$work/s_$L.log" 2>&1 \
     || { echo "bench_solvers: steady $L failed" >&2; tail -3 "$work/s_$L.log" >&2; exit 1; }
-  point 2 "$L" 0.5 "$work/p_$L"
+  point 2 "$L" 0.5 "$work/p_$L" "$work/growth.toml"
   f=$work/p_$L/summary.json
   cells=$(jget "$f" cells); st=$(jget "$f" steady_wall_s); hp=$(jget "$f" hopf_total_wall_s)
   pw=$(jget "$f" power_wall_s); nw=$(jget "$f" newton_iterations)

@@ -93,7 +93,8 @@ TEST(HopfToy, BrusselatorPointInClosedForm) {
   Toy pb(L, comm, 0.0, 0.0);
   HopfParams p;
   p.residual_drop = 12;
-  p.power_tolerance = 1e-9;  // the eigenvalue itself is checked here, not just a Newton start
+  p.power_tolerance = 1e-9;  // the eigenvalue itself is checked here, not just a Newton start:
+  p.power_iterations = 30;   // tight solves, and on until the direction settles
   HopfState s;
   s.mu = 3.0;  // Hopf at 3.25
   const PowerResult pw = inverse_power(pb, 1.4, s, p);

@@ -9,6 +9,7 @@
 
 #include "blocks/error.hpp"
 #include "cases/app/aeroelastic_setup.hpp"
+#include "src/hopf/bordered.hpp"
 #include "io/output.hpp"
 #include "io/solution.hpp"
 #include "src/hopf/hopf_solver.hpp"
@@ -56,6 +57,29 @@ int run_export(const Options& o, const Comm& comm) {
   s.problem->apply_Amu(st.mu, st.P2, amu2);
   const std::vector<double> P1 = gather_a(s, st.P1), P2 = gather_a(s, st.P2), R1 = gather_a(s, r1), R2 = gather_a(s, r2),
                             M1 = gather_a(s, amu1), M2 = gather_a(s, amu2);
+  // The linear solver on this very system, for comparison with other packages: BILU(0) + Schur sizes and
+  // Krylov iterations to 1e-2, 1e-4, 1e-6 for b = (Hopf system) x (vector of ones), from x = 0.
+  BorderedOptions bo;
+  bo.exact_A = exact;
+  bo.omit_upper = c.hopf.omit_upper, bo.omit_lower = c.hopf.omit_lower;
+  const BorderedSystem sys(*s.problem, st.mu, st.omega, st.P1, st.P2, bo);
+  const long long blocks = comm.sum((long long)sys.preconditioner_blocks());
+  VectorXd ones = VectorXd::Ones(sys.size()), b;
+  sys.apply(ones, b);
+  nlohmann::json krylov = nlohmann::json::array();
+  for (double tol : {1e-2, 1e-4, 1e-6}) {
+    KrylovParams kp;
+    kp.method = c.hopf.krylov;
+    kp.rtol = tol;
+    kp.max_iterations = 5000;
+    VectorXd z;
+    const auto tk = std::chrono::steady_clock::now();
+    const KrylovResult kr = solve_bordered(sys, b, z, kp, comm);
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - tk).count();
+    const double err = std::sqrt(comm.sum((z - ones).squaredNorm()) / comm.sum(ones.squaredNorm()));
+    krylov.push_back({{"rtol", tol}, {"iterations", kr.iterations}, {"true_residual", kr.true_residual},
+                      {"error_vs_ones", err}, {"converged", kr.converged}, {"seconds", sec}});
+  }
   if (!comm.root()) return 0;
   const int n = 4 * s.layout->cells() + 4, alpha = 4 * s.layout->cells() + kAlpha;
   // Newton system (eq. 20 with A, or eq. 27 with Abar): unknowns [dP1 (n), dP2 (n), dUbar, domega]
@@ -92,7 +116,17 @@ int run_export(const Options& o, const Comm& comm) {
               {"ordering_A", "index 4*c + v for cell c in global order (block by block, j-major, i fastest), v in "
                              "(rho, rho u, rho v, rho E); then h, hdot, alpha, alphadot at 4*cells .. 4*cells+3"},
               {"ordering_hopf", "P1 (ordering_A), then P2 (ordering_A), then Ubar, then omega"},
-              {"files", {"A.mtx", "Abar.mtx", "hopf_system.mtx", "hopf_rhs.mtx"}}, {"wall_s", wall_s}});
+              {"files", {"A.mtx", "Abar.mtx", "hopf_system.mtx", "hopf_rhs.mtx"}},
+              {"preconditioner", {{"kind", "BILU(0) of the 8x8-block fluid matrix [[Abar, w I], [-w I, Abar]], border by a dense Schur complement"},
+                                  {"blocks_8x8", blocks}, {"nonzeros", blocks * 64},
+                                  {"fill_ratio", 1.0}, {"schur_order", sys.border()},
+                                  {"ranks_note", "ILU(0) per rank: couplings across ranks are left out of the factors"}}},
+              {"krylov_method", c.hopf.krylov},
+              {"krylov_rhs", "hopf_system.mtx times a vector of ones, from x = 0"},
+              {"krylov", krylov},
+              {"wall_s", wall_s}});
+  std::printf("hopf export: BILU(0) %lld 8x8 blocks; %s iterations to 1e-2 / 1e-4 / 1e-6: %d / %d / %d\n", blocks,
+              c.hopf.krylov.c_str(), int(krylov[0]["iterations"]), int(krylov[1]["iterations"]), int(krylov[2]["iterations"]));
   std::printf("hopf export: A (%d unknowns, %zu entries), Abar (%zu), Hopf system (%d unknowns, %zu entries) at "
               "Ubar = %.8g, omega = %.8g\n  wrote %s/A.mtx, Abar.mtx, hopf_system.mtx, hopf_rhs.mtx, summary.json\n",
               n, A.size(), Ab.size(), 2 * n + 2, H.size(), st.mu, st.omega, o.out.c_str());

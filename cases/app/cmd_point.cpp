@@ -36,6 +36,15 @@ HopfState start_state(AeroSetup& s, const Comm& comm, PowerResult* power_out) {
                 "(%d steps, last change %.1e, %lld Krylov iterations)\n",
                 ubar, omega, pw.re, pw.im, pw.iterations, pw.change, pw.linear_iterations);
   st.omega = pw.im;
+  // an estimate from solves that did not converge, or far from the shift, is not to be trusted: Newton
+  // then starts from the shift itself (with the power iterate as the eigenvector)
+  if (!pw.solves_converged || !(pw.im > 0.5 * omega && pw.im < 2.0 * omega)) {
+    if (comm.root())
+      std::printf("inverse power: %s; Newton starts from omega = %.6g instead\n",
+                  pw.solves_converged ? "the eigenvalue found is far from the shift" : "its linear solves did not converge (raise hopf.max_linear_iterations)",
+                  omega);
+    st.omega = omega;
+  }
   if (power_out) *power_out = pw;
   return st;
 }

@@ -189,4 +189,11 @@ void BorderedSystem::precondition(const VectorXd& r, VectorXd& z) const {
   if (root_) z.tail(nb_) = Eigen::Map<VectorXd>(zb.data(), nb_);
 }
 
+KrylovResult solve_bordered(const BorderedSystem& sys, const VectorXd& rhs, VectorXd& z, const KrylovParams& kp,
+                            const Comm& comm) {
+  z = VectorXd::Zero(sys.size());
+  return krylov_solve([&](const VectorXd& x, VectorXd& y) { sys.apply(x, y); },
+                      [&](const VectorXd& r, VectorXd& q) { sys.precondition(r, q); }, rhs, z, kp, comm);
+}
+
 }  // namespace hopf

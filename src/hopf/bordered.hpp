@@ -16,6 +16,7 @@
 
 #include "src/hopf/problem.hpp"
 #include "src/linalg/bilu0.hpp"
+#include "src/linalg/krylov.hpp"
 
 namespace hopf {
 
@@ -35,6 +36,9 @@ class BorderedSystem {
   int border() const { return nb_; }
 
   void apply(const VectorXd& z, VectorXd& y) const;        // the bordered operator
+  // The preconditioner's size on this rank: 8x8 blocks of the fluid matrix C (those of its BILU(0)
+  // factors: ILU(0) keeps C's pattern, no fill) and the dense Schur complement's order (rank 0).
+  int preconditioner_blocks() const { return C_.nnz_blocks(); }
   void precondition(const VectorXd& r, VectorXd& z) const;  // BILU(0) + Schur complement
 
   // Between the interleaved layout and A-layout vectors (fluid + border on rank 0) and the parameters.
@@ -58,5 +62,9 @@ class BorderedSystem {
   Eigen::PartialPivLU<Eigen::MatrixXd> schur_;  // rank 0
   mutable Field buf4_;
 };
+
+// z = sys^-1 rhs from z = 0: Krylov on the whole bordered operator, BILU(0) + Schur preconditioner.
+KrylovResult solve_bordered(const BorderedSystem& sys, const VectorXd& rhs, VectorXd& z, const KrylovParams& kp,
+                            const Comm& comm);
 
 }  // namespace hopf

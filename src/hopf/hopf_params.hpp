@@ -16,7 +16,7 @@ struct HopfParams {
   double linear_tolerance = 1e-3; // relative residual of each Newton step's linear solve
   int max_linear_iterations = 400;
   std::string krylov = "tfqmr";
-  int power_iterations = 6;       // inverse power steps (eq. 29-30) at most (fewer once the direction settles)
+  int power_iterations = 3;       // inverse power steps (eq. 29-30) at most: a start for Newton (bench_solvers)
   double power_tolerance = 1e-5;  // relative residual of each inverse power solve
   bool omit_upper = false;        // Fig. 3 experiment: drop + omega I from the left-hand side
   bool omit_lower = false;        // ... drop - omega I

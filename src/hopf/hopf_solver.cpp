@@ -50,14 +50,6 @@ cplx largest_entry(const Comm& comm, const VectorXd& P1, const VectorXd& P2) {
   return {v[0], v[1]};
 }
 
-// z = sys^-1 rhs from z = 0: Krylov on the whole bordered operator, BILU(0) + Schur preconditioner.
-KrylovResult solve_bordered(const BorderedSystem& sys, const VectorXd& rhs, VectorXd& z, const KrylovParams& kp,
-                            const Comm& comm) {
-  z = VectorXd::Zero(sys.size());
-  return krylov_solve([&](const VectorXd& x, VectorXd& y) { sys.apply(x, y); },
-                      [&](const VectorXd& r, VectorXd& q) { sys.precondition(r, q); }, rhs, z, kp, comm);
-}
-
 }  // namespace
 
 double hopf_residual(HopfProblem& pb, const HopfState& s, VectorXd* r1, VectorXd* r2, double* r3, double* r4) {
@@ -206,6 +198,7 @@ PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, con
     VectorXd z;
     const KrylovResult kr = solve_bordered(sys, rhs, z, kp, pb.comm());
     pr.linear_iterations += kr.iterations;
+    pr.solves_converged = pr.solves_converged && kr.converged;
     VectorXd P1, P2;
     double d0, d1;
     sys.split(z, P1, P2, d0, d1);

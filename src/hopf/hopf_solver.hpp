@@ -54,7 +54,8 @@ HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const 
 // is the eigenvector normalised to S^T P = i and the eigenvalue nearest i w_s is returned as (re, im).
 // s.mu is the Ubar at which the matrix is taken.
 struct PowerResult {
-  double re = 0, im = 0, change = 0;  // change: last relative change of the eigenvector
+  double re = 0, im = 0, change = 0;  // change: sine of the angle between the last two iterates
+  bool solves_converged = true;       // every linear solve reached power_tolerance
   int iterations = 0;
   int attempts = 1;  // 2 when the first Newton run failed and was retried with half the relaxation
   long long linear_iterations = 0;
