@@ -164,6 +164,7 @@ Case read_case(const std::string& path) {
   r.get_mach_list("sweep", "mach", c.sweep.mach);
   r.get("sweep", "max_ubar_jump", c.sweep.max_ubar_jump);
   r.get("sweep", "min_mach_step", c.sweep.min_mach_step);
+  r.get("sweep", "check_lowest", c.sweep.check_lowest);
   r.get("hopf", "ubar_start", c.hopf.ubar_start);
   r.get("hopf", "omega_start", c.hopf.omega_start);
   r.get("hopf", "max_iterations", c.hopf.max_iterations);
@@ -235,7 +236,8 @@ std::string Case::echo() const {
     << "\nnewton_krylov = " << (solver.newton_krylov ? "true" : "false") << "\n"
     << "[sweep]\nmach = [";
   for (size_t k = 0; k < sweep.mach.size(); ++k) s << (k ? ", " : "") << sweep.mach[k];
-  s << "]\nmax_ubar_jump = " << sweep.max_ubar_jump << "\nmin_mach_step = " << sweep.min_mach_step << "\n";
+  s << "]\nmax_ubar_jump = " << sweep.max_ubar_jump << "\nmin_mach_step = " << sweep.min_mach_step
+    << "\ncheck_lowest = " << (sweep.check_lowest ? "true" : "false") << "\n";
   s << "[hopf]\nubar_start = " << hopf.ubar_start << "\nomega_start = " << hopf.omega_start
     << "\nmax_iterations = " << hopf.max_iterations << "\nresidual_drop = " << hopf.residual_drop
     << "\nrelaxation = " << hopf.relaxation << "\nlhs = \"" << hopf.lhs << "\"\nproducts = \"" << hopf.products

@@ -41,6 +41,10 @@ HopfState start_state(AeroSetup& s, const Comm& comm, PowerResult* power_out);
 // imaginary axis starts Newton (cmd_point.cpp).
 HopfState spectral_start(AeroSetup& s, double ubar, const Comm& comm, PowerResult* chosen = nullptr);
 
+// The largest real part among the oscillating eigenvalues (imaginary part above 0.05 w_alpha) nearest
+// i 0.4 w_alpha and i w_alpha at Ubar (10 each), and its imaginary part; -1e300 when none. Collective.
+double least_stable_real_part(AeroSetup& s, double ubar, double* im = nullptr);
+
 // Eigenvalues (re, im >= 0) of the exact coupled A at Ubar nearest i * shift, on every rank. Collective.
 std::vector<std::pair<double, double>> eigen_near(AeroSetup& s, double ubar, double shift, int nev, const Comm& comm);
 

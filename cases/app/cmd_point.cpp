@@ -81,12 +81,7 @@ std::vector<std::pair<double, double>> eigen_near(AeroSetup& s, double ubar, dou
   return ev;
 }
 
-namespace {
-
-// The least stable oscillating eigenvalue at Ubar among the ten nearest i 0.4 w_alpha and the ten
-// nearest i w_alpha (w_alpha = 2 / Ubar, the wind-off pitch frequency in U t / c time), and the state
-// that inverse power iteration gives for it.
-bool least_stable(AeroSetup& s, double ubar, HopfState& best, PowerResult& bp) {
+double least_stable_real_part(AeroSetup& s, double ubar, double* im_out) {
   const double w_alpha = 2.0 / ubar;
   auto ev = eigen_near(s, ubar, 0.4 * w_alpha, 10, s.euler->comm());  // the plunge-like modes
   const auto pitch = eigen_near(s, ubar, w_alpha, 10, s.euler->comm());  // the pitch-like modes
@@ -94,6 +89,18 @@ bool least_stable(AeroSetup& s, double ubar, HopfState& best, PowerResult& bp) {
   double re = -1e300, im = 0;
   for (auto [r, i] : ev)
     if (i > 0.05 * w_alpha && r > re) re = r, im = i;
+  if (im_out) *im_out = im;
+  return re;
+}
+
+namespace {
+
+// The least stable oscillating eigenvalue at Ubar among the ten nearest i 0.4 w_alpha and the ten
+// nearest i w_alpha (w_alpha = 2 / Ubar, the wind-off pitch frequency in U t / c time), and the state
+// that inverse power iteration gives for it.
+bool least_stable(AeroSetup& s, double ubar, HopfState& best, PowerResult& bp) {
+  double im = 0;
+  const double re = least_stable_real_part(s, ubar, &im);
   if (re == -1e300) return false;
   HopfParams hp = s.c.hopf;
   hp.power_iterations = std::max(hp.power_iterations, 12);

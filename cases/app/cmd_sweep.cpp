@@ -67,6 +67,29 @@ SweepPoint solve_point(const Case& base, double mach, const SweepPoint* good, co
       r.wall_s += wall;
       pt.spectral_restart = true;
     }
+    // the lowest crossing? (sweep.check_lowest) a mode already unstable below Ubar* means another mode
+    // crossed first: the spectral restart's upward scan from a stable Ubar finds that one
+    // (probes at 0.6 .. 0.97 Ubar*: a mode unstable over a band below Ubar* and stable again is found
+    // when the band is wider than about 10% of Ubar*)
+    if (c.sweep.check_lowest && r.converged && st.omega > 0 && !pt.spectral_restart) {
+      double im = 0, re = -1e300, at = 0;
+      for (double f : {0.97, 0.9, 0.8, 0.7, 0.6}) {
+        re = least_stable_real_part(s, f * st.mu, &im);
+        at = f * st.mu;
+        if (re > 0) break;
+      }
+      if (re > 0) {
+        if (comm.root())
+          std::printf("sweep M = %.4f: at Ubar = %.5f (below Ubar* = %.5f) an eigenvalue %+.3e %+.4f i is unstable: not "
+                      "the lowest crossing; spectral restart\n", mach, at, st.mu, re, im);
+        HopfState alt = spectral_start(s, st.mu, comm);
+        HopfResult r2 = solve_hopf(*s.problem, alt, c.hopf);
+        if (r2.converged && alt.mu > 0 && alt.mu < st.mu) {
+          st = alt, r = r2;
+          pt.spectral_restart = true;
+        }
+      }
+    }
     pt.hopf_wall_s = s.problem_wall_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - th).count();
     pt.newton_iterations = r.iterations;
     for (const HopfStep& h : r.history) pt.residual_history.push_back(h.residual);

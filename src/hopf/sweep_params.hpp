@@ -9,6 +9,8 @@ struct SweepParams {
   std::vector<double> mach;      // the Mach list; "0.5:0.95:0.05" or "0.5,0.55" or a TOML array
   double max_ubar_jump = 0.15;   // relative Ubar change between points that triggers a step halving
   double min_mach_step = 0.0025; // halving stops here; the point is then recorded as failed
+  bool check_lowest = false;     // after each point: is any mode unstable at 0.6 .. 0.97 Ubar*? then the
+                                 // spectral restart finds the lower crossing (up to 10 Arnoldi runs a point)
 };
 
 // "0.5:0.95:0.05" (first:last:step, last included), "0.8,0.81,0.82" or a single number.
