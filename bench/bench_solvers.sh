@@ -14,11 +14,7 @@
 # Usage: bash bench/bench_solvers.sh [--quick]    (--quick: small grids, a check of the script itself)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-hopf=build/hopf
-case=cases/naca0012_light.toml
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+source bench/bench_lib.sh
 keep() { cp "$1" "/tmp/bench_solvers_failed.log" 2>/dev/null; echo "  (log kept in /tmp/bench_solvers_failed.log)" >&2; }
 levels="vcoarse coarse medium fine xfine"
 level=medium
@@ -27,10 +23,7 @@ sweep_list=0.5:0.95:0.05
 if [ "${1:-}" = "--quick" ]; then
   levels="vcoarse coarse"; level=vcoarse; machs="0.5 0.7"; sweep_list=0.5,0.7
 fi
-[ -x "$hopf" ] || { echo "bench_solvers: build first (bash cases/setup)" >&2; exit 2; }
 
-# jget FILE KEY: the first numeric value of "KEY": in a summary.json
-jget() { sed -n "s/^ *\"$2\": \([-0-9.eE+]*\),\{0,1\}$/\1/p" "$1" | head -1; }
 point() {  # point RANKS LEVEL MACH DIR [case]: hopf point, quietly
   mpirun -n "$1" "$hopf" point "${5:-$case}" --level "$2" --mach "$3" --out "$4" --overwrite >"$4.log" 2>&1 \
     || { echo "bench_solvers: hopf point $2 M = $3 on $1 ranks failed:" >&2; grep "hopf point" "$4.log" >&2; keep "$4.log"; exit 1; }
@@ -108,12 +101,11 @@ echo "   steady: ours $os s, the paper's kind $ps s; Hopf point $ph s: Hopf / st
 mkdir -p bench/results
 out=bench/results/solvers_$level.json
 [ "${1:-}" = "--quick" ] && out=$work/solvers_quick.json
-join() { local IFS=,; echo "$*"; }
 cat >"$out" <<EOF
 {
   "benchmark": "solvers",
   "case": "$case",
-  "machine": {"nproc": $(nproc), "cpu_model": "$(sed -n 's/^model name[^:]*: //p' /proc/cpuinfo | head -1)"},
+  "machine": $(machine_json),
   "growth_2ranks_mach05": [$(join "${growth[@]}")],
   "growth_exponent": {"steady": $p_steady, "hopf_point": $p_hopf, "fitted_over": "levels with >= 4096 cells"},
   "per_mach_level": "$level",

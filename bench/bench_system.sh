@@ -9,13 +9,7 @@
 # Prints a table and writes bench/results/system_medium.json.  Usage: bash bench/bench_system.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
-hopf=build/hopf
-case=cases/naca0012_light.toml
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-[ -x "$hopf" ] || { echo "bench_system: build first (bash cases/setup)" >&2; exit 2; }
-jget() { sed -n "s/^ *\"$2\": \([-0-9.eE+]*\),\{0,1\}$/\1/p" "$1" | head -1; }
+source bench/bench_lib.sh
 run() {  # run RANKS COMMAND LEVEL DIR
   mpirun -n "$1" "$hopf" "$2" "$case" --level "$3" --mach 0.5 --out "$4" --overwrite >"$4.log" 2>&1 \
     || { echo "bench_system: hopf $2 $3 on $1 ranks failed" >&2; tail -3 "$4.log" >&2; exit 1; }
@@ -64,12 +58,11 @@ done
 
 mkdir -p bench/results
 out=bench/results/system_medium.json
-join() { local IFS=,; echo "$*"; }
 cat >"$out" <<EOF
 {
   "benchmark": "system",
   "case": "$case",
-  "machine": {"nproc": $(nproc), "cpu_model": "$(sed -n 's/^model name[^:]*: //p' /proc/cpuinfo | head -1)"},
+  "machine": $(machine_json),
   "point_medium_by_ranks": [$(join "${ranks_rows[@]}")],
   "ubar_spread_relative": $spread,
   "export_medium_2ranks": $(sed 's/^/  /' "$work/ex/summary.json"),

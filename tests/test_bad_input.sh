@@ -5,10 +5,7 @@
 # Then the faults of a running job on 2 ranks: an error on one rank only ends the whole job promptly.
 set -u
 hopf=$1; root=$2
-work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-fails=0; passes=0
-ok()  { passes=$((passes + 1)); }
-bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
+source "$(dirname "$0")/harness.sh"
 light=$root/cases/naca0012_light.toml
 res=$work/res
 
@@ -134,5 +131,4 @@ if [ -n "${MPIEXEC:-}" ]; then
   [ $rc -ne 0 ] && [ $rc -ne 124 ] && grep -q "checkpoint '.*checkpoint.h5.tmp': cannot create it" "$work/log" && ok \
     || { bad "unwritable checkpoint on 2 ranks: exit $rc"; tail -3 "$work/log"; }
 fi
-echo "$passes passed, $fails failed"
-[ $fails -eq 0 ]
+finish

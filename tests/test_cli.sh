@@ -3,10 +3,7 @@
 # stderr naming the problem, a non-zero exit, and leaves earlier results untouched.
 set -u
 hopf=$1; root=$2
-work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-fails=0; passes=0
-ok()   { passes=$((passes + 1)); }
-bad()  { echo "FAIL: $*"; fails=$((fails + 1)); }
+source "$(dirname "$0")/harness.sh"
 
 # expect_error NAME PATTERN COMMAND...: non-zero exit, one stderr line matching PATTERN
 expect_error() {
@@ -141,5 +138,4 @@ if [ -n "${MPIEXEC:-}" ]; then
   imb=$(sed -n 's/.*"imbalance": \([0-9.e+-]*\).*/\1/p' "$work/np2/summary.json")
   awk -v x="$imb" 'BEGIN { exit !(x != "" && x <= 0.05) }' && ok || bad "2-rank imbalance '$imb' above 5%"
 fi
-echo "$passes passed, $fails failed"
-[ $fails -eq 0 ]
+finish

@@ -6,10 +6,7 @@
 # checkpoint readable and the restart still ends with the same boundary.
 set -u
 hopf=$1; root=$2; mpiexec=${MPIEXEC:-mpiexec}
-work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-fails=0; passes=0
-ok() { passes=$((passes + 1)); }
-bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
+source "$(dirname "$0")/harness.sh"
 case=$root/cases/naca0012_light.toml
 list=0.5,0.55,0.6,0.65,0.7
 sweep=("$hopf" sweep "$case" --level coarse --mach "$list")
@@ -97,5 +94,4 @@ printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 100\n[hopf]\nubar_start = 4.9\no
 head -c 3000 "$work/full/checkpoint.h5" >"$work/cut.h5"; mkdir -p "$work/cut"; cp "$work/cut.h5" "$work/cut/checkpoint.h5"
 "$hopf" sweep "$case" --level coarse --mach 0.75 --out "$work/cut" --restart >"$work/o" 2>"$work/e"
 [ $? -ne 0 ] && grep -q "checkpoint" "$work/e" && [ "$(grep -c . "$work/e")" -eq 1 ] && ok || { bad "a truncated checkpoint was not reported in one line"; cat "$work/e"; }
-echo "$passes passed, $fails failed"
-[ $fails -eq 0 ]
+finish
