@@ -135,17 +135,28 @@ TEST(HopfToy, CoupledPointSatisfiesTheHopfEquationsWithEitherLeftHandSide) {
   EXPECT_NEAR(mu_mod, mu_ex, 1e-9 * mu_ex);  // same point, whatever drives the iteration
 }
 
-TEST(HopfToy, AFailedNewtonRunIsRetriedWithHalfTheRelaxation) {
-  const Comm comm;
-  const Layout L(grid(), comm.size());
-  Toy pb(L, comm, 0.3, 0.02);
+// The coupled toy of the test above, for the tests of the solver's fault handling.
+class CoupledToy : public ::testing::Test {
+ protected:
+  CoupledToy() : L(grid(), comm.size()), pb(L, comm, 0.3, 0.02) { p.residual_drop = 11; }
+  // the eigenvector by inverse power about i shift at Ubar = mu; omega as given (or the estimate)
+  HopfState start(double mu, double shift, double omega = 0.0) {
+    HopfState s;
+    s.mu = mu;
+    const double im = inverse_power(pb, shift, s, p).im;
+    s.omega = omega != 0.0 ? omega : im;
+    return s;
+  }
+  Comm comm;
+  Layout L;
+  Toy pb;
   HopfParams p;
-  p.residual_drop = 11;
+};
+
+TEST_F(CoupledToy, AFailedNewtonRunIsRetriedWithHalfTheRelaxation) {
   p.max_iterations = 8;
   p.relaxation = 0.3;  // too little to converge in 8 steps, as is half of it: two attempts, both reported
-  HopfState s;
-  s.mu = 3.0;
-  s.omega = inverse_power(pb, 1.4, s, p).im;
+  HopfState s = start(3.0, 1.4);
   std::vector<int> attempts;
   const HopfResult r = solve_hopf(pb, s, p, [&](const HopfStep& h) { attempts.push_back(h.attempt); });
   EXPECT_FALSE(r.converged);
@@ -155,27 +166,17 @@ TEST(HopfToy, AFailedNewtonRunIsRetriedWithHalfTheRelaxation) {
   EXPECT_NE(r.reason.find("after a retry with relaxation 0.15"), std::string::npos) << r.reason;
   // relaxation 1 converges at the first attempt
   p.relaxation = 1.0;
-  s = HopfState{};
-  s.mu = 3.0;
-  s.omega = inverse_power(pb, 1.4, s, p).im;
+  s = start(3.0, 1.4);
   const HopfResult ok = solve_hopf(pb, s, p);
   EXPECT_TRUE(ok.converged) << ok.reason;
   EXPECT_EQ(ok.attempts, 1);
 }
 
-TEST(HopfToy, TheConjugateIsMappedToPositiveOmegaAndAStaticDivergenceIsRefused) {
-  const Comm comm;
-  const Layout L(grid(), comm.size());
-  Toy pb(L, comm, 0.3, 0.02);
-  HopfParams p;
-  p.residual_drop = 11;
+TEST_F(CoupledToy, TheConjugateIsMappedToPositiveOmegaAndAStaticDivergenceIsRefused) {
   p.max_iterations = 30;
   double mu_ref = 0;
   for (double w0 : {3.0, -3.0}) {  // the same start but for the sign of omega
-    HopfState s;
-    s.mu = 1.5;
-    inverse_power(pb, std::abs(w0), s, p);
-    s.omega = w0;
+    HopfState s = start(1.5, std::abs(w0), w0);
     if (w0 < 0) s.P1 = -s.P1;  // the conjugate start -(P1 - i P2) at -omega, normalised to S^T P = i
     double newton_omega = 0;  // the last Newton iterate's omega, before the mapping
     const HopfResult r = solve_hopf(pb, s, p, [&](const HopfStep& h) { newton_omega = h.omega; });
@@ -187,10 +188,7 @@ TEST(HopfToy, TheConjugateIsMappedToPositiveOmegaAndAStaticDivergenceIsRefused) 
     EXPECT_NEAR(s.mu, mu_ref, 1e-9 * mu_ref);
   }
   // from Ubar 12, omega 0.1 Newton finds the real eigenvalue crossing at Ubar ~50 (omega 0): refused
-  HopfState s;
-  s.mu = 12.0;
-  inverse_power(pb, 0.1, s, p);
-  s.omega = 0.1;
+  HopfState s = start(12.0, 0.1, 0.1);
   const HopfResult r = solve_hopf(pb, s, p);
   EXPECT_FALSE(r.converged);
   EXPECT_NE(r.reason.find("static divergence"), std::string::npos) << r.reason;
