@@ -158,6 +158,7 @@ Case read_case(const std::string& path) {
   r.get("solver", "linear_tolerance", c.solver.linear_tolerance);
   r.get("solver", "max_linear_iterations", c.solver.max_linear_iterations);
   r.get("solver", "muscl_kappa", c.solver.muscl_kappa);
+  r.get("solver", "limiter_k", c.solver.limiter_k);
   r.get("solver", "first_order_steps", c.solver.first_order_steps);
   r.get("solver", "newton_krylov", c.solver.newton_krylov);
   c.sweep.mach = {c.flow.mach};
@@ -232,6 +233,7 @@ std::string Case::echo() const {
     << "\nresidual_drop = " << solver.residual_drop << "\nmax_steps = " << solver.max_steps << "\nkrylov = \""
     << solver.krylov << "\"\nlinear_tolerance = " << solver.linear_tolerance
     << "\nmax_linear_iterations = " << solver.max_linear_iterations << "\nmuscl_kappa = " << solver.muscl_kappa
+    << "\nlimiter_k = " << solver.limiter_k
     << "\nfirst_order_steps = " << solver.first_order_steps
     << "\nnewton_krylov = " << (solver.newton_krylov ? "true" : "false") << "\n"
     << "[sweep]\nmach = [";

@@ -95,9 +95,10 @@ bool plot_png(const std::string& png_path, const std::vector<PlotSpec>& panels) 
     std::cerr << "hopf: warning: gnuplot not found, " << png_path << " not drawn (data in " << data << ")\n";
     return false;
   }
-  const std::string cmd = "gnuplot '" + script + "' 2>&1";
+  // gnuplot's own notices (e.g. "empty x range" while a sweep has one point) go to a log, not the console
+  const std::string log = script + ".log", cmd = "gnuplot '" + script + "' >'" + log + "' 2>&1";
   if (std::system(cmd.c_str()) != 0) {
-    std::cerr << "hopf: warning: gnuplot failed on " << script << "\n";
+    std::cerr << "hopf: warning: gnuplot failed on " << script << " (its messages: " << log << ")\n";
     return false;
   }
   return true;

@@ -137,7 +137,10 @@ TEST(Aeroelastic, HopfPointMatchesTheSpectrumAndThePaper) {
   const HopfResult r = solve_hopf(*s.pb, st, p);
   ASSERT_TRUE(r.converged) << r.reason;
   EXPECT_LE(r.residual_final, 1e-8 * r.residual_initial);
-  EXPECT_NEAR(st.mu, 1.6311, 0.02 * 1.6311);  // measured 1.6236; the paper's grids differ from ours in detail
+  // the paper's very coarse value 1.6311; measured 1.6991. This grid (32 x 8 cells to 15 chords) is far
+  // from the grid limit (~1.6165 at M = 0.5 from medium and fine: README "Numerics"); the earlier scheme
+  // (fixed limiter eps, mirrored wall ghosts) gave 1.6236 here but 1.6765 on coarse: error cancellation
+  EXPECT_NEAR(st.mu, 1.6311, 0.05 * 1.6311);
   // the eigenvalues of the dense exact A: the critical one on the axis at Ubar*, crossing with Ubar
   auto critical = [&](double ubar) {
     const Eigen::MatrixXd A = s.pb->dense_A(ubar);

@@ -104,16 +104,21 @@ sed -n 3p "$work/ex/A.mtx" | grep -q "^1028 1028 " && ok || bad "A.mtx size (256
 awk 'NR > 3 { if ($1 > m) m = $1; if (-$1 > m) m = -$1 } END { exit !(m < 1e-8) }' "$work/ex/hopf_rhs.mtx" && ok \
   || bad "hopf_rhs.mtx is not ~0 at the converged point"
 
-# Newton from poor starts (very coarse, M = 0.5): from Ubar 3, omega 0.4 the first run diverges and the
-# retry with half the relaxation reaches the point of the default start; from Ubar 4, omega 0.3 Newton
+# Newton from poor starts (very coarse, M = 0.5): from Ubar 4, omega 0.4 the first run diverges and the
+# retry with half the relaxation converges, to the second Hopf point of this grid (Ubar 32.42, omega 0.021,
+# a plunge-like mode), the one a run from Ubar 4, omega 0.2 reaches directly; from Ubar 3, omega 0.2 Newton
 # ends on a real eigenvalue (omega = 0, static divergence), which is refused with exit 1
-printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 10\n[hopf]\nubar_start = 3.0\nomega_start = 0.4\n' >"$work/far.toml"
+printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 10\n[hopf]\nubar_start = 4.0\nomega_start = 0.4\n' >"$work/far.toml"
 "$hopf" point "$work/far.toml" --level vcoarse --out "$work/far" >"$work/log" 2>&1 && grep -q "after a retry with relaxation 0.5" "$work/log" \
   && ok || { bad "poor start: no converged retry"; grep "hopf point" "$work/log"; }
+printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 10\n[hopf]\nubar_start = 4.0\nomega_start = 0.2\n' >"$work/near.toml"
+"$hopf" point "$work/near.toml" --level vcoarse --out "$work/near" >"$work/log" 2>&1 && ! grep -q "after a retry" "$work/log" \
+  && ok || { bad "the direct start did not converge without a retry"; grep "hopf point" "$work/log"; }
 uf=$(sed -n 's/.*"ubar": \([0-9.e+-]*\).*/\1/p' "$work/far/summary.json")
-awk -v a="$uf" -v b="$ubar" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 1e-8 * b) }' && ok \
-  || bad "the retried Newton run ends at Ubar $uf, not the point $ubar"
-printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 10\n[hopf]\nubar_start = 4.0\nomega_start = 0.3\n' >"$work/div.toml"
+un=$(sed -n 's/.*"ubar": \([0-9.e+-]*\).*/\1/p' "$work/near/summary.json")
+awk -v a="$uf" -v b="$un" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 1e-7 * b && b > 30 && b < 35) }' && ok \
+  || bad "the retried Newton run ends at Ubar $uf, the direct one at $un"
+printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 10\n[hopf]\nubar_start = 3.0\nomega_start = 0.2\n' >"$work/div.toml"
 "$hopf" point "$work/div.toml" --level vcoarse --out "$work/div" >"$work/log" 2>&1; rc=$?
 [ $rc -eq 1 ] && grep -q "static divergence), not a Hopf point" "$work/log" && ok || { bad "omega -> 0 not refused (exit $rc)"; grep "hopf point" "$work/log"; }
 

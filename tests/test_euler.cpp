@@ -222,3 +222,52 @@ TEST(Euler, ResidualIndependentOfRankCount) {
     }
   EXPECT_EQ(comm.max(worst), 0.0);  // summed cell by cell in a fixed face order: bitwise equal
 }
+
+TEST(Muscl, ScaledLimiterKeepsSmoothExtremaAndLimitsJumps) {
+  const MusclParams m;  // limiter_k = 5
+  const Prim<double> inf = freestream(0.8, 0.0, g);
+  const double S = 0.05;  // a coarse-grid cell near the airfoil
+  const Prim<double> e = limiter_eps(m, inf, S), e2 = limiter_eps(m, inf, 0.5 * S);
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(e2[k], e[k] / 8.0, 1e-15) << k;  // eps ~ h^3: gone as the grid is refined
+  MusclParams fixed = m;
+  fixed.limiter_k = 0.0;
+  EXPECT_EQ(limiter_eps(fixed, inf, S)[0], fixed.eps);
+  // a smooth, skewed extremum of the density (d- = 0.003, d+ = -0.001): the unlimited slope is kept,
+  // where the fixed eps reverses it
+  const double smooth = 0.25 * (0.003 - 0.001);
+  EXPECT_NEAR(van_albada_increment(0.003, -0.001, 0.0, e[0]), smooth, 0.01 * smooth);
+  EXPECT_LT(van_albada_increment(0.003, -0.001, 0.0, fixed.eps), 0.0);
+  // a jump across one cell (a shock: d- = 0.5, d+ = 0) is limited to a small fraction of the slope
+  EXPECT_LT(van_albada_increment(0.5, 0.0, 0.0, e[0]), 0.15 * 0.25 * 0.5);
+  EXPECT_GT(van_albada_increment(0.5, 0.0, 0.0, e[0]), 0.0);
+}
+
+TEST(Euler, WallPressureIsExtrapolatedLinearlyToTheWall) {
+  // at rest with a linear pressure field: the scheme's wall pressure (the one the residual and the
+  // loads use) against the exact value at each wall face midpoint, and against the wall cell's value
+  // (what a mirrored ghost with a limiter gives: zero slope at the wall). Measured on coarse: 0.17 of the
+  // wall cell's error (the rest from the grid's stretching); with mirrored ghosts 0.45.
+  const Comm comm;
+  const Layout L(grid(4), comm.size());
+  Euler E(L, comm, config(0.5));
+  Field w = E.make_field();
+  auto p_at = [](double x, double y) { return 1.2 + 0.3 * x + 0.5 * y; };
+  for (int c = 0; c < E.local_cells(); ++c) {
+    const auto [b, i, j] = E.cell_block_ij(c);
+    const Vec2 x = L.blocks()[b].cell_centroid(i, j);
+    const Cons<double> u = to_cons(Prim<double>{1.0, 0.0, 0.0, p_at(x[0], x[1])}, g);
+    for (int v = 0; v < 4; ++v) w.data()[E.cell_slot()[c] * 4 + v] = u[v];
+  }
+  double err_scheme = 0, err_cell = 0;
+  for (const Euler::WallFace& wf : E.wall_faces()) {
+    const Euler::Face& f = E.faces()[wf.face];
+    Cons<double> w0, w1;
+    for (int v = 0; v < 4; ++v)
+      w0[v] = w.data()[E.cell_slot()[wf.cell0] * 4 + v], w1[v] = w.data()[E.cell_slot()[wf.cell1] * 4 + v];
+    const double exact = p_at(f.mx, f.my);
+    err_scheme += std::pow(E.wall_pressure(wf, w0, w1) - exact, 2);
+    err_cell += std::pow(to_prim(w0, g)[3] - exact, 2);
+  }
+  err_scheme = std::sqrt(comm.sum(err_scheme)), err_cell = std::sqrt(comm.sum(err_cell));
+  EXPECT_LT(err_scheme, 0.25 * err_cell) << "wall pressure error " << err_scheme << ", wall cell's " << err_cell;
+}

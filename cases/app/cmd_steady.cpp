@@ -20,6 +20,7 @@ FlowConfig flow_config(const Case& c) {
   f.gamma = c.flow.gamma;
   f.inf = freestream(c.flow.mach, c.flow.alpha_deg * M_PI / 180.0, c.flow.gamma);
   f.muscl.kappa = c.solver.muscl_kappa;
+  f.muscl.limiter_k = c.solver.limiter_k;
   f.farfield_vortex = c.flow.farfield_vortex;
   return f;
 }

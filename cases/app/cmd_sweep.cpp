@@ -33,7 +33,7 @@ std::map<std::string, std::string> sweep_settings(const Case& c) {
        << " " << c.mesh.te_spacing;
   st << "mu_s " << c.structure.mu_s << " r_alpha " << c.structure.r_alpha << " x_alpha " << c.structure.x_alpha
      << " omega_r " << c.structure.omega_r << " x_ea " << c.structure.x_ea << " y_ea " << c.structure.y_ea;
-  fl << "gamma " << c.flow.gamma << " kappa " << c.solver.muscl_kappa;
+  fl << "gamma " << c.flow.gamma << " kappa " << c.solver.muscl_kappa << " limiter_k " << c.solver.limiter_k;
   return {{"level", c.level}, {"geometry", c.coordinates.empty() ? c.airfoil : c.coordinates}, {"plot3d", c.plot3d},
           {"mesh", mesh.str()}, {"structure", st.str()}, {"flow", fl.str()}};
 }
@@ -254,9 +254,9 @@ int run_sweep(const Options& o, const Comm& comm) {
   for (const SweepPoint& p : ck.points) ok += p.converged;
   if (comm.root()) {
     write_results(o.out, c, ck, comm.size(), wall_s);
-    std::printf("hopf sweep: %d of %zu points converged, %.1f s on %d ranks (%.1f s per point)\n  wrote %s/boundary.csv, "
+    std::printf("hopf sweep: %d of %zu points converged, %.1f s on %d rank%s (%.1f s per point)\n  wrote %s/boundary.csv, "
                 "boundary.png, checkpoint.h5, summary.json\n",
-                ok, ck.points.size(), wall_s, comm.size(), wall_s / std::max<size_t>(1, ck.points.size()), o.out.c_str());
+                ok, ck.points.size(), wall_s, comm.size(), comm.size() > 1 ? "s" : "", wall_s / std::max<size_t>(1, ck.points.size()), o.out.c_str());
   }
   return ok == int(ck.points.size()) ? 0 : 1;
 }

@@ -164,13 +164,37 @@ Prim<T> Euler::position_state(const Face& f, int pos, const Cons<T>& w) const {
   return farfield_state(q, face_inf_[f.bface], nx, ny, wn, cfg_.gamma);
 }
 
+// The first ghost layer behind a slip wall (depth 1, the mirror of wall cell a, with b the next cell
+// inward): the relative normal velocity is odd about the wall (mirrored), density, pressure and the
+// tangential velocity are even plus their linear trend (extrapolated: g = a + (a - b)). A plain mirror
+// of those would give them zero slope at the wall, and the limiter would then reconstruct the wall
+// face and the face next to it first order (the wall pressure = the wall cell's pressure).
+// The second ghost layer only enters the discarded outer state of the wall face and stays the mirror.
+template <class T>
+void Euler::wall_ghosts(const Face& f, std::array<Prim<T>, 4>& q) const {
+  int g = -1, a = -1, b = -1;
+  if (f.kind[1] == kWall) g = 1, a = 2, b = 3;
+  else if (f.kind[0] == kWall) g = 0, a = 1, b = 2;
+  else if (f.kind[2] == kWall) g = 2, a = 1, b = 0;
+  else if (f.kind[3] == kWall) g = 3, a = 2, b = 1;
+  if (g < 0) return;
+  const Face& bf = faces_[f.bface];
+  const double nx = f.bsign * bf.nx, ny = f.bsign * bf.ny;
+  const T du = q[a][1] - q[b][1], dv = q[a][2] - q[b][2], dn = du * nx + dv * ny;
+  q[g][0] += q[a][0] - q[b][0];
+  q[g][1] += du - dn * nx;
+  q[g][2] += dv - dn * ny;
+  q[g][3] += q[a][3] - q[b][3];
+}
+
 // Flux times face length through face f, from the conserved states at its four stencil positions.
 template <class T>
 Cons<T> Euler::face_flux(const Face& f, const std::array<Cons<T>, 4>& w) const {
   std::array<Prim<T>, 4> q;
   for (int p = 0; p < 4; ++p) q[p] = position_state(f, p, w[p]);
+  wall_ghosts(f, q);
   Prim<T> L, R;
-  muscl_face(q[0], q[1], q[2], q[3], cfg_.muscl, L, R);
+  muscl_face(q[0], q[1], q[2], q[3], cfg_.muscl, limiter_eps(cfg_.muscl, cfg_.inf, f.S), L, R);
   // slip wall: the state beyond it is the mirror of the interior face state
   if (f.type == kWallGhostLeft) L = wall_mirror(R, f.nx, f.ny, f.wn);
   if (f.type == kWallGhostRight) R = wall_mirror(L, f.nx, f.ny, f.wn);
@@ -322,8 +346,9 @@ void Euler::jacobian_modified(Field& w, BlockMatrix<4>& A) const {
       for (int v = 0; v < 4; ++v) c[v] = W[f.slot[p] * 4 + v];
       q[p] = position_state(f, p, c);
     }
+    wall_ghosts(f, q);
     Prim<double> L, R;
-    muscl_face(q[0], q[1], q[2], q[3], cfg_.muscl, L, R);
+    muscl_face(q[0], q[1], q[2], q[3], cfg_.muscl, limiter_eps(cfg_.muscl, cfg_.inf, f.S), L, R);
     // seed the conserved face states: derivatives w.r.t. U_L (0..3) and U_R (4..7)
     const Cons<double> UL = to_cons(L, g), UR = to_cons(R, g);
     Cons<D8> uL, uR;

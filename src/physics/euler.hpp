@@ -99,6 +99,8 @@ class Euler {
   Cons<T> face_flux(const Face& f, const std::array<Cons<T>, 4>& w) const;
   template <class T>
   Prim<T> position_state(const Face& f, int pos, const Cons<T>& w) const;
+  template <class T>
+  void wall_ghosts(const Face& f, std::array<Prim<T>, 4>& q) const;
   void build_faces();
 
   const Layout& layout_;

@@ -16,6 +16,7 @@ void check(const SteadyParams& p) {
     bad("linear_tolerance", p.linear_tolerance, "must lie in (0, 1)");
   if (p.max_linear_iterations < 1) bad("max_linear_iterations", p.max_linear_iterations, "must be at least 1");
   if (!(p.muscl_kappa >= -1.0 && p.muscl_kappa <= 1.0)) bad("muscl_kappa", p.muscl_kappa, "must lie in [-1, 1]");
+  if (!(p.limiter_k >= 0.0 && p.limiter_k <= 100.0)) bad("limiter_k", p.limiter_k, "must lie in [0, 100]");
   if (p.first_order_steps < 0) bad("first_order_steps", p.first_order_steps, "must not be negative");
 }
 
