@@ -122,6 +122,19 @@ printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 10\n[hopf]\nubar_start = 3.0\nom
 "$hopf" point "$work/div.toml" --level vcoarse --out "$work/div" >"$work/log" 2>&1; rc=$?
 [ $rc -eq 1 ] && grep -q "static divergence), not a Hopf point" "$work/log" && ok || { bad "omega -> 0 not refused (exit $rc)"; grep "hopf point" "$work/log"; }
 
+# sweep.check_lowest: a sweep started on the second (high) Hopf point, Ubar 32.4, finds the pitch mode
+# unstable below it and moves to the lowest crossing, the point of the default start; without the check
+# the sweep stays on the high point
+printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 10\n[hopf]\nubar_start = 4.0\nomega_start = 0.2\n[sweep]\ncheck_lowest = true\n' >"$work/low.toml"
+"$hopf" sweep "$work/low.toml" --level vcoarse --mach 0.5 --out "$work/low" >"$work/log" 2>&1 \
+  && grep -q "not the lowest crossing; spectral restart" "$work/log" && ok || { bad "check_lowest did not flag the high point"; tail -5 "$work/log"; }
+ul=$(awk -F, 'NR == 2 { print $2 }' "$work/low/boundary.csv")
+awk -v a="$ul" -v b="$ubar" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 1e-8 * b) }' && ok \
+  || bad "check_lowest ends at Ubar $ul, not the lowest crossing $ubar"
+"$hopf" sweep "$work/near.toml" --level vcoarse --mach 0.5 --out "$work/high" >"$work/log" 2>&1
+uh=$(awk -F, 'NR == 2 { print $2 }' "$work/high/boundary.csv")
+awk -v a="$uh" 'BEGIN { exit !(a > 30) }' && ok || bad "without check_lowest the sweep should stay at the high point (Ubar $uh)"
+
 # --help for every command
 for c in mesh steady point sweep march spectrum export; do
   "$hopf" $c --help >"$work/help" 2>&1 && grep -q "CASE" "$work/help" && ok || bad "hopf $c --help"

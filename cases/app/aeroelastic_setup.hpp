@@ -36,7 +36,8 @@ AeroSetup setup_aeroelastic(const Case& c, const Comm& comm, bool progress,
 HopfState start_state(AeroSetup& s, const Comm& comm, PowerResult* power_out);
 
 // A restart where continuation fails (a mode switch: another mode becomes critical): Ubar is scanned
-// upwards from 0.6 times the last point's in steps of 8%; at each the least stable oscillating
+// upwards in steps of 5% from a stable Ubar at or below 0.6 times the last point's (found by steps of
+// 1/1.25 downwards, to 0.02 times it); at each the least stable oscillating
 // eigenvalue is found by shift-invert Arnoldi (eigen_near); the state at the first crossing of the
 // imaginary axis starts Newton (cmd_point.cpp).
 HopfState spectral_start(AeroSetup& s, double ubar, const Comm& comm, PowerResult* chosen = nullptr);

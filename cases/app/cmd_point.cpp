@@ -123,9 +123,11 @@ HopfState spectral_start(AeroSetup& s, double ubar, const Comm& comm, PowerResul
     std::fflush(stdout);
     return ok;
   };
+  // down to a stable start (far down when the last point was a high crossing, e.g. sweep.check_lowest
+  // on the very coarse grid's second Hopf point at Ubar 32.4, whose pitch mode is unstable from 1.70)
   double u = 0.6 * ubar;
-  while (probe(u) && pc.re > 0 && u > 0.15 * ubar) u /= 1.25;  // down to a stable start
-  if (!(pc.re < 0)) throw Error("spectral restart: no stable Ubar found below " + std::to_string(0.6 * ubar));
+  while (probe(u) && pc.re > 0 && u > 0.02 * ubar) u /= 1.25;
+  if (!(pc.re < 0)) throw Error("spectral restart: no stable Ubar found between " + std::to_string(0.02 * ubar) + " and " + std::to_string(0.6 * ubar));
   prev = cur, pp = pc;
   for (u *= 1.05; u < 2.0 * ubar; u *= 1.05) {
     if (!probe(u)) continue;
