@@ -81,6 +81,7 @@ int main(int argc, char** argv) {
     };
     // minimal traffic: each state and result value once (residual), each block once (matrices)
     report("residual", best_time(comm, reps, [&] { E.residual(w, R); }), cells * 4 * 8 * 2);
+    report("residual binary128 (polish)", best_time(comm, quick ? 1 : 3, [&] { E.residual(w, R, true); }), cells * 4 * 8 * 2);
     report("jacobian exact (Dual<16>)", best_time(comm, reps, [&] { E.jacobian_exact(w, A); }), A.nnz_blocks() * 16.0 * 8);
     report("jacobian modified (Dual<8>)", best_time(comm, reps, [&] { E.jacobian_modified(w, M); }), M.nnz_blocks() * 16.0 * 8);
     std::vector<double> D;

@@ -11,6 +11,7 @@
 #include "src/physics/dual.hpp"
 #include "src/physics/euler.hpp"
 #include "src/physics/osher.hpp"
+#include "src/physics/quad.hpp"
 
 using namespace hopf;
 
@@ -270,4 +271,37 @@ TEST(Euler, WallPressureIsExtrapolatedLinearlyToTheWall) {
   }
   err_scheme = std::sqrt(comm.sum(err_scheme)), err_cell = std::sqrt(comm.sum(err_cell));
   EXPECT_LT(err_scheme, 0.25 * err_cell) << "wall pressure error " << err_scheme << ", wall cell's " << err_cell;
+}
+
+TEST(Quad, CarriesMoreThanTwiceTheDigitsOfADouble) {
+  const Quad one(1.0), tiny(1e-25);
+  EXPECT_NEAR(((one + tiny) - one).to_double(), 1e-25, 1e-33);  // in double, 0
+  const Quad r = sqrt(Quad(2.0));
+  EXPECT_LT(std::abs(((r * r - Quad(2.0)) * Quad(1e30)).to_double()), 1e-2);
+  EXPECT_LT(std::abs(((pow(r, Quad(4.0)) - Quad(4.0)) * Quad(1e30)).to_double()), 1e-2);
+  EXPECT_EQ(abs(Quad(-3.0)).to_double(), 3.0);
+}
+
+// The extended residual (binary128 fluxes, Euler::residual(w, R, true)) is the same discretisation:
+// it differs from the double one by the latter's round-off only, and it does differ (it is not a double
+// computation in disguise).
+TEST(Euler, ExtendedResidualIsTheSameSchemeWithLessRoundOff) {
+  const Comm comm;
+  const Layout L(grid(4), comm.size());
+  Euler E(L, comm, config(0.8, 2.0));
+  Field w = E.make_field(), R = E.make_field(), Rx = E.make_field();
+  perturbed_flow(E, L, w, 0.2);
+  E.residual(w, R);
+  E.residual(w, Rx, true);
+  double diff = 0, norm = 0;
+  for (size_t c : E.cell_slot())
+    for (int k = 0; k < 4; ++k) {
+      const double a = R.data()[c * 4 + k], b = Rx.data()[c * 4 + k];
+      diff = std::max(diff, std::abs(a - b) / (1 + std::abs(b)));
+      norm = std::max(norm, std::abs(b));
+    }
+  diff = comm.max(diff), norm = comm.max(norm);
+  if (comm.root()) std::printf("largest |R - R_extended| / (1 + |R|): %.2e (|R| up to %.2e)\n", diff, norm);
+  EXPECT_GT(diff, 0.0);
+  EXPECT_LT(diff, 1e-11);
 }

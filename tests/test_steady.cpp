@@ -86,6 +86,58 @@ TEST(Steady, LiftIndependentOfRankCount) {
   EXPECT_NEAR(par.loads.CD, ser.loads.CD, 1e-9 * ser.loads.CD);
 }
 
+// The polished steady state (SteadyParams::polish, as the Hopf solve uses it) is the same whatever
+// Krylov path and rank count led to it: its last Newton steps use the binary128 residual and end on
+// the double nearest the discrete root. Two different paths (TFQMR on this communicator, GMRES with
+// tighter linear solves on one rank) are compared; without those steps they end a double residual's
+// round-off apart (measured below, the control).
+namespace {
+
+std::vector<double> global_state(const Euler& E, const Field& w) {
+  std::vector<double> mine;
+  for (int c = 0; c < E.local_cells(); ++c) {
+    mine.push_back(E.cell_global()[c]);
+    for (int v = 0; v < 4; ++v) mine.push_back(w.data()[E.cell_slot()[c] * 4 + v]);
+  }
+  const std::vector<double> all = E.comm().gather_all(mine);
+  std::vector<double> g(all.size() / 5 * 4);
+  for (size_t k = 0; k < all.size(); k += 5)
+    for (int v = 0; v < 4; ++v) g[size_t(all[k]) * 4 + v] = all[k + 1 + v];
+  return g;
+}
+
+double polished_difference(int extended_steps) {
+  const Comm comm, self(MPI_COMM_SELF);
+  std::vector<double> states[2];
+  for (int run = 0; run < 2; ++run) {
+    const Comm& c = run == 0 ? comm : self;
+    const Layout L(grid(4), c.size());
+    Euler E(L, c, config(0.8, 0.0));
+    Field w = E.make_field();
+    E.fill(w, E.config().inf);
+    SteadyParams p;
+    p.residual_drop = 12.0;
+    p.polish = true;
+    p.extended_polish_steps = extended_steps;
+    if (run == 1) p.krylov = "gmres", p.linear_tolerance = 0.02;
+    const SteadyResult r = solve_steady(E, w, p);
+    EXPECT_TRUE(r.converged) << r.reason;
+    states[run] = global_state(E, w);
+  }
+  double d = 0;
+  for (size_t k = 0; k < states[0].size(); ++k) d = std::max(d, std::abs(states[0][k] - states[1][k]));
+  return d;
+}
+
+}  // namespace
+
+TEST(Steady, PolishedStateIsTheSameWhateverThePathAndRankCount) {
+  const double with = polished_difference(2), without = polished_difference(0);
+  if (Comm().root()) std::printf("largest state difference: %.2e polished in binary128, %.2e in double only\n", with, without);
+  EXPECT_LT(with, 1e-15);     // at most an ulp of the largest entries (measured 2.7e-20: an ulp of a tiny one)
+  EXPECT_GT(without, 1e-14);  // the control, so the test can tell (measured 8e-14 to 1.3e-13)
+}
+
 // Subsonic Euler flow has no drag: what the scheme gives is the entropy its dissipation makes, which
 // is positive and falls with the grid (measured at M = 0.5, 1.25 deg: 0.083, 0.035, 0.012 on the very
 // coarse, coarse, medium grids; 0.004 on fine). The paper's wall extrapolation (3 p_0 - p_1) / 2 failed

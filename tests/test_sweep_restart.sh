@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Sweep checkpoint/restart on the coarse grid: a sweep killed with SIGKILL after some points and
-# restarted with --restart gives the same boundary as an uninterrupted run: Ubar to 1e-10 relative on
-# the same number of ranks, to 1e-9 on a different one (two uninterrupted sweeps on 1 and 2 ranks differ
-# by 1e-10 to 1.3e-9 already: the round-off floor of the steady state moves Ubar that much); a kill during a checkpoint write leaves the previous
-# checkpoint readable and the restart still ends with the same boundary.
+# restarted with --restart gives the same boundary as an uninterrupted run: Ubar to 1e-10 relative, on
+# the same number of ranks (bitwise, in fact) and on a different one (two uninterrupted coarse sweeps on
+# 1 and 2 ranks differ by 1.4e-13 at most, M = 0.5 to 0.95: the steady state's binary128 polish, README);
+# a kill during a checkpoint write leaves the previous checkpoint readable and the restart still ends
+# with the same boundary.
 set -u
 hopf=$1; root=$2; mpiexec=${MPIEXEC:-mpiexec}
 source "$(dirname "$0")/harness.sh"
@@ -51,8 +52,7 @@ grep -q "restart after M = " "$work/log" && ok || bad "restart did not resume af
 kill_after 3 "$work/k2"
 "$mpiexec" -n 2 "$hopf" sweep "$case" --level coarse --mach "$list" --out "$work/k2" --restart >>"$work/log" 2>&1 \
   || bad "restart on 2 ranks failed"
-# on another rank count the steady state's round-off floor differs: 1e-10 to 1.3e-9 relative (README)
-same_boundary "$work/full/boundary.csv" "$work/k2/boundary.csv" 1e-9 && ok || bad "restart on 2 ranks differs"
+same_boundary "$work/full/boundary.csv" "$work/k2/boundary.csv" && ok || bad "restart on 2 ranks differs"
 
 # 3. killed in the middle of the 3rd checkpoint write: the 2-point checkpoint survives
 HOPF_KILL_DURING_CHECKPOINT=3 "${sweep[@]}" --out "$work/k3" >>"$work/log" 2>&1

@@ -1,6 +1,5 @@
 #include "src/physics/euler.hpp"
 
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -8,6 +7,7 @@
 
 #include "src/physics/boundary.hpp"
 #include "src/physics/dual.hpp"
+#include "src/physics/quad.hpp"
 #include "src/physics/osher.hpp"
 
 namespace hopf {
@@ -213,15 +213,22 @@ T Euler::wall_pressure(const WallFace& wf, const Cons<T>& w0, const Cons<T>& w1)
 template double Euler::wall_pressure(const WallFace&, const Cons<double>&, const Cons<double>&) const;
 template Dual<8> Euler::wall_pressure(const WallFace&, const Cons<Dual<8>>&, const Cons<Dual<8>>&) const;
 
-void Euler::residual(Field& w, Field& R) const {
+namespace {
+double to_double(double x) { return x; }
+double to_double(const Quad& x) { return x.to_double(); }
+}  // namespace
+
+// T = double, or Quad for the extended-precision residual of the final Newton polish.
+template <class T>
+void Euler::residual_as(Field& w, Field& R) const {
   exchange_halo(halo_, w);
   std::fill(R.data(), R.data() + R.slots() * 4, 0.0);
   const double* W = w.data();
-  std::vector<Cons<double>> F(faces_.size());
+  std::vector<Cons<T>> F(faces_.size());
   for (size_t n = 0; n < faces_.size(); ++n) {
     const Face& f = faces_[n];
     if (f.left < 0 && f.right < 0) continue;
-    std::array<Cons<double>, 4> st;
+    std::array<Cons<T>, 4> st;
     for (int p = 0; p < 4; ++p)
       for (int v = 0; v < 4; ++v) st[p][v] = W[f.slot[p] * 4 + v];
     F[n] = face_flux(f, st);
@@ -230,8 +237,13 @@ void Euler::residual(Field& w, Field& R) const {
   for (size_t c = 0; c < cell_faces_.size(); ++c) {
     const auto& cf = cell_faces_[c];
     double* r = R.data() + cell_slot_[c] * 4;
-    for (int v = 0; v < 4; ++v) r[v] = ((F[cf[0]][v] - F[cf[1]][v]) + (F[cf[2]][v] - F[cf[3]][v])) / volume_[c];
+    for (int v = 0; v < 4; ++v) r[v] = to_double(((F[cf[0]][v] - F[cf[1]][v]) + (F[cf[2]][v] - F[cf[3]][v])) / T(volume_[c]));
   }
+}
+
+void Euler::residual(Field& w, Field& R, bool extended) const {
+  if (extended) residual_as<Quad>(w, R);
+  else residual_as<double>(w, R);
   // test hook: from the CALL-th residual on, a NaN in rank RANK's first cell (tests of fault handling)
   // HOPF_INJECT_THROW: instead, at the CALL-th residual, an exception on that rank only (an MPI fault)
   if (inject_rank_ == comm_.rank() && ++residual_calls_ >= inject_call_ && !cell_slot_.empty()) {

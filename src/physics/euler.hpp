@@ -61,8 +61,11 @@ class Euler {
   Field make_field() const { return Field(layout_, comm_, 4); }
   void fill(Field& w, const Prim<double>& q) const;  // uniform state
 
-  // R(w) on the interior cells (w's halo is exchanged first).
-  void residual(Field& w, Field& R) const;
+  // R(w) on the interior cells (w's halo is exchanged first). extended: the face fluxes and their sums
+  // in binary128 (quad.hpp), R rounded to double once at the end. Its round-off is then far below that
+  // of the converged state's own rounding, so Newton steps on it end on the double nearest the root
+  // (to an ulp or so), whatever path, and whatever rank count, led there. About 115x the cost.
+  void residual(Field& w, Field& R, bool extended = false) const;
   // Exact A = dR/dw, and the modified-order Abar, on their patterns.
   void jacobian_exact(Field& w, BlockMatrix<4>& A) const;
   void jacobian_modified(Field& w, BlockMatrix<4>& A) const;
@@ -95,6 +98,8 @@ class Euler {
   T wall_pressure(const WallFace& wf, const Cons<T>& w0, const Cons<T>& w1) const;
 
  private:
+  template <class T>
+  void residual_as(Field& w, Field& R) const;
   template <class T>
   Cons<T> face_flux(const Face& f, const std::array<Cons<T>, 4>& w) const;
   template <class T>

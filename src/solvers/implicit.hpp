@@ -18,6 +18,7 @@ class ImplicitSystem {
   // Assembles the matrices at w (and the grid E holds), then solves from x = 0. Collective.
   KrylovResult solve(const Euler& E, Field& w, const std::vector<double>& D, const Eigen::VectorXd& b,
                      Eigen::VectorXd& x);
+  void set_tolerance(double rtol) { kp_.rtol = rtol; }
 
  private:
   bool newton_krylov_;

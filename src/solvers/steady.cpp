@@ -8,8 +8,8 @@
 
 namespace hopf {
 
-double residual_norm(const Euler& E, Field& w, Field& R) {
-  E.residual(w, R);
+double residual_norm(const Euler& E, Field& w, Field& R, bool extended) {
+  E.residual(w, R, extended);
   double s = 0;
   for (size_t c : E.cell_slot())
     for (int v = 0; v < 4; ++v) s += R.data()[c * 4 + v] * R.data()[c * 4 + v];
@@ -85,6 +85,7 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
   double r_ref = reference > 0 ? reference : rnorm;  // SER reference
   double cfl_scale = 1.0;
   int polished = 0;
+  bool extended = false;  // the polish's residual in long double (Euler::residual)
   int retries = 0;  // rejected updates since the last accepted one
   std::string retry_reason;
   for (int step = 1; step <= p.max_steps; ++step) {
@@ -100,10 +101,24 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
     if (rnorm <= r_target * std::pow(10.0, -p.residual_drop) && E.config().muscl.first_order == !second_order) {
       res.converged = true;
       res.reason = "converged";
-      // polishing: the Hopf system uses A at w0, so take w0 to the round-off floor (rank-independent)
+      // polishing: the Hopf system uses A at w0, so take w0 to the round-off floor. First on in double
+      // while a step still halves |R|; then Newton steps (tight linear solves) on the binary128 residual:
+      // they end on the double nearest the discrete root, to an ulp in a few entries, whichever Krylov
+      // path (and rank count) led there. Without them w0 on two rank counts differs by the double
+      // residual's round-off times the Jacobian's conditioning, and Ubar by up to 1.3e-9 (README).
       const size_t n = res.history.size();
       const bool progressing = n < 2 || res.history[n - 1].residual < 0.5 * res.history[n - 2].residual;
-      if (!p.polish || !progressing || ++polished > 10) break;
+      if (!p.polish) break;
+      if (!extended && (!progressing || polished >= 10)) {
+        if (p.extended_polish_steps <= 0) break;
+        extended = true, polished = 0;
+        rnorm = residual_norm(E, w, R, true);
+        sys.set_tolerance(std::min(p.linear_tolerance, 1e-6));  // each step then lands on the root
+      } else if (extended && ++polished >= p.extended_polish_steps) {
+        break;
+      } else if (!extended) {
+        ++polished;
+      }
     }
     const double cfl = std::min(p.cfl_max, cfl_scale * p.cfl_start * std::max(1.0, r_ref / rnorm));
     E.local_timestep(w, cfl, D);
@@ -117,7 +132,7 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
     wv += x;
     E.scatter(wv.data(), wnew);
     const bool admissible = physical(E, wnew);
-    double rnew = admissible ? residual_norm(E, wnew, R) : NAN;
+    double rnew = admissible ? residual_norm(E, wnew, R, extended) : NAN;
     if (!std::isfinite(rnew)) {
       // say why, for the progress line of the step that is finally taken
       const std::string krylov = kr.reason.rfind("breakdown", 0) == 0 ? "Krylov " + kr.reason + "; " : "";
@@ -132,7 +147,7 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
                      std::to_string(rnorm) + "): " + where;
         break;
       }
-      residual_norm(E, w, R);  // restore R for the retry
+      residual_norm(E, w, R, extended);  // restore R for the retry
       --step;
       continue;
     }
@@ -140,7 +155,7 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
     w = wnew;
     if (E.config().farfield_vortex) {
       update_vortex();
-      rnew = residual_norm(E, w, R);
+      rnew = residual_norm(E, w, R, extended);
     }
     rnorm = rnew;
     res.steps = step;

@@ -54,6 +54,6 @@ bool physical(const Euler& E, const Field& w);
 std::string first_bad_cell(const Euler& E, const Field& f, bool state);
 
 // |R| as the solver measures it: the 2-norm over all cells and the four equations.
-double residual_norm(const Euler& E, Field& w, Field& R);
+double residual_norm(const Euler& E, Field& w, Field& R, bool extended = false);
 
 }  // namespace hopf

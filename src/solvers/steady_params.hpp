@@ -16,7 +16,8 @@ struct SteadyParams {
   double limiter_k = 5.0;         // Van Albada eps = (limiter_k h)^3 q_ref^2 per face; 0: fixed eps 1e-6
   int first_order_steps = 0;      // steps with first-order fluxes before MUSCL is switched on
   bool newton_krylov = true;      // Krylov on the exact Jacobian, Abar only in the preconditioner
-  bool polish = false;            // once converged, go on while a step still halves |R| (to round-off)
+  bool polish = false;            // once converged, go on while a step still halves |R| (to round-off),
+  int extended_polish_steps = 2;  // then this many Newton steps on the binary128 residual (0: none)
 };
 
 void check(const SteadyParams& p);
