@@ -77,7 +77,11 @@ resumed() {  # resumed WHAT N: the checkpoint the restart read held the N points
 n=$(rows); HOPF_KILL_DURING_CHECKPOINT=2 "${sweep[@]}" --out "$d" --restart >"$work/k5.log" 2>&1
 resumed "after the kill in the first solve" "$n"
 [ -f "$d/checkpoint.h5.tmp" ] && ok || bad "the 2nd checkpoint write of the restart was not interrupted"
-n=$(rows); "${sweep[@]}" --out "$d" --restart >"$work/k5.log" 2>&1 & pid=$!; sleep 1.7; kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
+# (the kill in mid-point waits for the restart's first line, then 0.3 s more: a fixed delay from the
+#  start failed on a slow machine, where start-up alone took longer)
+n=$(rows); "${sweep[@]}" --out "$d" --restart >"$work/k5.log" 2>&1 & pid=$!
+t=0; while [ $t -lt 600 ] && ! grep -q "restart after M = " "$work/k5.log" 2>/dev/null; do sleep 0.1; t=$((t + 1)); done
+sleep 0.3; kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
 resumed "after the kill during the write" "$n"
 n=$(rows); "${sweep[@]}" --out "$d" --restart >"$work/k5.log" 2>&1 & pid=$!  # killed as soon as one more point is finished
 t=0; while [ $t -lt 6000 ] && [ "$(rows)" -le "$n" ]; do sleep 0.01; t=$((t + 1)); done
