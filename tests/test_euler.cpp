@@ -8,6 +8,7 @@
 
 #include "blocks/cmesh.hpp"
 #include "src/linalg/operator.hpp"
+#include "src/physics/boundary.hpp"
 #include "src/physics/dual.hpp"
 #include "src/physics/euler.hpp"
 #include "src/physics/osher.hpp"
@@ -90,6 +91,28 @@ TEST(Osher, DualDerivativesMatchFiniteDifferences) {
     const Cons<double> Fm = osher_flux(to_prim(c, g), to_prim(e, g), nx, ny, wn, g);
     for (int k = 0; k < 4; ++k) EXPECT_NEAR(F[k].d[d], (Fp[k] - Fm[k]) / (2 * h), 1e-7) << k << " " << d;
   }
+}
+
+// The far-field state is continuous as the normal speed at the boundary passes zero (a face along the
+// flow): the interior's entropy and tangential velocity blend into the free stream's over a small band
+// instead of switching (a switch stalled the steady residual at M = 0.95, test_steady). Outside the
+// band it is the plain characteristic condition: entropy and tangential velocity from upstream.
+TEST(Farfield, ContinuousWhereTheNormalSpeedChangesSign) {
+  const Prim<double> inf = freestream(0.95, 0.0, g);
+  const double nx = 0.0, ny = 1.0;  // a straight far-field side, free stream along it
+  auto state = [&](double vn) {  // interior: the free stream's sound speed (so the boundary's normal
+    // speed is vn / 2), other entropy and tangential speed
+    return farfield_state(Prim<double>{1.1 * inf[0], 0.9 * inf[1], vn, 1.1 * inf[3]}, inf, nx, ny, 0.0, g);
+  };
+  double jump = 0.0;
+  for (int v = 0; v < 4; ++v) jump = std::max(jump, std::abs(state(1e-9)[v] - state(-1e-9)[v]));
+  EXPECT_LT(jump, 1e-7);
+  const double a = std::sqrt(g * inf[3] / inf[0]);
+  const Prim<double> out = state(0.5 * a), in = state(-0.5 * a);  // well outside the band
+  EXPECT_NEAR(out[1], 0.9 * inf[1], 1e-12);   // outflow: tangential speed from inside
+  EXPECT_NEAR(in[1], inf[1], 1e-12);          // inflow: from the free stream
+  EXPECT_NEAR(out[3] / std::pow(out[0], g), 1.1 * inf[3] / std::pow(1.1 * inf[0], g), 1e-9);
+  EXPECT_NEAR(in[3] / std::pow(in[0], g), inf[3] / std::pow(inf[0], g), 1e-9);
 }
 
 TEST(Euler, FreeStreamPreservedAtRestAndUnderRigidMotion) {

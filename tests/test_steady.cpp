@@ -155,6 +155,17 @@ TEST(Steady, SubsonicDragPositiveAndFallingWithTheGrid) {
   }
 }
 
+// M = 0.95 at zero incidence, coarse grid, default settings: with the far field's upstream side
+// switched on the sign of the normal speed, the straight far-field sides (normal speed near zero)
+// toggled between Newton steps and |R| stalled 5.75 orders down in the corner cell beside the outflow
+// (measured with kappa = 1/3, 2026-12-15); with the blended switch it converges in about 25 steps.
+TEST(Steady, TransonicFarFieldAlongTheFlowDoesNotStallTheResidual) {
+  const Comm comm;
+  const SteadyRun r = solve(comm, 0.0, 10.0, 0.95);
+  EXPECT_TRUE(r.res.converged) << r.res.reason;
+  EXPECT_LT(r.res.steps, 60);
+}
+
 TEST(Steady, AnInadmissibleUpdateIsRetriedAtASmallerCflAndTheSolutionIsTheSame) {
   // M = 0.95 from the free stream at CFL 1e7 with loose linear solves: early updates make the
   // pressure negative near the wall; each is rejected and retried at a quarter of the CFL

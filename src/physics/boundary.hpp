@@ -16,7 +16,14 @@ Prim<T> wall_mirror(const Prim<T>& q, double nx, double ny, double wn) {
 }
 
 // Characteristic far field: Riemann invariants q +- 2a/(g-1) from the side they come from, entropy
-// and tangential velocity from upstream; supersonic faces take everything from upstream.
+// and tangential velocity from upstream; supersonic faces take everything from upstream. Where the
+// normal speed ub is near zero (a face along the flow, as the C-grid's straight far-field sides) the
+// upstream side is blended over |ub| < kFarfieldBand a_inf by a C1 cubic step, instead of switched on
+// the sign of ub: a switch there toggles between Newton steps and stalls the steady residual (coarse
+// grid, M = 0.95, kappa = 1/3: |R| stuck 5.75 orders down in the corner cell of the far field and the
+// outflow). Outside the band the condition is the plain switch.
+constexpr double kFarfieldBand = 0.02;
+
 template <class T>
 Prim<T> farfield_state(const Prim<T>& qi, const Prim<double>& inf, double nx, double ny, double wn, double g) {
   using std::pow;
@@ -30,16 +37,14 @@ Prim<T> farfield_state(const Prim<T>& qi, const Prim<double>& inf, double nx, do
   const T Rp = ui + 2.0 * ai / (g - 1.0);
   const double Rm = uo - 2.0 * ao / (g - 1.0);
   const T ub = 0.5 * (Rp + Rm), ab = 0.25 * (g - 1.0) * (Rp - Rm);
-  T s, ut_x, ut_y;  // entropy p / rho^g and tangential velocity, from upstream
-  if (ub < 0.0) {
-    s = T(inf[3] / std::pow(inf[0], g));
-    const double un = inf[1] * nx + inf[2] * ny;
-    ut_x = T(inf[1] - un * nx), ut_y = T(inf[2] - un * ny);
-  } else {
-    s = qi[3] / pow(qi[0], g);
-    const T un = qi[1] * nx + qi[2] * ny;
-    ut_x = qi[1] - un * nx, ut_y = qi[2] - un * ny;
-  }
+  // theta: the weight of the interior (outflow) side, 1 for ub > band, 0 for ub < -band
+  const T x = ub / (kFarfieldBand * ao);
+  T theta = x >= 1.0 ? T(1.0) : x <= -1.0 ? T(0.0) : 0.5 + 0.75 * x - 0.25 * x * x * x;
+  const double s_inf = inf[3] / std::pow(inf[0], g), un_inf = inf[1] * nx + inf[2] * ny;
+  const T s_in = qi[3] / pow(qi[0], g), un_in = qi[1] * nx + qi[2] * ny;
+  const T s = theta * s_in + (1.0 - theta) * s_inf;  // entropy p / rho^g
+  const T ut_x = theta * (qi[1] - un_in * nx) + (1.0 - theta) * (inf[1] - un_inf * nx);  // tangential velocity
+  const T ut_y = theta * (qi[2] - un_in * ny) + (1.0 - theta) * (inf[2] - un_inf * ny);
   const T rho = pow(ab * ab / (g * s), 1.0 / (g - 1.0));
   const T p = rho * ab * ab / g, unb = ub + wn;
   return {rho, ut_x + unb * nx, ut_y + unb * ny, p};

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "src/physics/loads.hpp"
 #include "src/solvers/implicit.hpp"
@@ -27,6 +28,23 @@ bool physical(const Euler& E, const Field& w) {
   return !E.comm().any(!ok);
 }
 
+// The cell that `better` picks among every rank's candidate {key, rank, block, i, j, equation, value},
+// said in words; "" if the chosen candidate is the no-cell marker (key 1e300 or -1).
+template <class Better>
+std::string describe_cell(const Euler& E, const std::vector<double>& mine, Better better, bool state) {
+  const std::vector<double> all = E.comm().gather_all(mine);
+  size_t best = 0;
+  for (size_t k = 0; k < all.size(); k += 7)
+    if (better(&all[k], &all[best])) best = k;
+  if (all[best] == 1e300 || all[best] < 0.0) return "";
+  static const char* eq[2][4] = {{"mass", "x-momentum", "y-momentum", "energy"}, {"density", "x-momentum", "y-momentum", "pressure"}};
+  char text[200];
+  std::snprintf(text, sizeof text, "rank %d, block %d, cell (%d, %d), %s%s: %g", int(all[best + 1]), int(all[best + 2]),
+                int(all[best + 3]), int(all[best + 4]), eq[state][int(all[best + 5])], state ? "" : " residual",
+                all[best + 6]);
+  return text;
+}
+
 std::string first_bad_cell(const Euler& E, const Field& f, bool state) {
   std::vector<double> mine{1e300, 0, 0, 0, 0, 0, 0};  // global id, rank, block, i, j, equation, value
   for (int c = 0; c < E.local_cells() && mine[0] == 1e300; ++c) {
@@ -44,17 +62,20 @@ std::string first_bad_cell(const Euler& E, const Field& f, bool state) {
     const auto [b, i, j] = E.cell_block_ij(c);
     mine = {double(E.cell_global()[c]), double(E.comm().rank()), double(b), double(i), double(j), double(bad), value};
   }
-  const std::vector<double> all = E.comm().gather_all(mine);
-  size_t best = 0;
-  for (size_t k = 0; k < all.size(); k += 7)
-    if (all[k] < all[best]) best = k;
-  if (all[best] == 1e300) return "";
-  static const char* eq[2][4] = {{"mass", "x-momentum", "y-momentum", "energy"}, {"density", "x-momentum", "y-momentum", "pressure"}};
-  char text[200];
-  std::snprintf(text, sizeof text, "rank %d, block %d, cell (%d, %d), %s%s: %g", int(all[best + 1]), int(all[best + 2]),
-                int(all[best + 3]), int(all[best + 4]), eq[state][int(all[best + 5])], state ? "" : " residual",
-                all[best + 6]);
-  return text;
+  return describe_cell(E, mine, [](const double* a, const double* b) { return a[0] < b[0]; }, state);
+}
+
+std::string largest_residual_cell(const Euler& E, const Field& R) {
+  std::vector<double> mine{-1.0, 0, 0, 0, 0, 0, 0};  // |R|, rank, block, i, j, equation, value
+  for (int c = 0; c < E.local_cells(); ++c) {
+    const double* r = R.data() + E.cell_slot()[c] * 4;
+    for (int v = 0; v < 4; ++v)
+      if (std::abs(r[v]) > mine[0]) {
+        const auto [b, i, j] = E.cell_block_ij(c);
+        mine = {std::abs(r[v]), double(E.comm().rank()), double(b), double(i), double(j), double(v), r[v]};
+      }
+  }
+  return describe_cell(E, mine, [](const double* a, const double* b) { return a[0] > b[0]; }, false);
 }
 
 double freestream_residual(const Euler& E) {
@@ -168,6 +189,12 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
   if (res.reason.empty()) {
     res.converged = rnorm <= r_target * std::pow(10.0, -p.residual_drop);
     res.reason = res.converged ? "converged" : "max_steps reached";
+    if (!res.converged) {  // where it stalled
+      residual_norm(E, w, R, extended);
+      char norm[32];
+      std::snprintf(norm, sizeof norm, "%.4e", rnorm);
+      res.reason += std::string(" (|R| ") + norm + ", largest at " + largest_residual_cell(E, R) + ")";
+    }
   }
   E.config().muscl.first_order = !second_order;
   res.residual_final = rnorm;

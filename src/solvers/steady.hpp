@@ -52,6 +52,8 @@ bool physical(const Euler& E, const Field& w);
 // state = true, a non-positive density or pressure), as "rank R, block B, cell (i, j), equation V:
 // VALUE"; empty when there is none. Collective; every rank gets the same text.
 std::string first_bad_cell(const Euler& E, const Field& f, bool state);
+// Where the residual R is largest (rank, block, cell, equation, value): said when a solve stalls.
+std::string largest_residual_cell(const Euler& E, const Field& R);
 
 // |R| as the solver measures it: the 2-norm over all cells and the four equations.
 double residual_norm(const Euler& E, Field& w, Field& R, bool extended = false);
