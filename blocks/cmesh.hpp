@@ -17,7 +17,7 @@ struct MeshParams {
   double farfield_radius = 15.0; // chords, from the trailing edge
   double wake_length = 15.0;     // chords downstream of the trailing edge
   double wall_spacing = 0.01;    // first normal spacing at the wall, chords
-  double le_spacing = 0.003;     // surface spacing at the leading edge
+  double le_spacing = 0.002;     // surface spacing at the leading edge
   double te_spacing = 0.008;     // surface spacing at the trailing edge (and first wake spacing)
 };
 

@@ -104,11 +104,13 @@ sed -n 3p "$work/ex/A.mtx" | grep -q "^1028 1028 " && ok || bad "A.mtx size (256
 awk 'NR > 3 { if ($1 > m) m = $1; if (-$1 > m) m = -$1 } END { exit !(m < 1e-8) }' "$work/ex/hopf_rhs.mtx" && ok \
   || bad "hopf_rhs.mtx is not ~0 at the converged point"
 
-# Newton from poor starts (very coarse, M = 0.5): from Ubar 4, omega 0.4 the first run diverges and the
-# retry with half the relaxation converges, to the second Hopf point of this grid (Ubar 32.42, omega 0.021,
-# a plunge-like mode), the one a run from Ubar 4, omega 0.2 reaches directly; from Ubar 3, omega 0.2 Newton
-# ends on a real eigenvalue (omega = 0, static divergence), which is refused with exit 1
-printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 10\n[hopf]\nubar_start = 4.0\nomega_start = 0.4\n' >"$work/far.toml"
+# Newton from poor starts (very coarse, M = 0.5): from Ubar 5.5, omega 0.35 the first run diverges and the
+# retry with half the relaxation converges, to the second Hopf point of this grid (Ubar 28.54, omega 0.021,
+# a plunge-like mode), the one a run from Ubar 4, omega 0.2 reaches directly; from Ubar 3, omega 0.1 Newton
+# ends on a real eigenvalue (omega = 0, static divergence), which is refused with exit 1. (Starts found by
+# a scan of Ubar 2.5-12 and omega 0.1-0.5 with the defaults of 2026-12-15; with kappa = 0 the high point
+# was Ubar 32.42 and the starts 4 / 0.4 and 3 / 0.2.)
+printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 10\n[hopf]\nubar_start = 5.5\nomega_start = 0.35\n' >"$work/far.toml"
 "$hopf" point "$work/far.toml" --level vcoarse --out "$work/far" >"$work/log" 2>&1 && grep -q "after a retry with relaxation 0.5" "$work/log" \
   && ok || { bad "poor start: no converged retry"; grep "hopf point" "$work/log"; }
 printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 10\n[hopf]\nubar_start = 4.0\nomega_start = 0.2\n' >"$work/near.toml"
@@ -116,13 +118,13 @@ printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 10\n[hopf]\nubar_start = 4.0\nom
   && ok || { bad "the direct start did not converge without a retry"; grep "hopf point" "$work/log"; }
 uf=$(sed -n 's/.*"ubar": \([0-9.e+-]*\).*/\1/p' "$work/far/summary.json")
 un=$(sed -n 's/.*"ubar": \([0-9.e+-]*\).*/\1/p' "$work/near/summary.json")
-awk -v a="$uf" -v b="$un" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 1e-7 * b && b > 30 && b < 35) }' && ok \
+awk -v a="$uf" -v b="$un" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 1e-7 * b && b > 25 && b < 35) }' && ok \
   || bad "the retried Newton run ends at Ubar $uf, the direct one at $un"
-printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 10\n[hopf]\nubar_start = 3.0\nomega_start = 0.2\n' >"$work/div.toml"
+printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 10\n[hopf]\nubar_start = 3.0\nomega_start = 0.1\n' >"$work/div.toml"
 "$hopf" point "$work/div.toml" --level vcoarse --out "$work/div" >"$work/log" 2>&1; rc=$?
 [ $rc -eq 1 ] && grep -q "static divergence), not a Hopf point" "$work/log" && ok || { bad "omega -> 0 not refused (exit $rc)"; grep "hopf point" "$work/log"; }
 
-# sweep.check_lowest: a sweep started on the second (high) Hopf point, Ubar 32.4, finds the pitch mode
+# sweep.check_lowest: a sweep started on the second (high) Hopf point, Ubar 28.5, finds the pitch mode
 # unstable below it and moves to the lowest crossing, the point of the default start; without the check
 # the sweep stays on the high point
 printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 10\n[hopf]\nubar_start = 4.0\nomega_start = 0.2\n[sweep]\ncheck_lowest = true\n' >"$work/low.toml"
@@ -133,7 +135,7 @@ awk -v a="$ul" -v b="$ubar" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 1e
   || bad "check_lowest ends at Ubar $ul, not the lowest crossing $ubar"
 "$hopf" sweep "$work/near.toml" --level vcoarse --mach 0.5 --out "$work/high" >"$work/log" 2>&1
 uh=$(awk -F, 'NR == 2 { print $2 }' "$work/high/boundary.csv")
-awk -v a="$uh" 'BEGIN { exit !(a > 30) }' && ok || bad "without check_lowest the sweep should stay at the high point (Ubar $uh)"
+awk -v a="$uh" 'BEGIN { exit !(a > 25) }' && ok || bad "without check_lowest the sweep should stay at the high point (Ubar $uh)"
 
 # --help for every command
 for c in mesh steady point sweep march spectrum export; do

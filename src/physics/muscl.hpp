@@ -10,7 +10,7 @@
 namespace hopf {
 
 struct MusclParams {
-  double kappa = 0.0;  // 0: Fromm; 1/3: third-order upwind-biased
+  double kappa = 1.0 / 3.0;  // 1/3: third-order upwind-biased (default); 0: Fromm
   double eps = 1e-6;   // Van Albada's smoothing constant (used as it is when limiter_k = 0)
   // limiter_k > 0: eps = (limiter_k h)^3 q_ref^2 per face and variable (h the face length, q_ref the
   // free stream's density, speed, speed, pressure): smooth extrema are not clipped, while a jump

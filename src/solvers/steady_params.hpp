@@ -12,7 +12,7 @@ struct SteadyParams {
   std::string krylov = "tfqmr";   // tfqmr | gmres | cgs
   double linear_tolerance = 0.1;  // relative residual of each linear solve
   int max_linear_iterations = 200;
-  double muscl_kappa = 0.0;       // 0 (Fromm) or 1/3 (third-order upwind-biased)
+  double muscl_kappa = 1.0 / 3.0; // 1/3 (third-order upwind-biased, the default: README) or 0 (Fromm)
   double limiter_k = 5.0;         // Van Albada eps = (limiter_k h)^3 q_ref^2 per face; 0: fixed eps 1e-6
   int first_order_steps = 0;      // steps with first-order fluxes before MUSCL is switched on
   bool newton_krylov = true;      // Krylov on the exact Jacobian, Abar only in the preconditioner
