@@ -3,6 +3,8 @@
 // and the Hopf point against the eigenvalues of the dense exact A and against the rank count.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <random>
 
@@ -137,9 +139,10 @@ TEST(Aeroelastic, HopfPointMatchesTheSpectrumAndThePaper) {
   const HopfResult r = solve_hopf(*s.pb, st, p);
   ASSERT_TRUE(r.converged) << r.reason;
   EXPECT_LE(r.residual_final, 1e-8 * r.residual_initial);
-  // the paper's very coarse value 1.6311; measured 1.6991. This grid (32 x 8 cells to 15 chords) is far
-  // from the grid limit (~1.6165 at M = 0.5 from medium and fine: README "Numerics"); the earlier scheme
-  // (fixed limiter eps, mirrored wall ghosts) gave 1.6236 here but 1.6765 on coarse: error cancellation
+  // the paper's very coarse value 1.6311; measured 1.6840 (1.6991 with the kappa = 0 defaults before
+  // 2026-12-15). This grid (32 x 8 cells to 15 chords) is far from the grid limit (~1.616 at M = 0.5 from
+  // medium and fine: README "The flow solver"); the earlier scheme (fixed limiter eps, mirrored wall
+  // ghosts) gave 1.6236 here but 1.6765 on coarse: error cancellation
   EXPECT_NEAR(st.mu, 1.6311, 0.05 * 1.6311);
   // the eigenvalues of the dense exact A: the critical one on the axis at Ubar*, crossing with Ubar
   auto critical = [&](double ubar) {
@@ -158,6 +161,8 @@ TEST(Aeroelastic, HopfPointMatchesTheSpectrumAndThePaper) {
   };
   const auto at = critical(st.mu), below = critical(0.99 * st.mu), above = critical(1.01 * st.mu);
   if (comm.root()) {
+    std::printf("Ubar* %.8f omega %.8f; critical eigenvalue at 0.99 / 1 / 1.01 Ubar*: %+.3e / %+.3e / %+.3e (imag at Ubar* %.8f)\n",
+                st.mu, st.omega, below.real(), at.real(), above.real(), at.imag());
     EXPECT_NEAR(at.imag(), st.omega, 1e-6 * st.omega);
     EXPECT_LT(std::abs(at.real()), 1e-8);
     EXPECT_LT(below.real(), 0.0);

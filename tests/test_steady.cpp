@@ -139,8 +139,8 @@ TEST(Steady, PolishedStateIsTheSameWhateverThePathAndRankCount) {
 }
 
 // Subsonic Euler flow has no drag: what the scheme gives is the entropy its dissipation makes, which
-// is positive and falls with the grid (measured at M = 0.5, 1.25 deg: 0.083, 0.035, 0.012 on the very
-// coarse, coarse, medium grids; 0.004 on fine). The paper's wall extrapolation (3 p_0 - p_1) / 2 failed
+// is positive and falls with the grid (measured at M = 0.5, 1.25 deg: 0.052, 0.023, 0.008 on the very
+// coarse, coarse, medium grids with kappa = 1/3; 0.057, 0.027, 0.009 with kappa = 0). The paper's wall extrapolation (3 p_0 - p_1) / 2 failed
 // this: negative drag (thrust) of -0.004 to -0.007 on the medium and fine grids.
 TEST(Steady, SubsonicDragPositiveAndFallingWithTheGrid) {
   const Comm comm;
