@@ -1,5 +1,5 @@
-add_executable(hopf app/main.cpp app/cmd_mesh.cpp app/cmd_steady.cpp app/cmd_point.cpp app/cmd_export.cpp app/cmd_sweep.cpp app/cmd_march.cpp app/aeroelastic_setup.cpp)
-target_include_directories(hopf PRIVATE ${PROJECT_SOURCE_DIR} ${SPECTRA_INCLUDE_DIR})
+add_executable(hopf app/main.cpp app/cmd_mesh.cpp app/cmd_steady.cpp app/cmd_point.cpp app/cmd_export.cpp app/cmd_sweep.cpp
+               app/cmd_march.cpp app/cmd_check.cpp)
+target_include_directories(hopf PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(hopf PRIVATE hopf_io)
-find_path(CLI11_DIR CLI/CLI.hpp REQUIRED)
 set_target_properties(hopf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 
+#include <cctype>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -212,6 +213,28 @@ void check_case(const Case& c) {
   check(c.march);
   if (c.partition.subblocks_per_rank < 1)
     throw Error("mesh.subblocks_per_rank = " + std::to_string(c.partition.subblocks_per_rank) + ": must be at least 1");
+}
+
+std::map<std::string, std::string> restart_fingerprint(const Case& c) {
+  std::ostringstream mesh, st, fl;
+  mesh.precision(15), st.precision(15), fl.precision(15);
+  mesh << c.mesh.points_airfoil << " " << c.mesh.points_wake << " " << c.mesh.points_normal << " "
+       << c.mesh.farfield_radius << " " << c.mesh.wake_length << " " << c.mesh.wall_spacing << " " << c.mesh.le_spacing
+       << " " << c.mesh.te_spacing;
+  st << "mu_s " << c.structure.mu_s << " r_alpha " << c.structure.r_alpha << " x_alpha " << c.structure.x_alpha
+     << " omega_r " << c.structure.omega_r << " x_ea " << c.structure.x_ea << " y_ea " << c.structure.y_ea;
+  fl << "gamma " << c.flow.gamma << " kappa " << c.solver.muscl_kappa << " limiter_k " << c.solver.limiter_k;
+  return {{"level", c.level}, {"geometry", c.coordinates.empty() ? c.airfoil : c.coordinates}, {"plot3d", c.plot3d},
+          {"mesh", mesh.str()}, {"structure", st.str()}, {"flow", fl.str()}};
+}
+
+ModelParams model_params(const Case& c) { return ModelParams{c.flow, c.structure, c.solver, c.hopf}; }
+
+std::string section_name(const Case& c) {
+  if (!c.coordinates.empty()) return std::filesystem::path(c.coordinates).stem().string();
+  std::string n = c.airfoil;
+  for (char& ch : n) ch = char(std::toupper((unsigned char)ch));
+  return n;
 }
 
 std::string Case::echo() const {

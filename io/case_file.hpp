@@ -2,12 +2,14 @@
 // Case files (TOML). Each section fills the parameter struct of the module that owns it; every key
 // has a default there or is required here; unknown keys, wrong types and impossible values are
 // errors naming the file and the key.
+#include <map>
 #include <string>
 
 #include "blocks/cmesh.hpp"
 #include "blocks/partition.hpp"
 #include "src/hopf/hopf_params.hpp"
-#include "src/hopf/sweep_params.hpp"
+#include "src/flutter/model.hpp"
+#include "src/flutter/sweep_params.hpp"
 #include "src/march/march_params.hpp"
 #include "src/physics/flow_params.hpp"
 #include "src/solvers/steady_params.hpp"
@@ -40,5 +42,13 @@ Case read_case(const std::string& path);
 
 // Re-checks after command-line overrides; throws naming the option.
 void check_case(const Case& c);
+
+// What a sweep's restart must match: every setting the steady state or the Hopf point depends on.
+std::map<std::string, std::string> restart_fingerprint(const Case& c);
+
+// The parameters of the coupled model at the case's Mach number.
+ModelParams model_params(const Case& c);
+// The section's name for titles: "NACA0012", or the coordinate file's name.
+std::string section_name(const Case& c);
 
 }  // namespace hopf

@@ -7,17 +7,9 @@
 #include <string>
 #include <vector>
 
-namespace hopf {
+#include "src/flutter/sweep.hpp"
 
-struct SweepPoint {
-  double mach = 0, ubar = 0, omega = 0, wall_s = 0, steady_wall_s = 0, hopf_wall_s = 0;
-  bool converged = false, inserted = false;  // inserted: a point the step control added
-  bool spectral_restart = false;             // continuation failed; restarted from the spectrum (not stored)
-  int newton_iterations = 0;
-  std::string reason;
-  std::vector<double> P1, P2, state;   // global layout; empty for a failed point
-  std::vector<double> residual_history; // |R_A| per Newton step
-};
+namespace hopf {
 
 struct Checkpoint {
   std::map<std::string, std::string> settings;  // what a restart must match (grid, structure, ...)

@@ -5,17 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "src/physics/euler.hpp"
+#include "src/physics/global_state.hpp"
 
 namespace hopf {
 
-// On rank 0: the conserved state of every cell, 4 values per cell, in global cell id order (block by
-// block, j-major). Empty on other ranks. Collective.
-std::vector<double> gather_state(const Euler& E, const Field& w);
-// The inverse: each rank takes its cells from a global-order array given on rank 0. Collective.
-void scatter_state(const Euler& E, const std::vector<double>& global, Field& w);
-
-// Writes DIR/NAME.h5 and DIR/NAME.xdmf (rank 0 only; atomic). mach sets the C_p reference.
+// Writes DIR/NAME.h5 and DIR/NAME.xdmf (rank 0 only; atomic); gamma and p_inf set p and the C_p reference.
 void write_solution(const std::string& dir, const std::string& name, const std::vector<Block>& blocks,
                     const std::vector<double>& state, double gamma, double p_inf);
 

@@ -1,7 +1,40 @@
-add_library(hopf_core
-  physics/flow_params.cpp physics/euler.cpp structure/structure_params.cpp structure/structure_model.cpp structure/grid_motion.cpp solvers/steady_params.cpp solvers/steady.cpp solvers/implicit.cpp march/march_params.cpp march/response_fit.cpp march/time_march.cpp physics/loads.cpp hopf/sweep_params.cpp hopf/hopf_params.cpp hopf/bordered.cpp hopf/hopf_solver.cpp hopf/aeroelastic.cpp hopf/linear_theory.cpp)
-target_link_libraries(hopf_core PUBLIC hopf_blocks hopf_mpi)
+# One library per subfolder, each linking only the ones below it (src/check_layers.cmake checks the
+# includes at every build, so a wrong-way include is a build error):
+#   linalg <- physics <- structure <- solvers <- march
+#                                  \-------------- hopf <- flutter (+ march) <- python
+add_library(hopf_linalg INTERFACE)  # block-sparse matrices, BILU(0), Krylov: header-only templates
+target_link_libraries(hopf_linalg INTERFACE hopf_mpi)
+
+add_library(hopf_physics physics/flow_params.cpp physics/euler.cpp physics/loads.cpp physics/global_state.cpp)
+target_link_libraries(hopf_physics PUBLIC hopf_linalg hopf_blocks hopf_mpi)
 # binary128 arithmetic of the extended-precision residual (physics/quad.hpp): GCC's libquadmath on x86-64
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  target_link_libraries(hopf_core PUBLIC quadmath)
+  target_link_libraries(hopf_physics PUBLIC quadmath)
 endif()
+
+add_library(hopf_structure structure/structure_params.cpp structure/structure_model.cpp structure/grid_motion.cpp)
+target_link_libraries(hopf_structure PUBLIC hopf_physics)
+
+add_library(hopf_solvers solvers/steady_params.cpp solvers/steady.cpp solvers/implicit.cpp)
+target_link_libraries(hopf_solvers PUBLIC hopf_physics)
+
+add_library(hopf_march march/march_params.cpp march/response_fit.cpp march/time_march.cpp)
+target_link_libraries(hopf_march PUBLIC hopf_solvers hopf_structure)
+
+add_library(hopf_hopf hopf/hopf_params.cpp hopf/bordered.cpp hopf/hopf_solver.cpp hopf/aeroelastic.cpp
+            hopf/linear_theory.cpp)
+target_link_libraries(hopf_hopf PUBLIC hopf_structure hopf_linalg)
+
+add_library(hopf_flutter flutter/model.cpp flutter/start.cpp flutter/spectrum.cpp flutter/point.cpp flutter/sweep.cpp
+            flutter/sweep_params.cpp flutter/response.cpp)
+target_link_libraries(hopf_flutter PUBLIC hopf_hopf hopf_march hopf_solvers)
+target_include_directories(hopf_flutter PRIVATE ${SPECTRA_INCLUDE_DIR})
+
+# everything below the command line, for tests and benchmarks
+add_library(hopf_core INTERFACE)
+target_link_libraries(hopf_core INTERFACE hopf_flutter)
+
+# the include check: fails the build on an include that points up the layers
+add_custom_target(hopf_layers ALL
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake
+  COMMENT "Checking that includes point down the layers")

@@ -8,7 +8,10 @@
 #include <iostream>
 
 #include "blocks/error.hpp"
-#include "cases/app/aeroelastic_setup.hpp"
+#include "blocks/error.hpp"
+#include "cases/app/commands.hpp"
+#include "io/grid_setup.hpp"
+#include "src/flutter/flutter.hpp"
 #include "src/hopf/bordered.hpp"
 #include "io/output.hpp"
 #include "io/solution.hpp"
@@ -34,17 +37,14 @@ int run_export(const Options& o, const Comm& comm) {
   const Case c = load_case(o);
   if (comm.root()) std::cout << c.echo() << std::flush;
   prepare_output(o, comm);
-  AeroSetup s = setup_aeroelastic(c, comm, false);
+  CoupledModel s = build_model(model_params(c), make_layout(case_grid(c), comm, c.partition), comm, false);
   HopfState st;
   bool converged = false;
   if (o.ubar) {
-    if (*o.ubar <= 0) throw Error("--ubar must be positive");
-    Case c2 = c;
-    c2.hopf.ubar_start = *o.ubar;
-    s.c = c2;
-    st = start_state(s, comm, nullptr);  // eigenvector and omega by inverse power at this Ubar
+    s.params.hopf.ubar_start = *o.ubar;
+    st = hopf_start(s);  // eigenvector and omega by inverse power at this Ubar
   } else {
-    st = start_state(s, comm, nullptr);
+    st = hopf_start(s);
     converged = solve_hopf(*s.problem, st, c.hopf).converged;
     if (!converged && comm.root()) std::fprintf(stderr, "hopf export: warning: the Hopf point did not converge\n");
   }
@@ -55,8 +55,8 @@ int run_export(const Options& o, const Comm& comm) {
   const double rn = hopf_residual(*s.problem, st, &r1, &r2, &r3, &r4);
   s.problem->apply_Amu(st.mu, st.P1, amu1);
   s.problem->apply_Amu(st.mu, st.P2, amu2);
-  const std::vector<double> P1 = gather_a(s, st.P1), P2 = gather_a(s, st.P2), R1 = gather_a(s, r1), R2 = gather_a(s, r2),
-                            M1 = gather_a(s, amu1), M2 = gather_a(s, amu2);
+  const std::vector<double> P1 = s.gather(st.P1), P2 = s.gather(st.P2), R1 = s.gather(r1), R2 = s.gather(r2),
+                            M1 = s.gather(amu1), M2 = s.gather(amu2);
   // The linear solver on this very system, for comparison with other packages: BILU(0) + Schur sizes and
   // Krylov iterations to 1e-2, 1e-4, 1e-6 for b = (Hopf system) x (vector of ones), from x = 0.
   BorderedOptions bo;
@@ -81,7 +81,7 @@ int run_export(const Options& o, const Comm& comm) {
                       {"error_vs_ones", err}, {"converged", kr.converged}, {"seconds", sec}});
   }
   if (!comm.root()) return 0;
-  const int n = 4 * s.layout->cells() + 4, alpha = 4 * s.layout->cells() + kAlpha;
+  const int n = 4 * s.cells() + 4, alpha = 4 * s.cells() + kAlpha;
   // Newton system (eq. 20 with A, or eq. 27 with Abar): unknowns [dP1 (n), dP2 (n), dUbar, domega]
   std::vector<Triplet> H;
   for (const Triplet& e : exact ? A : Ab) H.push_back(e), H.push_back({e.row + n, e.col + n, e.value});

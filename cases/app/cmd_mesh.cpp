@@ -7,6 +7,7 @@
 
 #include "blocks/cmesh.hpp"
 #include "blocks/layout.hpp"
+#include "blocks/error.hpp"
 #include "cases/app/commands.hpp"
 #include "io/grid_setup.hpp"
 #include "io/output.hpp"

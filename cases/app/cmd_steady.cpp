@@ -6,7 +6,9 @@
 #include <iostream>
 
 #include "blocks/layout.hpp"
-#include "cases/app/aeroelastic_setup.hpp"
+#include "blocks/error.hpp"
+#include "cases/app/commands.hpp"
+#include "src/flutter/model.hpp"
 #include "io/grid_setup.hpp"
 #include "io/output.hpp"
 #include "io/solution.hpp"
@@ -15,25 +17,6 @@
 
 namespace hopf {
 
-FlowConfig flow_config(const Case& c) {
-  FlowConfig f;
-  f.gamma = c.flow.gamma;
-  f.inf = freestream(c.flow.mach, c.flow.alpha_deg * M_PI / 180.0, c.flow.gamma);
-  f.muscl.kappa = c.solver.muscl_kappa;
-  f.muscl.limiter_k = c.solver.limiter_k;
-  f.farfield_vortex = c.flow.farfield_vortex;
-  return f;
-}
-
-void print_steady_step(const SteadyStep& s, double r0) {
-  std::printf("  step %4d  CFL %9.3g  |R| %10.4e  drop %6.2f  krylov %4d (%.1e)  %7.2f s\n", s.step, s.cfl, s.residual,
-              std::log10(r0 / s.residual), s.linear_iterations, s.linear_residual, s.wall_s);
-  if (s.retries > 0)
-    std::printf("             (%d update%s rejected first, the CFL cut 4x each: %s)\n", s.retries, s.retries > 1 ? "s" : "",
-                s.retry_reason.c_str());
-  std::fflush(stdout);
-}
-
 int run_steady(const Options& o, const Comm& comm) {
   const auto t0 = std::chrono::steady_clock::now();
   const Case c = load_case(o);
@@ -41,7 +24,7 @@ int run_steady(const Options& o, const Comm& comm) {
   prepare_output(o, comm);
   const std::vector<Block> grid = case_grid(c);
   const Layout layout(grid, comm.size(), c.partition);
-  Euler E(layout, comm, flow_config(c));
+  Euler E(layout, comm, flow_config(c.flow, c.solver));
   Field w = E.make_field();
   E.fill(w, E.config().inf);
   if (comm.root())
@@ -76,7 +59,7 @@ int run_steady(const Options& o, const Comm& comm) {
       s.x.push_back(p.x), s.y.push_back(p.cp);
     }
     char title[160];
-    std::snprintf(title, sizeof title, "NACA0012, M = %g, alpha = %g deg, %s grid: CL = %.4f, CD = %.4f", c.flow.mach,
+    std::snprintf(title, sizeof title, "%s, M = %g, alpha = %g deg, %s grid: CL = %.4f, CD = %.4f", section_name(c).c_str(), c.flow.mach,
                   c.flow.alpha_deg, c.level.c_str(), L.CL, L.CD);
     PlotSpec ps{title, "x/c", "C_p", {up, lo}};
     ps.reverse_y = true;

@@ -1,7 +1,9 @@
 #pragma once
-// The hopf subcommands (DESIGN.md s10). Each takes the parsed options and returns the exit code.
-#include <optional>
+// The hopf subcommands (DESIGN.md s10): each parses its options into a case, calls the flutter library
+// (src/flutter) and writes the results. Each takes the parsed options and returns the exit code.
+#include <chrono>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "io/case_file.hpp"
@@ -19,7 +21,8 @@ struct Options {
   bool restart = false, overwrite = false;
 };
 
-// Reads the case file and applies the command-line overrides; throws hopf::Error.
+// Reads the case file and applies the command-line overrides, each checked as its case-file key is
+// (the error names the option); throws hopf::Error.
 Case load_case(const Options& o);
 
 // prepare_output_dir on rank 0 (o.out; o.overwrite), the outcome agreed by every rank: throws
@@ -30,6 +33,9 @@ void prepare_output(const Options& o, const Comm& comm, bool overwrite_ok = fals
 // For files rank 0 writes between collective steps: no rank is left waiting when a write fails.
 void on_root(const Comm& comm, const std::function<void()>& work);
 
+// Seconds since t0.
+double seconds_since(std::chrono::steady_clock::time_point t0);
+
 int run_mesh(const Options& o, const Comm& comm);
 int run_steady(const Options& o, const Comm& comm);
 int run_point(const Options& o, const Comm& comm);
@@ -37,5 +43,6 @@ int run_spectrum(const Options& o, const Comm& comm);
 int run_export(const Options& o, const Comm& comm);
 int run_sweep(const Options& o, const Comm& comm);
 int run_march(const Options& o, const Comm& comm);
+int run_check(const Options& o, const Comm& comm, const Case& c);  // hopf march --check
 
 }  // namespace hopf

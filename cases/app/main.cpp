@@ -3,6 +3,9 @@
 // 3 command not built yet.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <sstream>
+
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -11,22 +14,62 @@
 #include "blocks/error.hpp"
 #include "cases/app/commands.hpp"
 #include "io/output.hpp"
-#include "src/hopf/sweep_params.hpp"
+#include "src/flutter/sweep_params.hpp"
 
 namespace hopf {
 
+namespace {
+
+// A number given on the command line that is no case-file key: finite and within its range.
+void check_option(const char* name, const std::optional<double>& v, double lo, double hi, bool lo_open, const char* what) {
+  if (!v) return;
+  const bool ok = std::isfinite(*v) && (lo_open ? *v > lo : *v >= lo) && *v < hi;
+  if (!ok) {
+    std::ostringstream m;
+    m << "command line: " << name << " " << *v << ": " << what;
+    throw Error(m.str());
+  }
+}
+
+}  // namespace
+
 Case load_case(const Options& o) {
   Case c = read_case(o.case_path);
-  if (o.level) c.level = *o.level;
-  if (o.mach) c.flow.mach = *o.mach;
-  if (o.alpha_deg) c.flow.alpha_deg = *o.alpha_deg;
-  if (o.mach_list) c.sweep.mach = parse_mach_list(*o.mach_list);
-  try {
-    check_case(c);
-  } catch (const Error& e) {
-    throw Error(std::string("command line: ") + e.what());
+  // each override is checked as its case-file key is, and the error names the option
+  auto apply = [&](const char* option, const std::string& value, const std::function<void()>& set) {
+    set();
+    try {
+      check_case(c);
+    } catch (const Error& e) {
+      throw Error(std::string("command line: ") + option + " " + value + ": " + e.what());
+    }
+  };
+  auto text = [](double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  };
+  if (o.level) apply("--level", *o.level, [&] { c.level = *o.level; });
+  if (o.mach) apply("--mach", text(*o.mach), [&] { c.flow.mach = *o.mach; });
+  if (o.alpha_deg) apply("--alpha", text(*o.alpha_deg), [&] { c.flow.alpha_deg = *o.alpha_deg; });
+  if (o.mach_list) {
+    try {
+      c.sweep.mach = parse_mach_list(*o.mach_list);
+    } catch (const Error& e) {
+      throw Error(std::string("command line: --mach ") + *o.mach_list + ": " + e.what());
+    }
   }
+  if (o.cycles) apply("--cycles", std::to_string(*o.cycles), [&] { c.march.cycles = *o.cycles; });
+  if (o.dt) apply("--dt", text(*o.dt), [&] { c.march.dt = *o.dt; });
+  check_option("--ubar", o.ubar, 0.0, 1e6, true, "must be a positive number");
+  check_option("--shift", o.shift, 0.0, 1e6, true, "must be a positive number");
+  check_option("--margin", o.margin, 0.0, 0.5, true, "must lie in (0, 0.5)");
+  if (o.count) check_option("--count", double(*o.count), 1.0, 100000.0, false, "must be at least 1");
   return c;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void on_root(const Comm& comm, const std::function<void()>& work) {

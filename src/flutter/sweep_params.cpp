@@ -1,4 +1,4 @@
-#include "src/hopf/sweep_params.hpp"
+#include "src/flutter/sweep_params.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -1,0 +1,122 @@
+#include "io/results.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "blocks/error.hpp"
+
+namespace hopf {
+
+void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsorted, const SweepInfo& info) {
+  namespace fs = std::filesystem;
+  const std::vector<SweepPoint> pts = by_mach(unsorted);  // the step control finishes inserted points late
+  write_file_atomic((fs::path(dir) / "boundary.csv").string(), [&](std::ostream& f) {
+    f.precision(15);
+    f << "mach,ubar,omega,omega_over_omega_alpha,flutter_speed_index,newton_iterations,converged,seconds\n";
+    for (const SweepPoint& p : pts)
+      f << p.mach << "," << p.ubar << "," << p.omega << "," << p.omega * p.ubar / 2 << "," << p.ubar / std::sqrt(info.mu_s)
+        << "," << p.newton_iterations << "," << (p.converged ? 1 : 0) << "," << p.wall_s << "\n";
+  });
+  Series u{"Ubar (Hopf)", {}, {}, "linespoints"}, w{"omega / omega_alpha", {}, {}, "linespoints"},
+      fail{"failed", {}, {}, "points"};
+  for (const SweepPoint& p : pts) {
+    if (!p.converged) {
+      fail.x.push_back(p.mach), fail.y.push_back(0.0);
+      continue;
+    }
+    u.x.push_back(p.mach), u.y.push_back(p.ubar);
+    w.x.push_back(p.mach), w.y.push_back(p.omega * p.ubar / 2);
+  }
+  std::vector<Series> top{u};
+  if (!fail.x.empty()) top.push_back(fail);
+  plot_png((fs::path(dir) / "boundary.png").string(),
+           std::vector<PlotSpec>{{"Flutter boundary: " + info.title, "Mach", "Ubar", top},
+                                 {"Flutter frequency", "Mach", "omega / omega_alpha", {w}}});
+  nlohmann::json list = nlohmann::json::array();
+  for (const SweepPoint& p : pts)
+    list.push_back({{"mach", p.mach}, {"ubar", p.ubar}, {"omega", p.omega}, {"converged", p.converged},
+                    {"newton_iterations", p.newton_iterations}, {"inserted", p.inserted}, {"reason", p.reason},
+                    {"steady_wall_s", p.steady_wall_s}, {"hopf_wall_s", p.hopf_wall_s}, {"wall_s", p.wall_s}});
+  write_json((fs::path(dir) / "summary.json").string(),
+             {{"command", "sweep"}, {"case", info.case_path}, {"level", info.level}, {"mu_s", info.mu_s},
+              {"ranks", info.ranks}, {"points", list}, {"wall_s", info.wall_s}});
+}
+
+std::vector<BoundaryPoint> read_boundary(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error("--check '" + path + "': cannot open");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> cols;
+  {
+    std::istringstream h(line);
+    for (std::string c; std::getline(h, c, ',');) cols.push_back(c);
+  }
+  auto col = [&](const char* name) {
+    for (size_t k = 0; k < cols.size(); ++k)
+      if (cols[k] == name) return int(k);
+    throw Error("--check '" + path + "': no column '" + name + "' (not a hopf sweep boundary.csv)");
+  };
+  const int cm = col("mach"), cu = col("ubar"), co = col("omega"), cc = col("converged");
+  std::vector<BoundaryPoint> pts;
+  for (int row = 2; std::getline(in, line); ++row) {
+    std::vector<double> v;
+    std::istringstream r(line);
+    for (std::string f; std::getline(r, f, ',');) {
+      try {
+        v.push_back(std::stod(f));
+      } catch (...) {
+        throw Error("--check '" + path + "': line " + std::to_string(row) + ": '" + f + "' is not a number");
+      }
+    }
+    if (int(v.size()) != int(cols.size()))
+      throw Error("--check '" + path + "': line " + std::to_string(row) + " has " + std::to_string(v.size()) +
+                  " fields, the header " + std::to_string(cols.size()));
+    if (v[cc] == 1 && v[cu] > 0 && v[co] > 0) pts.push_back({v[cm], v[cu], v[co]});
+  }
+  if (pts.empty()) throw Error("--check '" + path + "': no converged point");
+  return pts;
+}
+
+void write_history(const std::string& path, const MarchResult& m) {
+  write_file_atomic(path, [&](std::ostream& f) {
+    f.precision(12);
+    f << "t,h,alpha,CL,CM,inner_iterations,inner_drop_orders\n";
+    for (const MarchSample& s : m.history)
+      f << s.t << "," << s.h << "," << s.alpha << "," << s.CL << "," << s.CM << "," << s.inner << "," << s.drop << "\n";
+  });
+}
+
+nlohmann::json response_json(const Response& r) {
+  return {{"ubar", r.ubar},
+          {"growth_rate", r.fit.growth_rate},
+          {"frequency", r.fit.frequency},
+          {"growth_rate_peaks", r.fit.growth_rate_peaks},
+          {"frequency_peaks", r.fit.frequency_peaks},
+          {"fit_ok", r.fit.ok},
+          {"fit_reason", r.fit.reason},
+          {"stable", r.fit.growth_rate < 0},
+          {"march_ok", r.run.ok},
+          {"march_reason", r.run.reason},
+          {"inner_iterations", r.run.inner_iterations},
+          {"linear_iterations", r.run.linear_iterations},
+          {"steps_not_converged", r.run.steps_not_converged},
+          {"wall_s", r.run.wall_s}};
+}
+
+std::vector<PlotSpec> response_plot(const std::vector<Response>& runs, const std::string& title) {
+  PlotSpec a{title, "t = U t / c", "alpha (rad)", {}}, h{"Plunge", "t = U t / c", "h / c", {}};
+  for (const Response& r : runs) {
+    std::ostringstream name;
+    name << "Ubar " << r.ubar;
+    Series sa{name.str(), {}, {}, "lines"}, sh = sa;
+    for (const MarchSample& m : r.run.history)
+      sa.x.push_back(m.t), sa.y.push_back(m.alpha), sh.x.push_back(m.t), sh.y.push_back(m.h);
+    a.series.push_back(sa), h.series.push_back(sh);
+  }
+  return {a, h};
+}
+
+}  // namespace hopf

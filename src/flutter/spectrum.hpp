@@ -1,0 +1,35 @@
+#pragma once
+// Eigenvalues of the exact coupled Jacobian A(Ubar) (eq. 21) about the steady state: every one by a
+// dense solve on small grids, those nearest a shift i s by shift-invert Arnoldi (Spectra, sparse LU of
+// the gathered A on rank 0) on larger ones.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "src/flutter/model.hpp"
+
+namespace hopf {
+
+using Eigenvalue = std::pair<double, double>;  // (real, imaginary part)
+
+// The eigenvalues nearest i shift, one of each conjugate pair (imaginary part >= 0), on every rank.
+// Throws hopf::Error when Arnoldi does not converge. Collective.
+std::vector<Eigenvalue> eigen_near(CoupledModel& m, double ubar, double shift, int nev);
+
+// The largest real part among the oscillating eigenvalues (imaginary part above 0.05 w_alpha,
+// w_alpha = 2 / Ubar) of the ten nearest i 0.4 w_alpha and the ten nearest i w_alpha, and its
+// imaginary part; -1e300 when there is none. Collective.
+double least_stable_real_part(CoupledModel& m, double ubar, double* im = nullptr);
+
+struct Spectrum {
+  std::vector<Eigenvalue> eigenvalues;  // largest real part first, at most `count`
+  std::string method;                    // "dense" or "shift-invert Arnoldi about i*S"
+  int unknowns = 0;
+};
+
+// The `count` eigenvalues of A(ubar) with the largest real parts: all of them by a dense solve when
+// A has at most dense_limit unknowns, else those of the 2 count + 2 nearest i shift. On rank 0 (the
+// list is empty elsewhere). Collective.
+Spectrum spectrum(CoupledModel& m, double ubar, int count, double shift, int dense_limit = 6000);
+
+}  // namespace hopf

@@ -1,0 +1,23 @@
+#pragma once
+// Starts for Newton on the Hopf system R_A (eq. 19): at the first Mach number of a sweep, Ubar and
+// omega from the case file or linear quasi-steady theory and the eigenvector by inverse power
+// iteration with the shift i omega (eq. 29-30); where continuation fails, a start from the spectrum.
+#include "src/flutter/model.hpp"
+#include "src/hopf/hopf_solver.hpp"
+
+namespace hopf {
+
+// hopf.ubar_start / omega_start (or the linear estimate for those given as 0), then inverse power:
+// its eigenvalue's imaginary part is omega unless its solves did not converge or it lies outside
+// (0.5, 2) times the shift; then omega is the shift. progress: lines on rank 0. Collective.
+HopfState hopf_start(CoupledModel& m, PowerResult* power = nullptr, bool progress = true);
+
+// A restart where continuation fails (a mode switch: another mode becomes critical): from a stable
+// Ubar at or below 0.6 times ubar (found by steps of 1/1.25 downwards, to 0.02 times it) Ubar is
+// scanned upwards in steps of 5%; at each the least stable oscillating eigenvalue is found by
+// shift-invert Arnoldi (least_stable_real_part); the state at the first crossing of the imaginary
+// axis (the nearer side, its inverse-power eigenvector) starts Newton. Throws hopf::Error when no
+// stable start or no crossing below 2 ubar is found. Collective.
+HopfState spectral_start(CoupledModel& m, double ubar, PowerResult* chosen = nullptr);
+
+}  // namespace hopf

@@ -1,0 +1,157 @@
+#include "src/flutter/sweep.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "blocks/error.hpp"
+#include "src/flutter/spectrum.hpp"
+#include "src/flutter/start.hpp"
+
+namespace hopf {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// sweep.check_lowest: a mode already unstable below Ubar* means another mode crossed first; the
+// spectral restart's upward scan from a stable Ubar finds that one. Probes at 0.6 .. 0.97 Ubar*: a mode
+// unstable over a band below Ubar* and stable again is found when the band is wider than about 10%.
+void keep_lowest_crossing(CoupledModel& m, double mach, HopfState& st, HopfResult& r, SweepPoint& pt) {
+  double im = 0, re = -1e300, at = 0;
+  for (double f : {0.97, 0.9, 0.8, 0.7, 0.6}) {
+    re = least_stable_real_part(m, f * st.mu, &im);
+    at = f * st.mu;
+    if (re > 0) break;
+  }
+  if (!(re > 0)) return;
+  if (m.comm().root())
+    std::printf("sweep M = %.4f: at Ubar = %.5f (below Ubar* = %.5f) an eigenvalue %+.3e %+.4f i is unstable: not "
+                "the lowest crossing; spectral restart\n", mach, at, st.mu, re, im);
+  HopfState alt = spectral_start(m, st.mu);
+  HopfResult r2 = solve_hopf(*m.problem, alt, m.params.hopf);
+  if (r2.converged && alt.mu > 0 && alt.mu < st.mu) {
+    st = alt, r = r2;
+    pt.spectral_restart = true;
+  }
+}
+
+}  // namespace
+
+SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* good, const SweepParams& sweep,
+                       std::shared_ptr<const Layout> layout, const Comm& comm) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ModelParams p = base;
+  p.flow.mach = mach;
+  SweepPoint pt;
+  pt.mach = mach;
+  try {
+    CoupledModel m = build_model(p, layout, comm, false, good ? &good->state : nullptr);
+    pt.steady_wall_s = m.steady.wall_s;
+    const auto th = std::chrono::steady_clock::now();  // the Hopf point's cost: from here, and the problem's set-up
+    HopfState st;
+    if (good) {
+      st.P1 = m.scatter(good->P1), st.P2 = m.scatter(good->P2);
+      st.mu = good->ubar, st.omega = good->omega;
+    } else {
+      st = hopf_start(m, nullptr);
+    }
+    HopfResult r = solve_hopf(*m.problem, st, p.hopf);
+    if (good && !(r.converged && st.mu > 0 && st.omega > 0)) {
+      // continuation failed: start again from the least stable mode of the spectrum at the last Ubar
+      if (comm.root()) std::printf("sweep M = %.4f: continuation failed (%s); spectral restart\n", mach, r.reason.c_str());
+      const double wall = r.wall_s;
+      st = spectral_start(m, good->ubar);
+      r = solve_hopf(*m.problem, st, p.hopf);
+      r.wall_s += wall;
+      pt.spectral_restart = true;
+    }
+    if (sweep.check_lowest && r.converged && st.omega > 0 && !pt.spectral_restart) keep_lowest_crossing(m, mach, st, r, pt);
+    pt.hopf_wall_s = m.problem_wall_s + seconds_since(th);
+    pt.newton_iterations = r.iterations;
+    for (const HopfStep& h : r.history) pt.residual_history.push_back(h.residual);
+    pt.ubar = st.mu, pt.omega = st.omega;
+    pt.converged = r.converged && st.mu > 0 && st.omega > 0;
+    pt.reason = r.converged && !pt.converged ? "converged to a non-physical point (Ubar or omega <= 0)" : r.reason;
+    if (pt.spectral_restart) pt.reason += " (after a spectral restart: a mode switch)";
+    if (pt.converged) {
+      pt.P1 = m.gather(st.P1), pt.P2 = m.gather(st.P2);
+      pt.state = m.gather_w0();
+    }
+  } catch (const Error& e) {
+    pt.converged = false;
+    pt.reason = e.what();
+  }
+  pt.wall_s = seconds_since(t0);
+  return pt;
+}
+
+std::vector<SweepPoint> run_sweep(const ModelParams& base, const SweepParams& sweep, std::shared_ptr<const Layout> layout,
+                                  const Comm& comm, std::vector<SweepPoint> points, const SweepCallback& on_point) {
+  const SweepPoint* last_good = nullptr;
+  double last_done = -1.0;
+  for (const SweepPoint& p : points) {
+    last_done = std::max(last_done, p.mach);
+    if (p.converged) last_good = &p;
+  }
+  SweepPoint good;
+  bool have_good = last_good != nullptr;
+  if (have_good) good = *last_good;
+  auto finish = [&](SweepPoint p) {
+    if (comm.root())
+      std::printf("sweep M = %.4f: %s  Ubar = %.8f  omega = %.8f  (omega/omega_alpha %.5f)  newton %2d  "
+                  "steady %.1f s  hopf %.1f s%s\n",
+                  p.mach, p.converged ? "converged" : "FAILED   ", p.ubar, p.omega, p.omega * p.ubar / 2, p.newton_iterations,
+                  p.steady_wall_s, p.hopf_wall_s, p.converged ? "" : ("  (" + p.reason + ")").c_str());
+    std::fflush(stdout);
+    points.push_back(std::move(p));
+    if (on_point) on_point(points);
+  };
+  for (double target : sweep.mach) {
+    if (target <= last_done + 1e-12) continue;
+    double attempt = target;
+    while (true) {
+      SweepPoint p = sweep_point(base, attempt, have_good ? &good : nullptr, sweep, layout, comm);
+      const double jump = have_good && p.converged ? std::abs(p.ubar - good.ubar) / good.ubar : 0.0;
+      // after a spectral restart the jump is the mode switch itself: accept it
+      if (!(p.converged && (jump <= sweep.max_ubar_jump || p.spectral_restart))) {
+        const std::string why = p.converged ? "Ubar jumped by " + std::to_string(100 * jump) + "%" : p.reason;
+        const double half = have_good ? 0.5 * (attempt - good.mach) : 0.0;
+        if (have_good && half >= sweep.min_mach_step) {  // halve the step from the last good point
+          if (comm.root()) std::printf("sweep M = %.4f: %s; retrying at M = %.4f\n", attempt, why.c_str(), good.mach + half);
+          attempt = good.mach + half;
+          continue;
+        }
+        if (!p.converged) {  // at the smallest step: recorded as failed, the sweep goes on
+          SweepPoint failed;
+          failed.mach = target;
+          failed.reason = why;
+          failed.ubar = p.ubar, failed.omega = p.omega, failed.newton_iterations = p.newton_iterations;
+          failed.wall_s = p.wall_s, failed.steady_wall_s = p.steady_wall_s, failed.hopf_wall_s = p.hopf_wall_s;
+          finish(std::move(failed));
+          break;
+        }
+        // a converged Hopf point that still jumps at the smallest step: a steep or discontinuous part of
+        // the boundary (another branch takes over). It solves eq. (19): keep it, say so, go on from it.
+        p.reason = "converged; Ubar jumped by " + std::to_string(100 * jump) + "% within the minimum Mach step";
+      }
+      p.inserted = attempt != target;
+      good = p;
+      have_good = true;
+      finish(std::move(p));
+      if (attempt == target) break;
+      attempt = target;  // the intermediate point is done: on towards the target
+    }
+    last_done = target;
+  }
+  return points;
+}
+
+std::vector<SweepPoint> by_mach(std::vector<SweepPoint> points) {
+  std::stable_sort(points.begin(), points.end(), [](const SweepPoint& a, const SweepPoint& b) { return a.mach < b.mach; });
+  return points;
+}
+
+}  // namespace hopf

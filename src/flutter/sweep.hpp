@@ -1,0 +1,45 @@
+#pragma once
+// The flutter boundary over a Mach list (paper section VII, DESIGN.md s7). Each point starts from the
+// last converged one (steady state, Ubar, omega, eigenvector); a point that fails or jumps in Ubar by
+// more than sweep.max_ubar_jump is retried from the last good point with the Mach step halved, down
+// to sweep.min_mach_step; then a point that does not converge is recorded as failed and the sweep
+// goes on, while a converged point that still jumps is kept (flagged in its reason). Where
+// continuation fails the point restarts from the spectrum (spectral_start); sweep.check_lowest makes
+// sure each point is the lowest crossing.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "src/flutter/model.hpp"
+#include "src/flutter/sweep_params.hpp"
+
+namespace hopf {
+
+struct SweepPoint {
+  double mach = 0, ubar = 0, omega = 0, wall_s = 0, steady_wall_s = 0, hopf_wall_s = 0;
+  bool converged = false, inserted = false;  // inserted: a point the step control added
+  bool spectral_restart = false;             // continuation failed; restarted from the spectrum (not stored)
+  int newton_iterations = 0;
+  std::string reason;
+  std::vector<double> P1, P2, state;    // global layout (rank 0); empty for a failed point
+  std::vector<double> residual_history;  // |R_A| per Newton step
+};
+
+// One Mach number: steady state and Hopf point, from the last good point when there is one (else
+// from hopf_start). Never throws for a failed solve: the point says why. Collective.
+SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* good, const SweepParams& sweep,
+                       std::shared_ptr<const Layout> layout, const Comm& comm);
+
+// Called on every rank after each finished point with every point so far (finish order).
+using SweepCallback = std::function<void(const std::vector<SweepPoint>& points)>;
+
+// The Mach numbers of sweep.mach above the last of `done` (a restart), in order, with the step
+// control above; progress lines on rank 0. Returns done and the new points, in finish order (the
+// step control finishes inserted points before their target). Collective.
+std::vector<SweepPoint> run_sweep(const ModelParams& base, const SweepParams& sweep, std::shared_ptr<const Layout> layout,
+                                  const Comm& comm, std::vector<SweepPoint> done = {}, const SweepCallback& on_point = {});
+
+// Points in Mach order (stable: the finish order among equal Mach numbers).
+std::vector<SweepPoint> by_mach(std::vector<SweepPoint> points);
+
+}  // namespace hopf
