@@ -6,6 +6,7 @@
 
 #include "blocks/airfoil.hpp"
 #include "blocks/block.hpp"
+#include "blocks/keys.hpp"
 
 namespace hopf {
 
@@ -20,6 +21,18 @@ struct MeshParams {
   double le_spacing = 0.002;     // surface spacing at the leading edge
   double te_spacing = 0.008;     // surface spacing at the trailing edge (and first wake spacing)
 };
+
+template <class V>
+void visit_keys(MeshParams& p, V& v) {  // [mesh]
+  v.integer("points_airfoil", p.points_airfoil, "points on the airfoil, TE -> LE -> TE (fine level; 16k + 1)", at_least(17));
+  v.integer("points_wake", p.points_wake, "points on each wake line, TE included (fine level; 8k + 1)", at_least(9));
+  v.integer("points_normal", p.points_normal, "points from the wall to the far field (fine level; 8k + 1)", at_least(9));
+  v.real("farfield_radius", p.farfield_radius, "far-field distance from the trailing edge, chords", open(1, 1000));
+  v.real("wake_length", p.wake_length, "wake length downstream of the trailing edge, chords", open(0.5, 1000));
+  v.real("wall_spacing", p.wall_spacing, "first normal spacing at the wall, chords (fine level)", open(0, 0.5));
+  v.real("le_spacing", p.le_spacing, "surface spacing at the leading edge (fine level)", open(0, 0.5));
+  v.real("te_spacing", p.te_spacing, "surface spacing at the trailing edge and first wake spacing (fine level)", open(0, 0.5));
+}
 
 // Levels by name: fine = 1, medium = 2, coarse = 4, vcoarse = 8 (the stride through fine points);
 // xfine (benchmarks of growth with the grid) is generated with refined(params): stride 1 through it.

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "blocks/connectivity.hpp"
+#include "blocks/keys.hpp"
 
 namespace hopf {
 
@@ -19,6 +20,12 @@ struct PartitionParams {
   int subblocks_per_rank = 4;  // more gives METIS freedom to balance, fewer keeps ILU stronger
   int min_width = 2;           // cells; two ghost layers must come from the immediate neighbour
 };
+
+template <class V>
+void visit_keys(PartitionParams& p, V& v) {  // [mesh]
+  v.integer("subblocks_per_rank", p.subblocks_per_rank, "sub-blocks per rank for METIS's load balance", at_least(1),
+            kNoFingerprint);
+}
 
 // Splits each block into pieces of about total / (ranks * subblocks_per_rank) cells, close to
 // square; with one rank the blocks stay whole.

@@ -104,7 +104,34 @@ class Reader {
     }
   }
 
+  // the visitor of visit_case (blocks/keys.hpp)
+  std::string section;
+  void begin(const char* name) { section = name; }
+  void real(const char* key, double& x, const char*, Range = {}, unsigned flags = 0) { get(section, key, x, flags & kRequired); }
+  void integer(const char* key, int& x, const char*, Range = {}, unsigned = 0) { get(section, key, x); }
+  void boolean(const char* key, bool& x, const char*, unsigned = 0) { get(section, key, x); }
+  void text(const char* key, std::string& x, const char*, unsigned = 0) { get(section, key, x); }
+  template <class E, size_t N>
+  void choice(const char* key, E& x, const char*, const char* const (&names)[N], unsigned = 0) {
+    std::string name;
+    const toml::node* n = find(section, key, false);
+    if (!n) return;
+    get(section, key, name);
+    for (size_t k = 0; k < N; ++k)
+      if (name == names[k]) {
+        x = E(k);
+        return;
+      }
+    fail(section + "." + key, "unknown choice '" + name + "' (allowed: " + choice_list(names) + ")");
+  }
+  void numbers(const char* key, std::vector<double>& x, const char*, unsigned = 0) {
+    if (find(section, key, false)) given_numbers_ = true;
+    get_mach_list(section, key, x);
+  }
+  bool given_numbers() const { return given_numbers_; }
+
  private:
+  bool given_numbers_ = false;
   const toml::table& root_;
   std::string file_;
   std::map<std::string, std::set<std::string>> known_;
@@ -128,69 +155,8 @@ Case read_case(const std::string& path) {
   Case c;
   c.path = path;
   Reader r(root, path);
-  r.get("geometry", "airfoil", c.airfoil);
-  r.get("geometry", "coordinates", c.coordinates);
-  r.get("mesh", "level", c.level);
-  r.get("mesh", "plot3d", c.plot3d);
-  r.get("mesh", "points_airfoil", c.mesh.points_airfoil);
-  r.get("mesh", "points_wake", c.mesh.points_wake);
-  r.get("mesh", "points_normal", c.mesh.points_normal);
-  r.get("mesh", "farfield_radius", c.mesh.farfield_radius);
-  r.get("mesh", "wake_length", c.mesh.wake_length);
-  r.get("mesh", "wall_spacing", c.mesh.wall_spacing);
-  r.get("mesh", "le_spacing", c.mesh.le_spacing);
-  r.get("mesh", "te_spacing", c.mesh.te_spacing);
-  r.get("mesh", "subblocks_per_rank", c.partition.subblocks_per_rank);
-  r.get("flow", "mach", c.flow.mach, true);
-  r.get("flow", "alpha_deg", c.flow.alpha_deg);
-  r.get("flow", "gamma", c.flow.gamma);
-  r.get("flow", "farfield_vortex", c.flow.farfield_vortex);
-  r.get("structure", "mu_s", c.structure.mu_s, true);
-  r.get("structure", "r_alpha", c.structure.r_alpha);
-  r.get("structure", "x_alpha", c.structure.x_alpha);
-  r.get("structure", "omega_r", c.structure.omega_r);
-  r.get("structure", "x_ea", c.structure.x_ea);
-  r.get("structure", "y_ea", c.structure.y_ea);
-  r.get("solver", "cfl_start", c.solver.cfl_start);
-  r.get("solver", "cfl_max", c.solver.cfl_max);
-  r.get("solver", "residual_drop", c.solver.residual_drop);
-  r.get("solver", "max_steps", c.solver.max_steps);
-  r.get("solver", "krylov", c.solver.krylov);
-  r.get("solver", "linear_tolerance", c.solver.linear_tolerance);
-  r.get("solver", "max_linear_iterations", c.solver.max_linear_iterations);
-  r.get("solver", "muscl_kappa", c.solver.muscl_kappa);
-  r.get("solver", "limiter_k", c.solver.limiter_k);
-  r.get("solver", "first_order_steps", c.solver.first_order_steps);
-  r.get("solver", "newton_krylov", c.solver.newton_krylov);
-  c.sweep.mach = {c.flow.mach};
-  r.get_mach_list("sweep", "mach", c.sweep.mach);
-  r.get("sweep", "max_ubar_jump", c.sweep.max_ubar_jump);
-  r.get("sweep", "min_mach_step", c.sweep.min_mach_step);
-  r.get("sweep", "check_lowest", c.sweep.check_lowest);
-  r.get("hopf", "ubar_start", c.hopf.ubar_start);
-  r.get("hopf", "omega_start", c.hopf.omega_start);
-  r.get("hopf", "max_iterations", c.hopf.max_iterations);
-  r.get("hopf", "residual_drop", c.hopf.residual_drop);
-  r.get("hopf", "relaxation", c.hopf.relaxation);
-  r.get("hopf", "lhs", c.hopf.lhs);
-  r.get("hopf", "products", c.hopf.products);
-  r.get("hopf", "linear_tolerance", c.hopf.linear_tolerance);
-  r.get("hopf", "max_linear_iterations", c.hopf.max_linear_iterations);
-  r.get("hopf", "krylov", c.hopf.krylov);
-  r.get("hopf", "power_iterations", c.hopf.power_iterations);
-  r.get("hopf", "power_tolerance", c.hopf.power_tolerance);
-  r.get("hopf", "omit_upper", c.hopf.omit_upper);
-  r.get("hopf", "omit_lower", c.hopf.omit_lower);
-  r.get("march", "dt", c.march.dt);
-  r.get("march", "inner_drop", c.march.inner_drop);
-  r.get("march", "max_inner", c.march.max_inner);
-  r.get("march", "pseudo_cfl", c.march.pseudo_cfl);
-  r.get("march", "linear_tolerance", c.march.linear_tolerance);
-  r.get("march", "pitch_deg", c.march.pitch_deg);
-  r.get("march", "cycles", c.march.cycles);
-  r.get("march", "period_omega", c.march.period_omega);
-  r.get("march", "fit_skip_cycles", c.march.fit_skip_cycles);
-  r.get("march", "bracket_width", c.march.bracket_width);
+  visit_case(c, r);
+  if (!r.given_numbers()) c.sweep.mach = {c.flow.mach};
   r.reject_unknown();
   const fs::path dir = fs::path(path).parent_path();
   if (!c.coordinates.empty() && fs::path(c.coordinates).is_relative()) c.coordinates = (dir / c.coordinates).string();
@@ -205,27 +171,14 @@ Case read_case(const std::string& path) {
 
 void check_case(const Case& c) {
   level_stride(c.level);
+  check_keys(c.mesh, "mesh");
+  check_keys(c.partition, "mesh");
   check(c.flow);
   check(c.structure);
   check(c.solver);
   check(c.sweep);
   check(c.hopf);
   check(c.march);
-  if (c.partition.subblocks_per_rank < 1)
-    throw Error("mesh.subblocks_per_rank = " + std::to_string(c.partition.subblocks_per_rank) + ": must be at least 1");
-}
-
-std::map<std::string, std::string> restart_fingerprint(const Case& c) {
-  std::ostringstream mesh, st, fl;
-  mesh.precision(15), st.precision(15), fl.precision(15);
-  mesh << c.mesh.points_airfoil << " " << c.mesh.points_wake << " " << c.mesh.points_normal << " "
-       << c.mesh.farfield_radius << " " << c.mesh.wake_length << " " << c.mesh.wall_spacing << " " << c.mesh.le_spacing
-       << " " << c.mesh.te_spacing;
-  st << "mu_s " << c.structure.mu_s << " r_alpha " << c.structure.r_alpha << " x_alpha " << c.structure.x_alpha
-     << " omega_r " << c.structure.omega_r << " x_ea " << c.structure.x_ea << " y_ea " << c.structure.y_ea;
-  fl << "gamma " << c.flow.gamma << " kappa " << c.solver.muscl_kappa << " limiter_k " << c.solver.limiter_k;
-  return {{"level", c.level}, {"geometry", c.coordinates.empty() ? c.airfoil : c.coordinates}, {"plot3d", c.plot3d},
-          {"mesh", mesh.str()}, {"structure", st.str()}, {"flow", fl.str()}};
 }
 
 ModelParams model_params(const Case& c) { return ModelParams{c.flow, c.structure, c.solver, c.hopf}; }
@@ -237,42 +190,83 @@ std::string section_name(const Case& c) {
   return n;
 }
 
+namespace {
+
+template <class T>
+std::string value_text(const T& x, int precision) {
+  std::ostringstream s;
+  s.precision(precision);
+  s << x;
+  return s.str();
+}
+std::string value_text(bool x, int) { return x ? "true" : "false"; }
+std::string value_text(const std::string& x, int) { return "\"" + x + "\""; }
+std::string value_text(const std::vector<double>& x, int precision) {
+  std::string s = "[";
+  for (size_t k = 0; k < x.size(); ++k) s += (k ? ", " : "") + value_text(x[k], precision);
+  return s + "]";
+}
+
+// Every key's value as text, in visit order: the echo, the fingerprint and the table use it.
+struct Values : KeyVisitor {
+  struct Entry {
+    std::string section, key, value, doc, rule;
+    unsigned flags;
+  };
+  int precision = 10;
+  std::vector<Entry> entries;
+  template <class T>
+  void add(const char* key, const T& x, const char* doc, const std::string& rule, unsigned flags) {
+    entries.push_back({section, key, value_text(x, precision), doc, rule, flags});
+  }
+  void real(const char* key, double& x, const char* doc, Range r = {}, unsigned f = 0) { add(key, x, doc, r.rule(), f); }
+  void integer(const char* key, int& x, const char* doc, Range r = {}, unsigned f = 0) { add(key, x, doc, r.rule(), f); }
+  void boolean(const char* key, bool& x, const char* doc, unsigned f = 0) { add(key, x, doc, "true or false", f); }
+  void text(const char* key, std::string& x, const char* doc, unsigned f = 0) { add(key, x, doc, "a string", f); }
+  template <class E, size_t N>
+  void choice(const char* key, E& x, const char* doc, const char* const (&names)[N], unsigned f = 0) {
+    add(key, std::string(choice_name(x, names)), doc, "one of " + choice_list(names), f);
+  }
+  void numbers(const char* key, std::vector<double>& x, const char* doc, unsigned f = 0) {
+    add(key, x, doc, "increasing, each in (0, 1)", f);
+  }
+};
+
+std::vector<Values::Entry> values_of(const Case& c, int precision) {
+  Case copy = c;
+  Values v;
+  v.precision = precision;
+  visit_case(copy, v);
+  return v.entries;
+}
+
+}  // namespace
+
 std::string Case::echo() const {
   std::ostringstream s;
-  s.precision(10);
-  s << "# effective settings of " << path << "\n"
-    << "[geometry]\nairfoil = \"" << airfoil << "\"\ncoordinates = \"" << coordinates << "\"\n"
-    << "[mesh]\nlevel = \"" << level << "\"\nplot3d = \"" << plot3d << "\"\npoints_airfoil = " << mesh.points_airfoil
-    << "\npoints_wake = " << mesh.points_wake << "\npoints_normal = " << mesh.points_normal
-    << "\nfarfield_radius = " << mesh.farfield_radius << "\nwake_length = " << mesh.wake_length
-    << "\nwall_spacing = " << mesh.wall_spacing << "\nle_spacing = " << mesh.le_spacing
-    << "\nte_spacing = " << mesh.te_spacing << "\nsubblocks_per_rank = " << partition.subblocks_per_rank << "\n"
-    << "[flow]\nmach = " << flow.mach << "\nalpha_deg = " << flow.alpha_deg << "\ngamma = " << flow.gamma
-    << "\nfarfield_vortex = " << (flow.farfield_vortex ? "true" : "false") << "\n"
-    << "[structure]\nmu_s = " << structure.mu_s << "\nr_alpha = " << structure.r_alpha
-    << "\nx_alpha = " << structure.x_alpha << "\nomega_r = " << structure.omega_r << "\nx_ea = " << structure.x_ea
-    << "\ny_ea = " << structure.y_ea << "\n"
-    << "[solver]\ncfl_start = " << solver.cfl_start << "\ncfl_max = " << solver.cfl_max
-    << "\nresidual_drop = " << solver.residual_drop << "\nmax_steps = " << solver.max_steps << "\nkrylov = \""
-    << solver.krylov << "\"\nlinear_tolerance = " << solver.linear_tolerance
-    << "\nmax_linear_iterations = " << solver.max_linear_iterations << "\nmuscl_kappa = " << solver.muscl_kappa
-    << "\nlimiter_k = " << solver.limiter_k
-    << "\nfirst_order_steps = " << solver.first_order_steps
-    << "\nnewton_krylov = " << (solver.newton_krylov ? "true" : "false") << "\n"
-    << "[sweep]\nmach = [";
-  for (size_t k = 0; k < sweep.mach.size(); ++k) s << (k ? ", " : "") << sweep.mach[k];
-  s << "]\nmax_ubar_jump = " << sweep.max_ubar_jump << "\nmin_mach_step = " << sweep.min_mach_step
-    << "\ncheck_lowest = " << (sweep.check_lowest ? "true" : "false") << "\n";
-  s << "[hopf]\nubar_start = " << hopf.ubar_start << "\nomega_start = " << hopf.omega_start
-    << "\nmax_iterations = " << hopf.max_iterations << "\nresidual_drop = " << hopf.residual_drop
-    << "\nrelaxation = " << hopf.relaxation << "\nlhs = \"" << hopf.lhs << "\"\nproducts = \"" << hopf.products
-    << "\"\nlinear_tolerance = " << hopf.linear_tolerance << "\nmax_linear_iterations = " << hopf.max_linear_iterations
-    << "\nkrylov = \"" << hopf.krylov << "\"\npower_iterations = " << hopf.power_iterations << "\npower_tolerance = " << hopf.power_tolerance
-    << "\nomit_upper = " << (hopf.omit_upper ? "true" : "false") << "\nomit_lower = " << (hopf.omit_lower ? "true" : "false") << "\n";
-  s << "[march]\ndt = " << march.dt << "\ninner_drop = " << march.inner_drop << "\nmax_inner = " << march.max_inner
-    << "\npseudo_cfl = " << march.pseudo_cfl << "\nlinear_tolerance = " << march.linear_tolerance
-    << "\npitch_deg = " << march.pitch_deg << "\ncycles = " << march.cycles << "\nperiod_omega = " << march.period_omega
-    << "\nfit_skip_cycles = " << march.fit_skip_cycles << "\nbracket_width = " << march.bracket_width << "\n";
+  s << "# effective settings of " << path << "\n";
+  std::string section;
+  for (const auto& e : values_of(*this, 10)) {
+    if (e.section != section) s << "[" << (section = e.section) << "]\n";
+    s << e.key << " = " << e.value << "\n";
+  }
+  return s.str();
+}
+
+std::map<std::string, std::string> restart_fingerprint(const Case& c) {
+  std::map<std::string, std::string> f;
+  for (const auto& e : values_of(c, 17))
+    if (!(e.flags & kNoFingerprint)) f[e.section + "." + e.key] = e.value;
+  return f;
+}
+
+std::string case_keys_markdown() {
+  Case defaults;
+  std::ostringstream s;
+  s << "| key | default | allowed | restart | meaning |\n| --- | --- | --- | --- | --- |\n";
+  for (const auto& e : values_of(defaults, 10))
+    s << "| `" << e.section << "." << e.key << "` | " << ((e.flags & kRequired) ? "required" : "`" + e.value + "`") << " | "
+      << e.rule << " | " << ((e.flags & kNoFingerprint) ? "free" : "match") << " | " << e.doc << " |\n";
   return s.str();
 }
 

@@ -37,6 +37,35 @@ struct Case {
   std::string echo() const;  // the effective values, as TOML
 };
 
+// Every key of a case file, section by section (blocks/keys.hpp): the reader, the echo, the restart
+// fingerprint and the README's table all walk this one list.
+template <class V>
+void visit_case(Case& c, V& v) {
+  v.begin("geometry");
+  v.text("airfoil", c.airfoil, "NACA 4-digit section (closed trailing edge)");
+  v.text("coordinates", c.coordinates, "airfoil coordinate file (Selig order; relative to the case file); overrides airfoil");
+  v.begin("mesh");
+  v.text("level", c.level, "grid level: vcoarse, coarse, medium, fine, xfine (every 8th/4th/2nd/1st fine point; xfine twice fine)");
+  v.text("plot3d", c.plot3d, "a multiblock Plot3D grid (fine level) to read instead of generating the C-mesh");
+  visit_keys(c.mesh, v);
+  visit_keys(c.partition, v);
+  v.begin("flow");
+  visit_keys(c.flow, v);
+  v.begin("structure");
+  visit_keys(c.structure, v);
+  v.begin("solver");
+  visit_keys(c.solver, v);
+  v.begin("sweep");
+  visit_keys(c.sweep, v);
+  v.begin("hopf");
+  visit_keys(c.hopf, v);
+  v.begin("march");
+  visit_keys(c.march, v);
+}
+
+// The keys as a Markdown table (key, default, allowed values, meaning): the README's table.
+std::string case_keys_markdown();
+
 // Required keys: flow.mach, structure.mu_s. Paths in the file are relative to the file's folder.
 Case read_case(const std::string& path);
 

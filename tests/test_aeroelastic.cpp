@@ -24,7 +24,7 @@ struct Coupled {
   std::unique_ptr<AeroelasticProblem> pb;
 };
 
-Coupled make(const Comm& comm, const std::string& products = "exact") {
+Coupled make(const Comm& comm, Products products = Products::exact) {
   Coupled s;
   s.L = std::make_unique<Layout>(coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), 8), comm.size());
   FlowConfig cfg;
@@ -109,7 +109,7 @@ TEST(Aeroelastic, JacobianBlocksMatchTheCoupledResidual) {
 
 TEST(Aeroelastic, MatrixFreeProductsAgreeWithExactOnes) {
   const Comm comm;
-  Coupled a = make(comm, "exact"), b = make(comm, "fd");
+  Coupled a = make(comm, Products::exact), b = make(comm, Products::fd);
   const VectorXd x = direction(a, true, true);
   VectorXd ya, yb;
   a.pb->apply_A(1.6, x, ya);
@@ -119,7 +119,7 @@ TEST(Aeroelastic, MatrixFreeProductsAgreeWithExactOnes) {
 
 TEST(Aeroelastic, AssembledExactProductsEqualTheDualNumberOnes) {
   const Comm comm;
-  Coupled a = make(comm, "exact"), b = make(comm, "dual");
+  Coupled a = make(comm, Products::exact), b = make(comm, Products::dual);
   for (bool fluid : {true, false}) {
     const VectorXd x = direction(a, fluid, true);
     VectorXd ya, yb;

@@ -87,7 +87,10 @@ expect "folded cell" "without folded cells" "$work/folded.toml" --out "$res" --o
 # --- the checkpoint (--restart in the reference folder)
 heavy=$root/cases/naca0012_heavy.toml
 expect "checkpoint of another case" "other settings: structure" "$heavy" --level vcoarse --mach 0.5,0.6 --out "$res" --restart
-expect "checkpoint of another grid" "other settings: level" "$light" --level coarse --mach 0.5,0.6 --out "$res" --restart
+expect "checkpoint of another grid" "other settings: mesh.level" "$light" --level coarse --mach 0.5,0.6 --out "$res" --restart
+sed 's/^\[flow\]/[flow]\nfarfield_vortex = true/' "$light" >"$work/vortex.toml"
+expect "checkpoint without the far-field vortex" "other settings: flow.farfield_vortex there is 'false', here 'true'" \
+  "$work/vortex.toml" --level vcoarse --mach 0.5,0.6 --out "$res" --restart
 mkdir -p "$work/ck"
 corrupt() {  # corrupt NAME: a copy of the reference checkpoint, broken as NAME says, in $work/ck
   cp "$res/checkpoint.h5" "$work/ck/checkpoint.h5"; chmod u+w "$work/ck/checkpoint.h5"
@@ -107,6 +110,28 @@ for kind in truncated header zeros empty; do
      && [ "$(sha256sum "$work/ck/checkpoint.h5")" = "$ck_before" ]; then ok
   else bad "$kind checkpoint: exit $rc, or not one line naming it, or the file changed:"; cat "$work/err"; fi
 done
+
+# --- every numeric option of every command: non-finite or out of range gives exit 2 and one line naming it
+expect_option() {  # COMMAND OPTION VALUE [ARGS...]
+  local cmd=$1 opt=$2 value=$3; shift 3
+  "$hopf" "$cmd" "$light" --level vcoarse "$opt=$value" "$@" --out "$work/opt" >"$work/out" 2>"$work/err"; local rc=$?
+  if [ $rc -ne 2 ] || [ "$(grep -c . "$work/err")" -ne 1 ] || ! grep -qF -- "$opt" "$work/err" || ! grep -qiF -- "$value" "$work/err" \
+     || [ -e "$work/opt" ]; then
+    bad "hopf $cmd $opt=$value: exit $rc, or not one line naming the option and the value, or output written:"; cat "$work/err"
+  else ok; fi
+}
+for cmd in steady point spectrum export march; do
+  extra=(); [ $cmd = spectrum ] && extra=(--ubar 1.6); [ $cmd = march ] && extra=(--ubar 1.6)
+  for v in nan inf -inf 5 0 -0.3; do expect_option $cmd --mach $v "${extra[@]}"; done
+done
+for v in nan inf -inf 30; do expect_option steady --alpha $v; done
+for cmd in spectrum export march; do for v in nan inf -inf 0 -1; do expect_option $cmd --ubar $v; done; done
+for v in nan inf -inf 0 -1; do expect_option spectrum --shift $v --ubar 1.6; done
+for v in nan 0 -3 1.5; do expect_option spectrum --count $v --ubar 1.6; done
+for v in nan inf -inf 0 -0.1; do expect_option march --dt $v --ubar 1.6; done
+for v in nan 1 -2 2.5; do expect_option march --cycles $v --ubar 1.6; done
+for v in nan inf 0 0.5 -0.1; do expect_option march --margin $v --check "$res/boundary.csv"; done
+for v in nan inf 0.5,nan 0.5:inf:0.1; do expect_option sweep --mach $v; done
 
 # --- the output folder
 : >"$work/plainfile"

@@ -4,6 +4,8 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 #include "blocks/error.hpp"
 #include "io/case_file.hpp"
@@ -51,7 +53,7 @@ TEST(CaseFile, DefaultsFillWhatIsNotGiven) {
   EXPECT_EQ(c.structure.r_alpha, 0.539);
   EXPECT_EQ(c.level, "medium");
   EXPECT_EQ(c.mesh.points_airfoil, 193);
-  EXPECT_EQ(c.solver.krylov, "tfqmr");
+  EXPECT_EQ(c.solver.krylov, KrylovMethod::tfqmr);
   ASSERT_EQ(c.sweep.mach.size(), 1u);
   EXPECT_NE(c.echo().find("mu_s = 25"), std::string::npos);
 }
@@ -185,4 +187,75 @@ TEST(CaseFile, FuzzedFilesGiveACaseOrOneErrorNamingTheFile) {
   std::printf("fuzz: %d mutants read as valid cases, %d rejected with an error\n", valid, errors);
   EXPECT_GT(valid, 100);  // harmless edits (comments, blanks, a repeated table line) must still read
   EXPECT_GT(errors, 1000);
+}
+
+TEST(CaseFile, UnknownChoiceIsAnErrorNamingTheKey) {
+  for (const char* sec : {"solver", "hopf"}) {
+    const std::string e = error_of(write("choice.toml", std::string(kMinimal) + "[" + sec + "]\nkrylov = \"bicgstab\"\n"));
+    EXPECT_NE(e.find(std::string(sec) + ".krylov: unknown choice 'bicgstab' (allowed: tfqmr, gmres, cgs)"), std::string::npos) << e;
+  }
+  const std::string e = error_of(write("choice.toml", std::string(kMinimal) + "[hopf]\nproducts = \"exactly\"\n"));
+  EXPECT_NE(e.find("hopf.products: unknown choice 'exactly' (allowed: exact, dual, fd)"), std::string::npos) << e;
+  const Case c = read_case(write("choice.toml", std::string(kMinimal) + "[solver]\nkrylov = \"cgs\"\n[hopf]\nlhs = \"modified\"\n"));
+  EXPECT_EQ(c.solver.krylov, KrylovMethod::cgs);
+  EXPECT_EQ(c.hopf.lhs, HopfLhs::modified);
+}
+
+TEST(CaseFile, NonFiniteNumbersAreRefusedForEveryNumericKey) {
+  // every number key of every section, given nan and inf: one error naming the key
+  std::istringstream table(case_keys_markdown());
+  int tried = 0;
+  for (std::string row; std::getline(table, row);) {
+    std::vector<std::string> col;
+    std::istringstream r(row);
+    for (std::string c; std::getline(r, c, '|');) col.push_back(c);
+    if (col.size() < 6 || col[1].find('`') == std::string::npos) continue;
+    const std::string key = col[1].substr(col[1].find('`') + 1, col[1].rfind('`') - col[1].find('`') - 1);
+    if (col[3].find("must") == std::string::npos) continue;  // a string, a choice, a boolean, the Mach list
+    const std::string sec = key.substr(0, key.find('.')), name = key.substr(key.find('.') + 1);
+    for (const char* bad : {"nan", "inf", "-inf"}) {
+      std::string text = sec == "flow" || sec == "structure" ? "" : std::string(kMinimal);
+      if (sec == "flow") text = "[structure]\nmu_s = 25\n[flow]\n" + (name == "mach" ? "" : std::string("mach = 0.6\n"));
+      if (sec == "structure") text = "[flow]\nmach = 0.6\n[structure]\n" + (name == "mu_s" ? "" : std::string("mu_s = 25\n"));
+      if (sec != "flow" && sec != "structure") text += "[" + sec + "]\n";
+      text += name + " = " + bad + "\n";
+      const std::string e = error_of(write("nonfinite.toml", text));
+      EXPECT_NE(e.find(key), std::string::npos) << key << " = " << bad << " gave: '" << e << "'";
+      ++tried;
+    }
+  }
+  EXPECT_GT(tried, 3 * 40);
+}
+
+TEST(CaseFile, RestartFingerprintHoldsWhatChangesTheSteadyStateOrTheHopfPoint) {
+  auto fingerprint = [&](const std::string& flow, const std::string& rest) {
+    return restart_fingerprint(read_case(write("fp.toml", "[flow]\nmach = 0.6\n" + flow + "[structure]\nmu_s = 25\n" + rest)));
+  };
+  const auto f0 = fingerprint("", "");
+  for (const char* flow : {"farfield_vortex = true\n", "gamma = 1.3\n"})
+    EXPECT_NE(fingerprint(flow, ""), f0) << flow;
+  for (const char* rest : {"r_alpha = 0.6\n", "[mesh]\nlevel = \"coarse\"\n", "[mesh]\nle_spacing = 0.003\n",
+                           "[geometry]\nairfoil = \"naca0010\"\n", "[solver]\nmuscl_kappa = 0.0\n",
+                           "[solver]\nlimiter_k = 4.0\n", "[hopf]\nresidual_drop = 9.0\n", "[sweep]\nmax_ubar_jump = 0.1\n"})
+    EXPECT_NE(fingerprint("", rest), f0) << rest;
+  // what changes neither: the Mach list (a restart extends it), the start, the partition, time marching
+  for (const char* rest : {"[sweep]\nmach = [0.5, 0.6]\n", "[hopf]\nubar_start = 2.0\n", "[mesh]\nsubblocks_per_rank = 2\n",
+                           "[march]\ndt = 0.25\n"})
+    EXPECT_EQ(fingerprint("", rest), f0) << rest;
+  EXPECT_EQ(fingerprint("", "").at("flow.farfield_vortex"), "false");
+}
+
+TEST(CaseFile, ReadmeTableIsTheParameterList) {
+  // the README's case-file table between its markers is exactly what the parameter lists give
+  // (regenerate: build/hopf keys)
+  std::ifstream in("../README.md");
+  ASSERT_TRUE(in) << "README.md not found beside tests/";
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string begin = "<!-- case-keys:begin -->\n", end = "<!-- case-keys:end -->";
+  const size_t a = text.find(begin), b = text.find(end);
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  EXPECT_EQ(text.substr(a + begin.size(), b - a - begin.size()), case_keys_markdown())
+      << "the README's case-file table differs from the parameter lists: put the output of 'build/hopf keys' "
+         "between the case-keys markers";
 }

@@ -113,10 +113,11 @@ TEST(HopfToy, CoupledPointSatisfiesTheHopfEquationsWithEitherLeftHandSide) {
   const Comm comm;
   const Layout L(grid(), comm.size());
   double mu_mod = 0, mu_ex = 0;
-  for (const char* lhs : {"exact", "modified"}) {
+  for (HopfLhs which : {HopfLhs::exact, HopfLhs::modified}) {
+    const std::string lhs = name(which);
     Toy pb(L, comm, 0.3, 0.02);
     HopfParams p;
-    p.lhs = lhs;
+    p.lhs = which;
     p.residual_drop = 11;
     p.max_iterations = 60;
     HopfState s;
@@ -127,8 +128,8 @@ TEST(HopfToy, CoupledPointSatisfiesTheHopfEquationsWithEitherLeftHandSide) {
     EXPECT_TRUE(r.converged) << lhs << ": " << r.reason;
     EXPECT_LT(r.residual_final, 1e-10 * r.residual_initial) << lhs;
     EXPECT_GT(std::abs(s.mu - 3.25), 1e-4) << "the coupling should move the point";
-    (std::string(lhs) == "exact" ? mu_ex : mu_mod) = s.mu;
-    if (std::string(lhs) == "exact") {
+    (which == HopfLhs::exact ? mu_ex : mu_mod) = s.mu;
+    if (which == HopfLhs::exact) {
       EXPECT_LT(r.iterations, 8) << "Newton with the exact A converges fast";
     }
   }

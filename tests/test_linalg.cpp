@@ -128,9 +128,10 @@ TEST(Krylov, AllMethodsSolveANonsymmetricBlockSystem) {
   auto none = [](const VectorXd& r, VectorXd& z) { z = r; };
   VectorXd xref = VectorXd::LinSpaced(4 * n, -1, 2), b(4 * n);
   op(xref, b);
-  for (const char* method : {"tfqmr", "gmres", "cgs"}) {
+  for (KrylovMethod which : {KrylovMethod::tfqmr, KrylovMethod::gmres, KrylovMethod::cgs}) {
+    const char* method = name(which);
     KrylovParams p;
-    p.method = method;
+    p.method = which;
     p.rtol = 1e-10;
     p.max_iterations = 2000;
     VectorXd x = VectorXd::Zero(4 * n);

@@ -119,7 +119,7 @@ double polished_difference(int extended_steps) {
     p.residual_drop = 12.0;
     p.polish = true;
     p.extended_polish_steps = extended_steps;
-    if (run == 1) p.krylov = "gmres", p.linear_tolerance = 0.02;
+    if (run == 1) p.krylov = KrylovMethod::gmres, p.linear_tolerance = 0.02;
     const SteadyResult r = solve_steady(E, w, p);
     EXPECT_TRUE(r.converged) << r.reason;
     states[run] = global_state(E, w);

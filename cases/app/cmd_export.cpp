@@ -48,7 +48,7 @@ int run_export(const Options& o, const Comm& comm) {
     converged = solve_hopf(*s.problem, st, c.hopf).converged;
     if (!converged && comm.root()) std::fprintf(stderr, "hopf export: warning: the Hopf point did not converge\n");
   }
-  const bool exact = c.hopf.lhs == "exact";
+  const bool exact = c.hopf.lhs == HopfLhs::exact;
   const std::vector<Triplet> A = s.problem->triplets(st.mu, true), Ab = s.problem->triplets(st.mu, false);
   VectorXd r1, r2, amu1, amu2;
   double r3 = 0, r4 = 0;
@@ -121,12 +121,12 @@ int run_export(const Options& o, const Comm& comm) {
                                   {"blocks_8x8", blocks}, {"nonzeros", blocks * 64},
                                   {"fill_ratio", 1.0}, {"schur_order", sys.border()},
                                   {"ranks_note", "ILU(0) per rank: couplings across ranks are left out of the factors"}}},
-              {"krylov_method", c.hopf.krylov},
+              {"krylov_method", name(c.hopf.krylov)},
               {"krylov_rhs", "hopf_system.mtx times a vector of ones, from x = 0"},
               {"krylov", krylov},
               {"wall_s", wall_s}});
   std::printf("hopf export: BILU(0) %lld 8x8 blocks; %s iterations to 1e-2 / 1e-4 / 1e-6: %d / %d / %d\n", blocks,
-              c.hopf.krylov.c_str(), int(krylov[0]["iterations"]), int(krylov[1]["iterations"]), int(krylov[2]["iterations"]));
+              name(c.hopf.krylov), int(krylov[0]["iterations"]), int(krylov[1]["iterations"]), int(krylov[2]["iterations"]));
   std::printf("hopf export: A (%d unknowns, %zu entries), Abar (%zu), Hopf system (%d unknowns, %zu entries) at "
               "Ubar = %.8g, omega = %.8g\n  wrote %s/A.mtx, Abar.mtx, hopf_system.mtx, hopf_rhs.mtx, summary.json\n",
               n, A.size(), Ab.size(), 2 * n + 2, H.size(), st.mu, st.omega, o.out.c_str());

@@ -46,7 +46,7 @@ int run_point(const Options& o, const Comm& comm) {
               {"flutter_speed_index", st.mu / std::sqrt(c.structure.mu_s)}, {"converged", r.converged},
               {"reason", r.reason}, {"newton_iterations", r.iterations}, {"residual_initial", r.residual_initial},
               {"residual_final", r.residual_final}, {"residual_drop_orders", std::log10(r.residual_initial / r.residual_final)},
-              {"linear_iterations_total", r.linear_iterations}, {"lhs", c.hopf.lhs}, {"products", c.hopf.products},
+              {"linear_iterations_total", r.linear_iterations}, {"lhs", name(c.hopf.lhs)}, {"products", name(c.hopf.products)},
               {"power_eigenvalue", {pt.power.re, pt.power.im}}, {"structural_mode", ps},
               {"steady_wall_s", m.steady.wall_s}, {"hopf_wall_s", r.wall_s}, {"power_wall_s", pt.power_wall_s},
               {"problem_wall_s", m.problem_wall_s}, {"hopf_total_wall_s", m.problem_wall_s + pt.power_wall_s + r.wall_s},

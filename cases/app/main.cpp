@@ -132,6 +132,7 @@ int main(int argc, char** argv) {
   const hopf::Comm comm;
   CLI::App app{"hopf: flutter boundaries as Hopf bifurcation points of the coupled Euler / pitch-plunge system"};
   app.require_subcommand(1);
+  CLI::App* keys = app.add_subcommand("keys", "The case-file keys with their defaults, ranges and meaning (Markdown)");
   app.set_version_flag("--version", "hopf 0.1.0");
   hopf::Options o;
   std::map<std::string, CLI::App*> sub;
@@ -169,6 +170,10 @@ int main(int argc, char** argv) {
     if (e.get_exit_code() == 0) return comm.root() ? app.exit(e) : 0;  // --version
     if (comm.root()) std::cerr << "hopf: " << e.what() << " (hopf --help lists the commands and options)\n";
     return 2;
+  }
+  if (keys->parsed()) {  // the case-file keys (the README's table)
+    if (comm.root()) std::cout << hopf::case_keys_markdown();
+    return 0;
   }
   for (const Command& c : kCommands)
     if (sub[c.name]->parsed()) o.command = c.name;

@@ -18,6 +18,7 @@ double number(const std::string& s, const std::string& whole) {
   }
   if (used == 0 || s.find_first_not_of(" \t", used) != std::string::npos)
     throw Error("Mach list '" + whole + "': '" + s + "' is not a number");
+  if (!std::isfinite(v)) throw Error("Mach list '" + whole + "': '" + s + "' is not a finite number");
   return v;
 }
 
@@ -69,13 +70,7 @@ void check_mach_list(const std::vector<double>& mach) {
 
 void check(const SweepParams& p) {
   check_mach_list(p.mach);
-  auto bad = [](const char* key, double v) {
-    std::ostringstream s;
-    s << "sweep." << key << " = " << v << ": must be positive";
-    throw Error(s.str());
-  };
-  if (!(p.max_ubar_jump > 0.0)) bad("max_ubar_jump", p.max_ubar_jump);
-  if (!(p.min_mach_step > 0.0)) bad("min_mach_step", p.min_mach_step);
+  check_keys(p, "sweep");
 }
 
 }  // namespace hopf

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "blocks/keys.hpp"
+
 namespace hopf {
 
 struct SweepParams {
@@ -17,6 +19,15 @@ struct SweepParams {
 // Throws hopf::Error with the text for malformed, empty, non-increasing or out-of-(0,1) lists.
 std::vector<double> parse_mach_list(const std::string& text);
 void check_mach_list(const std::vector<double>& mach);  // increasing, each in (0, 1)
+
+template <class V>
+void visit_keys(SweepParams& p, V& v) {  // [sweep]
+  v.numbers("mach", p.mach, "the Mach list: an array, \"0.5:0.95:0.05\" or \"0.5,0.55\" (default: flow.mach)",
+            kNoFingerprint);
+  v.real("max_ubar_jump", p.max_ubar_jump, "relative Ubar change between points that halves the Mach step", positive());
+  v.real("min_mach_step", p.min_mach_step, "the halving stops here", positive());
+  v.boolean("check_lowest", p.check_lowest, "after each point: is a mode unstable at 0.6 .. 0.97 Ubar*? (spectral restart)");
+}
 
 void check(const SweepParams& p);
 

@@ -9,7 +9,7 @@
 namespace hopf {
 
 AeroelasticProblem::AeroelasticProblem(Euler& E, const StructureModel& S, const Field& w0, double alpha_inf,
-                                       const std::string& products)
+                                       Products products)
     : E_(E), S_(S), w0_(w0), alpha_inf_(alpha_inf), products_(products), reference_(E.layout().blocks()),
       Abar_(E.pattern_modified()) {
   const int nf = fluid_size();
@@ -17,7 +17,7 @@ AeroelasticProblem::AeroelasticProblem(Euler& E, const StructureModel& S, const 
   E_.jacobian_modified(w0_, Abar_);
   // A_ff, exact: w0 does not change during a Hopf solve, so it is assembled once here and every product
   // A_ff x is a block SpMV (the dual-number product "dual" gives the same to round-off, ~20x dearer)
-  if (products_ == "exact") {
+  if (products_ == Products::exact) {
     Aff_ = E_.pattern_exact();
     E_.jacobian_exact(w0_, Aff_);
   }
@@ -99,7 +99,7 @@ void AeroelasticProblem::apply_A(double ubar, const VectorXd& x, VectorXd& y) {
   Field v = E_.make_field(), Av = E_.make_field();
   E_.scatter(x.data(), v);
   VectorXd yf(nf);
-  if (products_ == "fd") {  // eq. (23): central differences of the residual
+  if (products_ == Products::fd) {  // eq. (23): central differences of the residual
     Field wp = w0_, wm = w0_;
     const double xn = std::sqrt(comm.sum(x.head(nf).squaredNorm())), wn = std::sqrt(comm.sum(VectorXd::Map(w0_.data(), w0_.slots() * 4).squaredNorm()));
     const double h = xn > 0 ? 1e-7 * wn / xn : 0.0;
@@ -113,7 +113,7 @@ void AeroelasticProblem::apply_A(double ubar, const VectorXd& x, VectorXd& y) {
       E_.gather(Av, b.data());
       yf = (a - b) / (2 * h);
     } else yf.setZero();
-  } else if (products_ == "exact") {
+  } else if (products_ == Products::exact) {
     exchange_halo(E_.halo(), v);
     multiply(Aff_, v.data(), yf.data());
   } else {  // "dual": matrix-free, one dual-number residual evaluation

@@ -10,6 +10,7 @@
 // Rank 0 owns the structural unknowns (the border).
 #include <string>
 
+#include "src/hopf/hopf_params.hpp"
 #include "src/hopf/problem.hpp"
 #include "src/physics/euler.hpp"
 #include "src/structure/structure_model.hpp"
@@ -25,7 +26,7 @@ class AeroelasticProblem : public HopfProblem {
  public:
   // w0: the converged steady state on the grid at rest; alpha_inf the free-stream direction.
   AeroelasticProblem(Euler& E, const StructureModel& S, const Field& w0, double alpha_inf,
-                     const std::string& products = "exact");
+                     Products products = Products::exact);
 
   const Comm& comm() const override { return E_.comm(); }
   int fluid_size() const override { return 4 * E_.local_cells(); }
@@ -67,7 +68,7 @@ class AeroelasticProblem : public HopfProblem {
   StructureModel S_;
   Field w0_;
   double alpha_inf_;
-  std::string products_;
+  Products products_;
   std::vector<Block> reference_;
   BlockMatrix<4> Abar_, Aff_;  // Aff_: the exact A_ff at w0 (products "exact")
   std::vector<VectorXd> Afs_, Asf_;

@@ -1,8 +1,21 @@
 #pragma once
 // Settings of the Hopf solve (case file section [hopf]).
-#include <string>
+#include "blocks/keys.hpp"
+#include "src/linalg/krylov.hpp"
 
 namespace hopf {
+
+// The left-hand side of Newton on R_A: eq. (20) with the exact A (Abar in the preconditioner), or
+// eq. (27) with Abar (the paper's modified Newton).
+enum class HopfLhs { exact, modified };
+inline constexpr const char* kHopfLhsNames[] = {"exact", "modified"};
+inline const char* name(HopfLhs l) { return kHopfLhsNames[int(l)]; }
+
+// A x products on the right-hand side: exact (the assembled exact A_ff), dual (matrix-free dual
+// numbers, the same to round-off) or fd (central differences, eq. 23).
+enum class Products { exact, dual, fd };
+inline constexpr const char* kProductsNames[] = {"exact", "dual", "fd"};
+inline const char* name(Products p) { return kProductsNames[int(p)]; }
 
 struct HopfParams {
   double ubar_start = 0.0;        // starting Ubar; 0: from linear quasi-steady theory
@@ -10,17 +23,36 @@ struct HopfParams {
   int max_iterations = 40;        // Newton steps (eq. 26) at most
   double residual_drop = 8.0;     // orders to reduce |R_A| by (or round-off)
   double relaxation = 1.0;        // psi in (0, 1]
-  std::string lhs = "exact";      // exact: eq. (20) with the exact A (Abar preconditions); modified: eq. (27)
-  std::string products = "exact"; // A x products: exact (assembled exact A_ff), dual (matrix-free dual
-                                  // numbers, the same to round-off) or fd (central differences, eq. 23)
+  HopfLhs lhs = HopfLhs::exact;
+  Products products = Products::exact;
   double linear_tolerance = 1e-3; // relative residual of each Newton step's linear solve
   int max_linear_iterations = 400;
-  std::string krylov = "tfqmr";
+  KrylovMethod krylov = KrylovMethod::tfqmr;
   int power_iterations = 3;       // inverse power steps (eq. 29-30) at most: a start for Newton (bench_solvers)
   double power_tolerance = 1e-5;  // relative residual of each inverse power solve
   bool omit_upper = false;        // Fig. 3 experiment: drop + omega I from the left-hand side
   bool omit_lower = false;        // ... drop - omega I
 };
+
+template <class V>
+void visit_keys(HopfParams& p, V& v) {  // [hopf]
+  v.real("ubar_start", p.ubar_start, "Ubar to start from at the first Mach number; 0: linear quasi-steady theory",
+         at_least(0, "must be positive (or 0 for linear theory)"), kNoFingerprint);
+  v.real("omega_start", p.omega_start, "omega to start from (U t / c time); 0: linear quasi-steady theory",
+         at_least(0, "must be positive (or 0 for linear theory)"), kNoFingerprint);
+  v.integer("max_iterations", p.max_iterations, "Newton steps (eq. 26) at most", at_least(1));
+  v.real("residual_drop", p.residual_drop, "orders to reduce |R_A| by (or to round-off)", half_open(0, 16));
+  v.real("relaxation", p.relaxation, "Newton relaxation psi (eq. 26)", half_open(0, 1));
+  v.choice("lhs", p.lhs, "exact: eq. (20), Abar preconditioning; modified: eq. (27)", kHopfLhsNames);
+  v.choice("products", p.products, "A x on the right-hand side: exact assembled, dual numbers, or eq. (23)", kProductsNames);
+  v.real("linear_tolerance", p.linear_tolerance, "relative residual of each Newton step's linear solve", open(0, 1));
+  v.integer("max_linear_iterations", p.max_linear_iterations, "Krylov iterations per solve at most", at_least(1));
+  v.choice("krylov", p.krylov, "Krylov method of the bordered solves", kKrylovNames);
+  v.integer("power_iterations", p.power_iterations, "inverse power steps (eq. 29-30) at most", at_least(1), kNoFingerprint);
+  v.real("power_tolerance", p.power_tolerance, "relative residual of each inverse power solve", open(0, 1), kNoFingerprint);
+  v.boolean("omit_upper", p.omit_upper, "Fig. 3 experiment: drop + omega I from the left-hand side");
+  v.boolean("omit_lower", p.omit_lower, "Fig. 3 experiment: drop - omega I from the left-hand side");
+}
 
 void check(const HopfParams& p);
 

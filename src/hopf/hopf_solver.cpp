@@ -80,7 +80,7 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
   double rn = hopf_residual(pb, s, &r1, &r2, &r3, &r4);
   res.residual_initial = rn;
   BorderedOptions opt;
-  opt.exact_A = p.lhs == "exact";
+  opt.exact_A = p.lhs == HopfLhs::exact;
   opt.omit_upper = p.omit_upper;
   opt.omit_lower = p.omit_lower;
   KrylovParams kp;
@@ -181,7 +181,7 @@ PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, con
   PowerResult pr;
   BorderedOptions opt;
   opt.with_parameters = false;
-  opt.exact_A = p.lhs == "exact";  // the eigenvalue of A itself; Abar preconditions either way
+  opt.exact_A = p.lhs == HopfLhs::exact;  // the eigenvalue of A itself; Abar preconditions either way
   const BorderedSystem sys(pb, s.mu, omega_shift, s.P1, s.P2, opt);
   const int na = pb.a_size();
   VectorXd x1 = VectorXd::Zero(na), x2 = VectorXd::Zero(na);

@@ -16,8 +16,13 @@ namespace hopf {
 
 using Eigen::VectorXd;
 
+// The Krylov methods behind krylov_solve, in the order of their names.
+enum class KrylovMethod { tfqmr, gmres, cgs };
+inline constexpr const char* kKrylovNames[] = {"tfqmr", "gmres", "cgs"};
+inline const char* name(KrylovMethod m) { return kKrylovNames[int(m)]; }
+
 struct KrylovParams {
-  std::string method = "tfqmr";  // tfqmr | gmres | cgs
+  KrylovMethod method = KrylovMethod::tfqmr;
   double rtol = 0.1;             // relative to |b|
   int max_iterations = 200;
   int restart = 30;              // GMRES(m)
@@ -240,8 +245,11 @@ KrylovResult cgs(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, con
 template <class Op, class Prec>
 KrylovResult krylov_solve(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, const KrylovParams& p,
                           const Comm& comm) {
-  if (p.method == "gmres") return gmres(A, M, b, x, p, comm);
-  if (p.method == "cgs") return cgs(A, M, b, x, p, comm);
+  switch (p.method) {
+    case KrylovMethod::gmres: return gmres(A, M, b, x, p, comm);
+    case KrylovMethod::cgs: return cgs(A, M, b, x, p, comm);
+    case KrylovMethod::tfqmr: break;
+  }
   return tfqmr(A, M, b, x, p, comm);
 }
 

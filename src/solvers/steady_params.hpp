@@ -1,6 +1,7 @@
 #pragma once
 // Implicit pseudo-time steady solver settings (case file section [solver]).
-#include <string>
+#include "blocks/keys.hpp"
+#include "src/linalg/krylov.hpp"
 
 namespace hopf {
 
@@ -9,7 +10,7 @@ struct SteadyParams {
   double cfl_max = 1e6;           // ceiling of the switched-evolution-relaxation ramp
   double residual_drop = 10.0;    // orders of magnitude to converge the residual by
   int max_steps = 300;            // nonlinear steps at most
-  std::string krylov = "tfqmr";   // tfqmr | gmres | cgs
+  KrylovMethod krylov = KrylovMethod::tfqmr;
   double linear_tolerance = 0.1;  // relative residual of each linear solve
   int max_linear_iterations = 200;
   double muscl_kappa = 1.0 / 3.0; // 1/3 (third-order upwind-biased, the default: README) or 0 (Fromm)
@@ -20,6 +21,22 @@ struct SteadyParams {
   int extended_polish_steps = 2;  // then this many Newton steps on the binary128 residual (0: none)
 };
 
-void check(const SteadyParams& p);
+template <class V>
+void visit_keys(SteadyParams& p, V& v) {  // [solver]
+  v.real("cfl_start", p.cfl_start, "first pseudo-time CFL number", positive());
+  v.real("cfl_max", p.cfl_max, "ceiling of the CFL ramp (switched evolution relaxation)", positive());
+  v.real("residual_drop", p.residual_drop, "orders to converge the steady residual by (12 at least for the Hopf commands)",
+         half_open(0, 16));
+  v.integer("max_steps", p.max_steps, "nonlinear steps at most", at_least(1));
+  v.choice("krylov", p.krylov, "Krylov method of the linear solves", kKrylovNames);
+  v.real("linear_tolerance", p.linear_tolerance, "relative residual of each linear solve", open(0, 1));
+  v.integer("max_linear_iterations", p.max_linear_iterations, "Krylov iterations per solve at most", at_least(1));
+  v.real("muscl_kappa", p.muscl_kappa, "MUSCL kappa: 1/3 third-order upwind-biased, 0 Fromm", closed(-1, 1));
+  v.real("limiter_k", p.limiter_k, "Van Albada eps = (limiter_k h)^3 q_ref^2 per face; 0: fixed eps 1e-6", closed(0, 100));
+  v.integer("first_order_steps", p.first_order_steps, "steps with first-order fluxes before MUSCL", at_least(0, "must not be negative"));
+  v.boolean("newton_krylov", p.newton_krylov, "Krylov on the exact Jacobian, the modified-order one preconditioning");
+}
+
+void check(const SteadyParams& p);  // the ranges, and cfl_max >= cfl_start
 
 }  // namespace hopf

@@ -1,5 +1,7 @@
 #pragma once
 // Pitch-plunge section of eq. (8) (case file section [structure]; Table 1 of the paper).
+#include "blocks/keys.hpp"
+
 namespace hopf {
 
 struct StructureParams {
@@ -11,6 +13,17 @@ struct StructureParams {
   double y_ea = 0.0;
 };
 
-void check(const StructureParams& p);
+template <class V>
+void visit_keys(StructureParams& p, V& v) {  // [structure]
+  v.real("mu_s", p.mu_s, "mass ratio m / (pi rho b^2)", positive("the mass ratio must be positive"), kRequired);
+  v.real("r_alpha", p.r_alpha, "radius of gyration about the elastic axis, semichords",
+         positive("the radius of gyration must be positive"));
+  v.real("x_alpha", p.x_alpha, "elastic axis to centre of mass as eq. (8) uses it, semichords", open(-2, 2));
+  v.real("omega_r", p.omega_r, "plunge / pitch natural frequency ratio", positive("the frequency ratio must be positive"));
+  v.real("x_ea", p.x_ea, "elastic axis, chords from the leading edge", open(-10, 10));
+  v.real("y_ea", p.y_ea, "elastic axis height, chords", open(-10, 10));
+}
+
+void check(const StructureParams& p);  // the ranges, and r_alpha^2 > x_alpha^2
 
 }  // namespace hopf
