@@ -11,6 +11,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the libraries also go into the Python module
 
 # Dependencies: Debian packages only (see README "Dependencies").
 find_package(MPI REQUIRED COMPONENTS CXX)
@@ -34,6 +35,18 @@ add_subdirectory(mpi)
 add_subdirectory(src)
 add_subdirectory(io)
 add_subdirectory(cases)
+
+# The Python module (src/python): Debian's python3 and pybind11-dev; skipped with a note without them.
+if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG QUIET)
+if(pybind11_FOUND)
+  add_subdirectory(src/python)
+else()
+  message(STATUS "pybind11 not found: the Python module is not built (apt-get install pybind11-dev python3-dev)")
+endif()
 
 option(HOPF_BUILD_TESTS "Build the test suite" ON)
 if(HOPF_BUILD_TESTS)

@@ -40,3 +40,10 @@ add_test(NAME sweep_restart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_
 set_tests_properties(sweep_restart PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=${MPIEXEC_EXE}" TIMEOUT 900)
 add_test(NAME bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input.sh $<TARGET_FILE:hopf> ${PROJECT_SOURCE_DIR})
 set_tests_properties(bad_input PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=${MPIEXEC_EXE}" TIMEOUT 600)
+if(TARGET hopf_python)
+  add_test(NAME python COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_python.sh $<TARGET_FILE:hopf> ${PROJECT_SOURCE_DIR}
+                                    ${Python_EXECUTABLE} ${PROJECT_BINARY_DIR}/python)
+  set_tests_properties(python PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=${MPIEXEC_EXE}" TIMEOUT 600)
+endif()
+# A wrong-way include fails the build: the include check on a planted one.
+add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_layers.sh ${CMAKE_COMMAND} ${PROJECT_SOURCE_DIR})

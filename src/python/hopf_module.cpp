@@ -1,0 +1,209 @@
+// The Python module `hopf`: the flutter library (src/flutter) called from Python, one process or under
+// mpirun (every rank runs the script; each function is collective and returns the same dict on every
+// rank). Functions take a case file and keyword overrides, and return dicts of numbers and NumPy arrays.
+//   import hopf
+//   p = hopf.point("cases/naca0012_light.toml", level="coarse", mach=0.5)   # p["ubar"], p["omega"], ...
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <mpi.h>
+
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "blocks/error.hpp"
+#include "io/case_file.hpp"
+#include "io/grid_setup.hpp"
+#include "src/flutter/flutter.hpp"
+#include "src/physics/global_state.hpp"
+#include "src/physics/loads.hpp"
+
+namespace py = pybind11;
+using namespace hopf;
+
+namespace {
+
+// The case file with the overrides a caller gave, each checked as its case-file key is.
+Case load(const std::string& path, const std::optional<std::string>& level, const std::optional<double>& mach) {
+  Case c = read_case(path);
+  if (level) c.level = *level;
+  if (mach) c.flow.mach = *mach;
+  check_case(c);
+  return c;
+}
+
+py::array_t<double> array(const std::vector<double>& v) { return py::array_t<double>(v.size(), v.data()); }
+
+py::array_t<double> array(const std::vector<double>& v, size_t rows, size_t cols) {
+  py::array_t<double> a({rows, cols});
+  std::copy(v.begin(), v.begin() + std::min(v.size(), rows * cols), a.mutable_data());
+  return a;
+}
+
+// The same data on every rank: what rank 0 gathered, broadcast.
+std::vector<double> everywhere(const Comm& comm, std::vector<double> v) {
+  std::vector<double> n{double(v.size())};
+  comm.broadcast(n);
+  v.resize(size_t(n[0]));
+  comm.broadcast(v);
+  return v;
+}
+
+CoupledModel model_of(const Case& c, const Comm& comm, bool progress) {
+  return build_model(model_params(c), make_layout(case_grid(c), comm, c.partition), comm, progress);
+}
+
+py::dict mesh(const std::string& path, std::optional<std::string> level) {
+  const Case c = load(path, level, std::nullopt);
+  const std::vector<Block> grid = case_grid(c);
+  py::list blocks;
+  int cells = 0;
+  for (const Block& b : grid) {
+    blocks.append(py::dict(py::arg("x") = array(b.x, size_t(b.nj), size_t(b.ni)),
+                           py::arg("y") = array(b.y, size_t(b.nj), size_t(b.ni))));
+    cells += b.cells();
+  }
+  return py::dict(py::arg("level") = c.level, py::arg("cells") = cells, py::arg("blocks") = blocks);
+}
+
+py::dict steady(const std::string& path, std::optional<std::string> level, std::optional<double> mach,
+                std::optional<double> alpha, bool progress) {
+  Case c = load(path, level, mach);
+  if (alpha) c.flow.alpha_deg = *alpha;
+  check_case(c);
+  const Comm comm;
+  const auto layout = make_layout(case_grid(c), comm, c.partition);
+  Euler E(*layout, comm, flow_config(c.flow, c.solver));
+  Field w = E.make_field();
+  E.fill(w, E.config().inf);
+  const SteadyResult r = solve_steady(E, w, c.solver, [&](const SteadyStep& s, double r0) {
+    if (progress && comm.root()) print_steady_step(s, r0);
+  });
+  const Loads L = compute_loads(E, w, c.flow.alpha_deg * M_PI / 180.0, c.structure.x_ea, c.structure.y_ea);
+  const std::vector<double> state = everywhere(comm, gather_state(E, w));
+  return py::dict(py::arg("mach") = c.flow.mach, py::arg("alpha_deg") = c.flow.alpha_deg, py::arg("cells") = layout->cells(),
+                  py::arg("converged") = r.converged, py::arg("reason") = r.reason, py::arg("steps") = r.steps,
+                  py::arg("residual_drop_orders") = r.drop_orders(), py::arg("CL") = L.CL, py::arg("CD") = L.CD,
+                  py::arg("CM") = L.CM, py::arg("state") = array(state, state.size() / 4, 4));
+}
+
+py::dict point(const std::string& path, std::optional<std::string> level, std::optional<double> mach, bool progress) {
+  const Case c = load(path, level, mach);
+  const Comm comm;
+  CoupledModel m = model_of(c, comm, progress);
+  const HopfPoint p = solve_point(m, progress);
+  const std::vector<double> P1 = everywhere(comm, m.gather(p.state.P1)), P2 = everywhere(comm, m.gather(p.state.P2));
+  std::vector<double> history;
+  for (const HopfStep& h : p.newton.history) history.push_back(h.residual);
+  const size_t nf = size_t(4) * m.cells();
+  std::vector<double> mode;  // (h, hdot, alpha, alphadot) x (real, imaginary)
+  for (size_t k = 0; k < 4; ++k) mode.insert(mode.end(), {P1[nf + k], P2[nf + k]});
+  return py::dict(py::arg("mach") = c.flow.mach, py::arg("level") = c.level, py::arg("cells") = m.cells(),
+                  py::arg("ubar") = p.state.mu, py::arg("omega") = p.state.omega,
+                  py::arg("omega_over_omega_alpha") = p.omega_over_omega_alpha(),
+                  py::arg("flutter_speed_index") = p.state.mu / std::sqrt(c.structure.mu_s),
+                  py::arg("converged") = p.converged(), py::arg("reason") = p.newton.reason,
+                  py::arg("newton_iterations") = p.newton.iterations, py::arg("residual_history") = array(history),
+                  py::arg("structural_mode") = array(mode, 4, 2), py::arg("mode_real") = array(P1, P1.size() / 4, 4),
+                  py::arg("mode_imag") = array(P2, P2.size() / 4, 4), py::arg("steady_wall_s") = m.steady.wall_s,
+                  py::arg("hopf_wall_s") = p.newton.wall_s);
+}
+
+py::dict spectrum_of(const std::string& path, double ubar, std::optional<std::string> level, std::optional<double> mach,
+                     int count, std::optional<double> shift) {
+  const Case c = load(path, level, mach);
+  if (!(std::isfinite(ubar) && ubar > 0)) throw Error("ubar = " + std::to_string(ubar) + ": must be a positive number");
+  if (count < 1) throw Error("count = " + std::to_string(count) + ": must be at least 1");
+  if (shift && !(std::isfinite(*shift) && *shift > 0)) throw Error("shift: must be a positive number");
+  const Comm comm;
+  CoupledModel m = model_of(c, comm, false);
+  const Spectrum s = spectrum(m, ubar, count, shift ? *shift : (c.hopf.omega_start > 0 ? c.hopf.omega_start : 0.5));
+  py::array_t<std::complex<double>> ev(s.eigenvalues.size());
+  for (size_t k = 0; k < s.eigenvalues.size(); ++k) ev.mutable_data()[k] = {s.eigenvalues[k].first, s.eigenvalues[k].second};
+  return py::dict(py::arg("ubar") = ubar, py::arg("eigenvalues") = ev, py::arg("method") = s.method,
+                  py::arg("unknowns") = s.unknowns);
+}
+
+py::dict sweep(const std::string& path, std::optional<std::string> level, py::object mach) {
+  Case c = load(path, level, std::nullopt);
+  if (!mach.is_none()) {
+    if (py::isinstance<py::str>(mach)) c.sweep.mach = parse_mach_list(mach.cast<std::string>());
+    else c.sweep.mach = mach.cast<std::vector<double>>(), check_mach_list(c.sweep.mach);
+  }
+  const Comm comm;
+  const std::vector<SweepPoint> pts = by_mach(run_sweep(model_params(c), c.sweep, make_layout(case_grid(c), comm, c.partition), comm));
+  std::vector<double> M, U, W;
+  py::list list;
+  std::vector<bool> converged;
+  for (const SweepPoint& p : pts) {
+    M.push_back(p.mach), U.push_back(p.ubar), W.push_back(p.omega), converged.push_back(p.converged);
+    list.append(py::dict(py::arg("mach") = p.mach, py::arg("ubar") = p.ubar, py::arg("omega") = p.omega,
+                         py::arg("converged") = p.converged, py::arg("inserted") = p.inserted, py::arg("reason") = p.reason,
+                         py::arg("newton_iterations") = p.newton_iterations, py::arg("wall_s") = p.wall_s));
+  }
+  return py::dict(py::arg("level") = c.level, py::arg("mu_s") = c.structure.mu_s, py::arg("mach") = array(M),
+                  py::arg("ubar") = array(U), py::arg("omega") = array(W),
+                  py::arg("converged") = py::module_::import("numpy").attr("array")(converged, "bool"), py::arg("points") = list);
+}
+
+py::dict march(const std::string& path, double ubar, std::optional<std::string> level, std::optional<double> mach,
+               std::optional<int> cycles, std::optional<double> dt, bool progress) {
+  Case c = load(path, level, mach);
+  if (cycles) c.march.cycles = *cycles;
+  if (dt) c.march.dt = *dt;
+  check_case(c);
+  if (!(std::isfinite(ubar) && ubar > 0)) throw Error("ubar = " + std::to_string(ubar) + ": must be a positive number");
+  const Comm comm;
+  const int per_cycle = steps_per_cycle(c.march, c.march.period_omega > 0 ? c.march.period_omega : c.hopf.omega_start);
+  CoupledModel m = model_of(c, comm, false);
+  const Response r = respond(m, c.march, ubar, per_cycle, c.march.cycles, progress);
+  std::vector<double> t, h, a, cl, cm;
+  for (const MarchSample& s : r.run.history) t.push_back(s.t), h.push_back(s.h), a.push_back(s.alpha), cl.push_back(s.CL), cm.push_back(s.CM);
+  return py::dict(py::arg("ubar") = ubar, py::arg("ok") = r.ok(), py::arg("reason") = r.run.ok ? r.fit.reason : r.run.reason,
+                  py::arg("growth_rate") = r.fit.growth_rate, py::arg("frequency") = r.fit.frequency,
+                  py::arg("decays") = r.decays(), py::arg("t") = array(t), py::arg("h") = array(h), py::arg("alpha") = array(a),
+                  py::arg("CL") = array(cl), py::arg("CM") = array(cm));
+}
+
+}  // namespace
+
+PYBIND11_MODULE(hopf, mod) {
+  mod.doc() = "hopf: flutter boundaries as Hopf bifurcation points of the coupled Euler / pitch-plunge system";
+  int ready = 0;
+  MPI_Initialized(&ready);
+  if (!ready) {  // a single process, or under mpirun: MPI is started here and ended at exit
+    int provided = 0;
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+    py::module_::import("atexit").attr("register")(py::cpp_function([] {
+      int done = 0;
+      MPI_Finalized(&done);
+      if (!done) MPI_Finalize();
+    }));
+  }
+  static py::exception<Error> error(mod, "Error", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const Error& e) {
+      error(e.what());
+    }
+  });
+  mod.def("rank", [] { return Comm().rank(); }, "this process's MPI rank");
+  mod.def("size", [] { return Comm().size(); }, "the number of MPI ranks");
+  mod.def("keys", &case_keys_markdown, "the case-file keys with defaults, ranges and meaning (Markdown)");
+  mod.def("mesh", &mesh, "the grid at a level: blocks of point coordinates", py::arg("case"), py::arg("level") = py::none());
+  mod.def("steady", &steady, "the steady Euler flow: loads and the state (cells x 4)", py::arg("case"),
+          py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("alpha") = py::none(), py::arg("progress") = false);
+  mod.def("point", &point, "the Hopf (flutter) point at one Mach number", py::arg("case"), py::arg("level") = py::none(),
+          py::arg("mach") = py::none(), py::arg("progress") = false);
+  mod.def("spectrum", &spectrum_of, "eigenvalues of the coupled Jacobian at Ubar, largest real part first", py::arg("case"),
+          py::arg("ubar"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("count") = 10,
+          py::arg("shift") = py::none());
+  mod.def("sweep", &sweep, "the flutter boundary over a Mach list (a list or '0.5:0.95:0.05'; default the case's)",
+          py::arg("case"), py::arg("level") = py::none(), py::arg("mach") = py::none());
+  mod.def("march", &march, "a coupled time-marching response at Ubar: growth rate, frequency, histories", py::arg("case"),
+          py::arg("ubar"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("cycles") = py::none(),
+          py::arg("dt") = py::none(), py::arg("progress") = false);
+}

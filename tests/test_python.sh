@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The Python module: hopf.point gives the command line's Ubar to 1e-12 relative (coarse grid, M = 0.5), in
+# one process and under mpirun on 2 ranks (the same dict on both); errors arrive as hopf.Error naming the
+# key; the other functions return their arrays.
+set -u
+hopf=$1; root=$2; python=$3; module=$4; mpiexec=${MPIEXEC:-mpiexec}
+source "$(dirname "$0")/harness.sh"
+export PYTHONPATH=$module
+case=$root/cases/naca0012_light.toml
+"$hopf" point "$case" --level coarse --mach 0.5 --out "$work/cli" >"$work/log" 2>&1 || bad "hopf point failed"
+cli=$("$python" -c "import json; print(repr(json.load(open('$work/cli/summary.json'))['ubar']))")
+compare() {  # NAME UBAR
+  "$python" -c "import sys; a, b = float('$cli'), float('$2'); sys.exit(0 if abs(a - b) <= 1e-12 * abs(a) else 1)" \
+    && ok || bad "$1: Ubar $2, the command line's $cli"
+}
+one=$("$python" -c "import hopf; print(repr(hopf.point('$case', level='coarse', mach=0.5)['ubar']))" 2>>"$work/log" | tail -1)
+compare "one process" "$one"
+"$mpiexec" -n 2 "$python" -c "import hopf; p = hopf.point('$case', level='coarse', mach=0.5); print(hopf.rank(), repr(p['ubar']), p['converged'])" \
+  >"$work/np2" 2>>"$work/log" || bad "under mpirun -n 2: failed"
+[ "$(grep -c ' True$' "$work/np2")" -eq 2 ] && ok || { bad "under mpirun -n 2: not two converged answers"; cat "$work/np2"; }
+for r in 0 1; do compare "rank $r of 2" "$(awk -v r=$r '$1 == r { print $2 }' "$work/np2")"; done
+"$python" - >"$work/api" 2>&1 <<PY && ok || { bad "errors, spectrum, steady, mesh"; cat "$work/api"; }
+import hopf, numpy as np
+try:
+    hopf.point("$case", level="vcoarse", mach=float("nan"))
+    raise SystemExit("mach nan accepted")
+except hopf.Error as e:
+    assert "flow.mach = nan" in str(e), e
+try:
+    hopf.spectrum("$case", ubar=-1.0, level="vcoarse")
+    raise SystemExit("ubar -1 accepted")
+except hopf.Error as e:
+    assert "ubar" in str(e), e
+s = hopf.spectrum("$case", ubar=1.0, level="vcoarse", count=4)
+assert s["eigenvalues"].dtype == np.complex128 and s["eigenvalues"].shape == (4,), s
+assert s["eigenvalues"][0].real < 0, "the least stable mode at Ubar 1.0 (below flutter) must decay"
+st = hopf.steady("$case", level="vcoarse")
+assert st["converged"] and st["state"].shape == (st["cells"], 4) and abs(st["CL"]) < 1e-8, st["CL"]
+m = hopf.mesh("$case", level="vcoarse")
+assert sum((b["x"].shape[0] - 1) * (b["x"].shape[1] - 1) for b in m["blocks"]) == m["cells"]
+print("api ok")
+PY
+finish
