@@ -57,7 +57,6 @@ struct PowerResult {
   double re = 0, im = 0, change = 0;  // change: sine of the angle between the last two iterates
   bool solves_converged = true;       // every linear solve reached power_tolerance
   int iterations = 0;
-  int attempts = 1;  // 2 when the first Newton run failed and was retried with half the relaxation
   long long linear_iterations = 0;
 };
 PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, const HopfParams& p);

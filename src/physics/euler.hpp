@@ -120,7 +120,7 @@ class Euler {
   std::vector<double> volume_;
   std::vector<WallFace> walls_;
   std::vector<std::array<int, 3>> cell_ij_;  // per local cell: block, i, j
-  int inject_rank_ = -1;                      // test hook HOPF_INJECT_NAN=RANK:CALL (residual.cpp)
+  int inject_rank_ = -1;                      // test hook HOPF_INJECT_NAN=RANK:CALL (euler.cpp)
   long inject_call_ = 0;
   bool inject_throw_ = false;                 // HOPF_INJECT_THROW=RANK:CALL: throw instead
   mutable long residual_calls_ = 0;

@@ -106,7 +106,7 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
   double r_ref = reference > 0 ? reference : rnorm;  // SER reference
   double cfl_scale = 1.0;
   int polished = 0;
-  bool extended = false;  // the polish's residual in long double (Euler::residual)
+  bool extended = false;  // the polish's residual in binary128 (physics/quad.hpp, Euler::residual)
   int retries = 0;  // rejected updates since the last accepted one
   std::string retry_reason;
   for (int step = 1; step <= p.max_steps; ++step) {
