@@ -14,7 +14,7 @@
 #include "bench/bench_common.hpp"
 #include "blocks/cmesh.hpp"
 #include "io/output.hpp"
-#include "src/hopf/aeroelastic.hpp"
+#include "src/flutter/aeroelastic.hpp"
 #include "src/hopf/hopf_solver.hpp"
 #include "src/march/response_fit.hpp"
 #include "src/march/time_march.hpp"

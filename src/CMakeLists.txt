@@ -1,7 +1,7 @@
 # One library per subfolder, each linking only the ones below it (src/check_layers.cmake checks the
 # includes at every build, so a wrong-way include is a build error):
-#   linalg <- physics <- structure <- solvers <- march
-#                                  \-------------- hopf <- flutter (+ march) <- python
+#   linalg <- physics <- structure <- solvers <- march <- flutter <- python
+#   linalg <- hopf (the Hopf solver over an abstract problem: no grid) <- flutter
 add_library(hopf_linalg INTERFACE)  # block-sparse matrices, BILU(0), Krylov: header-only templates
 target_link_libraries(hopf_linalg INTERFACE hopf_mpi)
 
@@ -21,13 +21,12 @@ target_link_libraries(hopf_solvers PUBLIC hopf_physics)
 add_library(hopf_march march/march_params.cpp march/response_fit.cpp march/time_march.cpp)
 target_link_libraries(hopf_march PUBLIC hopf_solvers hopf_structure)
 
-add_library(hopf_hopf hopf/hopf_params.cpp hopf/bordered.cpp hopf/hopf_solver.cpp hopf/aeroelastic.cpp
-            hopf/linear_theory.cpp)
-target_link_libraries(hopf_hopf PUBLIC hopf_structure hopf_linalg)
+add_library(hopf_hopf hopf/hopf_params.cpp hopf/bordered.cpp hopf/hopf_solver.cpp)
+target_link_libraries(hopf_hopf PUBLIC hopf_linalg)
 
-add_library(hopf_flutter flutter/model.cpp flutter/start.cpp flutter/spectrum.cpp flutter/point.cpp flutter/sweep.cpp
+add_library(hopf_flutter flutter/aeroelastic.cpp flutter/linear_theory.cpp flutter/model.cpp flutter/start.cpp flutter/spectrum.cpp flutter/point.cpp flutter/sweep.cpp
             flutter/sweep_params.cpp flutter/response.cpp)
-target_link_libraries(hopf_flutter PUBLIC hopf_hopf hopf_march hopf_solvers)
+target_link_libraries(hopf_flutter PUBLIC hopf_hopf hopf_march hopf_solvers hopf_structure)
 target_include_directories(hopf_flutter PRIVATE ${SPECTRA_INCLUDE_DIR})
 
 # everything below the command line, for tests and benchmarks

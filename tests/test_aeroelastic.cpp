@@ -9,7 +9,7 @@
 #include <random>
 
 #include "blocks/cmesh.hpp"
-#include "src/hopf/aeroelastic.hpp"
+#include "src/flutter/aeroelastic.hpp"
 #include "src/hopf/hopf_solver.hpp"
 #include "src/solvers/steady.hpp"
 

@@ -1,33 +1,43 @@
 // The Hopf solver's code path (bordered 8x8 system, BILU(0) + Schur preconditioner, Newton on R_A,
 // inverse power start) on problems whose Hopf point is known: the Brusselator's Jacobian
 //   A_ss(b) = [[b - 1, a^2], [-b, -a^2]]   (Hopf at b = 1 + a^2, omega = a)
-// as the border, beside a distributed, damped "fluid" on the very coarse grid's layout, first
-// uncoupled (the closed-form point to 1e-10), then coupled (R_A to round-off, on 1, 2 and 3 ranks).
+// as the border, beside a distributed, damped "fluid" (no grid: a chain of 256 cells of 4 unknowns
+// split over the ranks), first uncoupled (the closed-form point to 1e-10), then coupled (R_A to
+// round-off, on 1, 2 and 3 ranks).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "blocks/cmesh.hpp"
 #include "src/hopf/hopf_solver.hpp"
-#include "src/linalg/operator.hpp"
-#include "src/physics/euler.hpp"
 
 using namespace hopf;
 
 namespace {
 
 const double a = 1.5;
+const int kCells = 256;
 
 class Toy : public HopfProblem {
  public:
-  Toy(const Layout& L, const Comm& comm, double coupling, double mismatch)
-      : E_(L, comm, FlowConfig{}), comm_(comm), Abar_(E_.pattern_modified()), A_(E_.pattern_modified()) {
+  Toy(const Comm& comm, double coupling, double mismatch) : comm_(comm) {
+    // this rank's cells of the chain: global ids [first, first + n); each couples to its neighbours
+    // on the same rank (block Jacobi across ranks, as the grid's BILU(0) is)
+    const int first = kCells * comm.rank() / comm.size(), n = kCells * (comm.rank() + 1) / comm.size() - first;
+    std::vector<std::vector<std::pair<size_t, int>>> cols(n);
+    std::vector<size_t> slot(n);
+    for (int c = 0; c < n; ++c) {
+      slot[c] = size_t(c);
+      for (int d : {c - 1, c, c + 1})
+        if (d >= 0 && d < n) cols[c].push_back({size_t(d), d});
+    }
+    Abar_ = make_pattern<4>(cols, slot);
+    A_ = Abar_;
     // a damped, nonsymmetric fluid: -2 I on the diagonal, -0.1 / +0.05 I to the neighbours; the
     // "exact" A differs from Abar by `mismatch` on the off-diagonal blocks
     for (int r = 0; r < Abar_.rows; ++r)
       for (int k = Abar_.row_ptr[r]; k < Abar_.row_ptr[r + 1]; ++k) {
         const bool d = k == Abar_.diag[r];
-        const double off = (Abar_.col_local[k] > r || Abar_.col_local[k] < 0) ? -0.1 : 0.05;
+        const double off = Abar_.col_local[k] > r ? -0.1 : 0.05;
         Abar_.val[k] = (d ? -2.0 : off) * BlockMatrix<4>::Block::Identity();
         A_.val[k] = Abar_.val[k];
         if (!d) A_.val[k](0, 1) += mismatch;
@@ -36,13 +46,13 @@ class Toy : public HopfProblem {
     fs_.assign(2, VectorXd::Zero(nf));
     sf_.assign(2, VectorXd::Zero(nf));
     for (int c = 0; c < nf / 4; ++c) {
-      const double g = E_.cell_global()[c];
+      const double g = first + c;
       fs_[0][4 * c] = coupling * std::sin(0.1 * g), fs_[1][4 * c + 2] = coupling * std::cos(0.07 * g);
       sf_[0][4 * c] = coupling * std::cos(0.13 * g) / 16, sf_[1][4 * c + 2] = coupling * std::sin(0.05 * g) / 16;
     }
   }
   const Comm& comm() const override { return comm_; }
-  int fluid_size() const override { return 4 * E_.local_cells(); }
+  int fluid_size() const override { return 4 * Abar_.rows; }
   int border_size() const override { return 2; }
   int normalisation_index() const override { return 0; }
   void apply_A(double mu, const VectorXd& x, VectorXd& y) override { apply(A_, mu, x, y); }
@@ -58,9 +68,7 @@ class Toy : public HopfProblem {
     m << b - 1, a * a, -b, -a * a;
     return m;
   }
-  const HaloPlan& halo() const override { return E_.halo(); }
-  const std::vector<size_t>& cell_slot() const override { return E_.cell_slot(); }
-  Field make_field(int nvar) const override { return Field(E_.layout(), comm_, nvar); }
+  void apply_Abar_ff(const double* xf, double* yf) const override { multiply(Abar_, xf, yf); }  // no halo
 
  private:
   void apply(const BlockMatrix<4>& M, double mu, const VectorXd& x, VectorXd& y) {
@@ -68,29 +76,23 @@ class Toy : public HopfProblem {
     std::vector<double> xs(2, 0.0);
     if (comm_.root()) xs = {x[nf], x[nf + 1]};
     comm_.broadcast(xs);
-    MatrixOperator<4> op(M, E_.halo(), E_.cell_slot(), make_field(4));
-    VectorXd yf;
-    op(x.head(nf), yf);
     y.resize(x.size());
-    y.head(nf) = yf + xs[0] * fs_[0] + xs[1] * fs_[1];
+    multiply(M, x.data(), y.data());
+    y.head(nf) += xs[0] * fs_[0] + xs[1] * fs_[1];
     std::vector<double> s = {sf_[0].dot(x.head(nf)), sf_[1].dot(x.head(nf))};
     comm_.sum(s);
     if (comm_.root()) y.tail(2) = Eigen::Vector2d(s[0], s[1]) + A_ss(mu) * Eigen::Vector2d(xs[0], xs[1]);
   }
-  Euler E_;
   Comm comm_;
   BlockMatrix<4> Abar_, A_;
   std::vector<VectorXd> fs_, sf_;
 };
 
-std::vector<Block> grid() { return coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), 8); }
-
 }  // namespace
 
 TEST(HopfToy, BrusselatorPointInClosedForm) {
   const Comm comm;
-  const Layout L(grid(), comm.size());
-  Toy pb(L, comm, 0.0, 0.0);
+  Toy pb(comm, 0.0, 0.0);
   HopfParams p;
   p.residual_drop = 12;
   p.power_tolerance = 1e-9;  // the eigenvalue itself is checked here, not just a Newton start:
@@ -111,11 +113,10 @@ TEST(HopfToy, BrusselatorPointInClosedForm) {
 
 TEST(HopfToy, CoupledPointSatisfiesTheHopfEquationsWithEitherLeftHandSide) {
   const Comm comm;
-  const Layout L(grid(), comm.size());
   double mu_mod = 0, mu_ex = 0;
   for (HopfLhs which : {HopfLhs::exact, HopfLhs::modified}) {
     const std::string lhs = name(which);
-    Toy pb(L, comm, 0.3, 0.02);
+    Toy pb(comm, 0.3, 0.02);
     HopfParams p;
     p.lhs = which;
     p.residual_drop = 11;
@@ -139,7 +140,7 @@ TEST(HopfToy, CoupledPointSatisfiesTheHopfEquationsWithEitherLeftHandSide) {
 // The coupled toy of the test above, for the tests of the solver's fault handling.
 class CoupledToy : public ::testing::Test {
  protected:
-  CoupledToy() : L(grid(), comm.size()), pb(L, comm, 0.3, 0.02) { p.residual_drop = 11; }
+  CoupledToy() : pb(comm, 0.3, 0.02) { p.residual_drop = 11; }
   // the eigenvector by inverse power about i shift at Ubar = mu; omega as given (or the estimate)
   HopfState start(double mu, double shift, double omega = 0.0) {
     HopfState s;
@@ -149,7 +150,6 @@ class CoupledToy : public ::testing::Test {
     return s;
   }
   Comm comm;
-  Layout L;
   Toy pb;
   HopfParams p;
 };

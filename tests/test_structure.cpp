@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "blocks/cmesh.hpp"
-#include "src/hopf/linear_theory.hpp"
+#include "src/flutter/linear_theory.hpp"
 #include "src/structure/grid_motion.hpp"
 #include "src/structure/structure_model.hpp"
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "blocks/layout.hpp"
-#include "src/hopf/aeroelastic.hpp"
+#include "src/flutter/aeroelastic.hpp"
 #include "src/hopf/hopf_params.hpp"
 #include "src/physics/flow_params.hpp"
 #include "src/solvers/steady.hpp"

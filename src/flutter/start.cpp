@@ -5,7 +5,7 @@
 
 #include "blocks/error.hpp"
 #include "src/flutter/spectrum.hpp"
-#include "src/hopf/linear_theory.hpp"
+#include "src/flutter/linear_theory.hpp"
 
 namespace hopf {
 

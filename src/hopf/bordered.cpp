@@ -18,7 +18,7 @@ BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const V
                                const BorderedOptions& opt)
     : pb_(pb), mu_(mu), omega_(omega), P1_(P1), P2_(P2), opt_(opt), root_(pb.comm().root()),
       ns_(pb.border_size()), nf_(pb.fluid_size()), nf8_(2 * pb.fluid_size()),
-      nb_(2 * pb.border_size() + (opt.with_parameters ? 2 : 0)), buf4_(pb.make_field(4)) {
+      nb_(2 * pb.border_size() + (opt.with_parameters ? 2 : 0)) {
   const Comm& comm = pb.comm();
   const double wu = opt.omit_upper ? 0.0 : omega, wl = opt.omit_lower ? 0.0 : omega;
   if (opt.with_parameters) {
@@ -104,12 +104,8 @@ void BorderedSystem::apply_abar(const VectorXd& x, VectorXd& y) const {
   const Comm& comm = pb_.comm();
   const VectorXd xs = border_everywhere(comm, x, nf_, ns_);
   y.resize(x.size());
-  // fluid rows: Abar_ff x_f (halo exchanged) + A_fs x_s
-  const auto& slot = pb_.cell_slot();
-  for (size_t c = 0; c < slot.size(); ++c)
-    for (int v = 0; v < 4; ++v) buf4_.data()[slot[c] * 4 + v] = x[4 * c + v];
-  exchange_halo(pb_.halo(), buf4_);
-  multiply(pb_.Abar_ff(), buf4_.data(), y.data());
+  // fluid rows: Abar_ff x_f + A_fs x_s
+  pb_.apply_Abar_ff(x.data(), y.data());
   for (int k = 0; k < ns_; ++k) y.head(nf_) += xs[k] * pb_.A_fs()[k];
   // border rows: A_sf x_f summed over ranks, + A_ss x_s
   std::vector<double> s(ns_);

@@ -60,7 +60,6 @@ class BorderedSystem {
   std::vector<VectorXd> Y_;            // ILU^-1 C_fb, one per border unknown
   Eigen::MatrixXd Cbb_;                // rank 0
   Eigen::PartialPivLU<Eigen::MatrixXd> schur_;  // rank 0
-  mutable Field buf4_;
 };
 
 // z = sys^-1 rhs from z = 0: Krylov on the whole bordered operator, BILU(0) + Schur preconditioner.

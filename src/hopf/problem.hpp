@@ -3,11 +3,11 @@
 // system of eq. 16, the problem supplies the pieces). A(mu) is split into a distributed "fluid" part
 // (4 unknowns per cell, on the block ranks) and a small dense "border" of n_s unknowns on rank 0 (the
 // structure). Vectors in "A layout" hold this rank's fluid unknowns followed, on rank 0 only, by the
-// n_s border unknowns.
+// n_s border unknowns. The problem knows its grid; the Hopf layer knows none.
 #include <Eigen/Dense>
 #include <vector>
 
-#include "mpi/halo.hpp"
+#include "mpi/comm.hpp"
 #include "src/linalg/block_matrix.hpp"
 
 namespace hopf {
@@ -33,10 +33,9 @@ class HopfProblem {
   virtual const std::vector<VectorXd>& A_sf() const = 0;  // n_s rows, this rank's fluid columns
   virtual Eigen::MatrixXd A_ss(double mu) const = 0;      // n_s x n_s (every rank)
 
-  // Distributed layout of the fluid unknowns, for matrix-vector products.
-  virtual const HaloPlan& halo() const = 0;
-  virtual const std::vector<size_t>& cell_slot() const = 0;
-  virtual Field make_field(int nvar) const = 0;
+  // yf = Abar_ff xf on this rank's fluid unknowns (fluid_size() each); the problem exchanges whatever
+  // its distribution needs (halos of a grid). Collective.
+  virtual void apply_Abar_ff(const double* xf, double* yf) const = 0;
 };
 
 }  // namespace hopf

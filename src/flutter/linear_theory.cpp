@@ -1,4 +1,4 @@
-#include "src/hopf/linear_theory.hpp"
+#include "src/flutter/linear_theory.hpp"
 
 #include <cmath>
 

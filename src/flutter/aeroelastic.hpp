@@ -38,9 +38,7 @@ class AeroelasticProblem : public HopfProblem {
   const std::vector<VectorXd>& A_fs() const override { return Afs_; }
   const std::vector<VectorXd>& A_sf() const override { return Asf_; }
   Eigen::MatrixXd A_ss(double ubar) const override;
-  const HaloPlan& halo() const override { return E_.halo(); }
-  const std::vector<size_t>& cell_slot() const override { return E_.cell_slot(); }
-  Field make_field(int nvar) const override { return Field(E_.layout(), E_.comm(), nvar); }
+  void apply_Abar_ff(const double* xf, double* yf) const override;  // halo exchanged here
 
   // The coupled residual R(w_f, w_s, Ubar) (for tests and time marching): R_f on the moved grid,
   // R_s of eq. (8) with the loads about the displaced elastic axis. Leaves the grid at rest.
@@ -74,6 +72,7 @@ class AeroelasticProblem : public HopfProblem {
   std::vector<VectorXd> Afs_, Asf_;
   VectorXd dCl_, dCm_;
   Eigen::Vector4d dCl_ds_, dCm_ds_;
+  mutable Field buf_;  // apply_Abar_ff's ghosted copy of x
 };
 
 }  // namespace hopf

@@ -1,4 +1,4 @@
-#include "src/hopf/aeroelastic.hpp"
+#include "src/flutter/aeroelastic.hpp"
 
 #include <cmath>
 
@@ -11,7 +11,7 @@ namespace hopf {
 AeroelasticProblem::AeroelasticProblem(Euler& E, const StructureModel& S, const Field& w0, double alpha_inf,
                                        Products products)
     : E_(E), S_(S), w0_(w0), alpha_inf_(alpha_inf), products_(products), reference_(E.layout().blocks()),
-      Abar_(E.pattern_modified()) {
+      Abar_(E.pattern_modified()), buf_(E.make_field()) {
   const int nf = fluid_size();
   E_.set_grid(GridState::at_rest(reference_));
   E_.jacobian_modified(w0_, Abar_);
@@ -86,6 +86,14 @@ Eigen::MatrixXd AeroelasticProblem::A_ss(double ubar) const {
   Eigen::Matrix4d A = S_.A_ss_structural(ubar);
   A += S_.dR_dCL() * dCl_ds_.transpose() + S_.dR_dCM() * dCm_ds_.transpose();
   return A;
+}
+
+void AeroelasticProblem::apply_Abar_ff(const double* xf, double* yf) const {
+  const auto& slot = E_.cell_slot();
+  for (size_t c = 0; c < slot.size(); ++c)
+    for (int v = 0; v < 4; ++v) buf_.data()[slot[c] * 4 + v] = xf[4 * c + v];
+  exchange_halo(E_.halo(), buf_);
+  multiply(Abar_, buf_.data(), yf);
 }
 
 void AeroelasticProblem::apply_A(double ubar, const VectorXd& x, VectorXd& y) {
