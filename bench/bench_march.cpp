@@ -14,8 +14,7 @@
 #include "bench/bench_common.hpp"
 #include "blocks/cmesh.hpp"
 #include "io/output.hpp"
-#include "src/flutter/aeroelastic.hpp"
-#include "src/hopf/hopf_solver.hpp"
+#include "src/flutter/flutter.hpp"
 #include "src/march/response_fit.hpp"
 #include "src/march/time_march.hpp"
 #include "src/solvers/steady.hpp"
@@ -26,19 +25,9 @@ namespace {
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-struct Response {
-  MarchResult m;
-  ResponseFit fit;
-};
-
-Response respond(Euler& E, const StructureModel& S, const std::vector<Block>& grid, const Field& w0, double ubar,
-                 const MarchParams& mp, const SteadyParams& sp, double omega) {
-  const int per_cycle = int(std::lround(2 * M_PI / omega / mp.dt)), steps = mp.cycles * per_cycle;
-  Field wf = w0;
-  Response r;
-  r.m = time_march(E, S, grid, wf, Eigen::Vector4d(0, 0, mp.pitch_deg * M_PI / 180, 0), 0.0, ubar, steps, mp, sp);
-  r.fit = fit_march(r.m, mp, per_cycle * mp.dt);
-  return r;
+// One response at ubar from the model's steady state, cycles of 2 pi / omega (the library's respond).
+Response run(CoupledModel& m, double ubar, const MarchParams& mp, double omega) {
+  return respond(m, mp, ubar, steps_per_cycle(mp, omega), mp.cycles, false);
 }
 
 }  // namespace
@@ -53,51 +42,42 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[k], "--no-study")) study = false;
     else out = argv[k];
   if (out.empty()) out = "bench/results/march_" + level + "_np" + std::to_string(comm.size()) + ".json";
-  const int stride = level_stride(level);
-  const std::vector<Block> grid = coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), stride);
-  const Layout L(grid, comm.size());
-  FlowConfig cfg;
-  cfg.inf = freestream(0.5, 0.0, 1.4);
-  Euler E(L, comm, cfg);
-  Field w0 = E.make_field();
-  E.fill(w0, cfg.inf);
-  SteadyParams sp;
-  sp.residual_drop = 12;
-  sp.polish = true;
+  ModelParams p;  // light case, M = 0.5, the defaults
+  p.flow.mach = 0.5;
+  p.hopf.ubar_start = 1.6311, p.hopf.omega_start = 0.75;
+  const auto L = make_layout(coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), level_stride(level)), comm);
   double t = now();
-  const SteadyResult sr = solve_steady(E, w0, sp);
-  const double t_steady = now() - t;
-  const StructureModel S{StructureParams{}};  // light case
+  CoupledModel model = build_model(p, L, comm);
+  const SteadyResult& sr = model.steady;
+  const double t_steady = now() - t - model.problem_wall_s;  // the coupled problem's set-up counts to the Hopf point
   t = now();
-  AeroelasticProblem pb(E, S, w0, 0.0);
-  HopfParams hp;
-  HopfState hs;
-  hs.mu = 1.6311;
-  hs.omega = inverse_power(pb, 0.75, hs, hp).im;
-  const HopfResult hr = solve_hopf(pb, hs, hp);
-  const double t_hopf = now() - t;
+  const HopfPoint pt = solve_point(model, false);
+  const HopfState& hs = pt.state;
+  const HopfResult& hr = pt.newton;
+  const HopfParams& hp = p.hopf;
+  const double t_hopf = now() - t + model.problem_wall_s;
   if (comm.root())
     std::printf("light case, M = 0.5, %s grid (%d cells), %d ranks\nsteady %.2f s (%s); Hopf point Ubar* = %.6f, "
                 "omega = %.6f, %.2f s (%s, %d Newton steps)\n",
-                level.c_str(), L.cells(), comm.size(), t_steady, sr.reason.c_str(), hs.mu, hs.omega, t_hopf,
+                level.c_str(), L->cells(), comm.size(), t_steady, sr.reason.c_str(), hs.mu, hs.omega, t_hopf,
                 hr.reason.c_str(), hr.iterations);
-  nlohmann::json j = {{"benchmark", "march"}, {"level", level}, {"cells", L.cells()}, {"ranks", comm.size()},
+  nlohmann::json j = {{"benchmark", "march"}, {"level", level}, {"cells", L->cells()}, {"ranks", comm.size()},
                       {"machine", bench::machine()}, {"mach", 0.5}, {"mu_s", 10.0},
                       {"hopf", {{"ubar", hs.mu}, {"omega", hs.omega}, {"wall_s", t_hopf}, {"newton_iterations", hr.iterations}}},
                       {"steady_wall_s", t_steady}};
   auto row = [&](const char* what, double value, const Response& r) {
     if (comm.root())
       std::printf("%-14s %8g  %+.5e  %.6f  %6.2f  %5d  %8.2f\n", what, value, r.fit.growth_rate, r.fit.frequency,
-                  double(r.m.inner_iterations) / std::max<size_t>(1, r.m.history.size() - 1), r.m.steps_not_converged,
-                  r.m.wall_s);
+                  double(r.run.inner_iterations) / std::max<size_t>(1, r.run.history.size() - 1), r.run.steps_not_converged,
+                  r.run.wall_s);
     return nlohmann::json{{what, value}, {"growth_rate", r.fit.growth_rate}, {"frequency", r.fit.frequency},
-                          {"fit_ok", r.fit.ok}, {"inner_per_step", double(r.m.inner_iterations) / std::max<size_t>(1, r.m.history.size() - 1)},
-                          {"steps_not_converged", r.m.steps_not_converged}, {"wall_s", r.m.wall_s}};
+                          {"fit_ok", r.fit.ok}, {"inner_per_step", double(r.run.inner_iterations) / std::max<size_t>(1, r.run.history.size() - 1)},
+                          {"steps_not_converged", r.run.steps_not_converged}, {"wall_s", r.run.wall_s}};
   };
   if (study) {
     HopfState at = hs;
     at.mu = 1.02 * hs.mu;
-    const PowerResult ev = inverse_power(pb, hs.omega, at, hp);
+    const PowerResult ev = inverse_power(*model.problem, hs.omega, at, hp);
     if (comm.root())
       std::printf("\nresponses at 1.02 Ubar* = %.6f; critical eigenvalue there %+.5e %+.6f i\n%-14s %8s  %12s  %8s  %6s  %5s  %8s\n",
                   at.mu, ev.re, ev.im, "study", "value", "growth", "freq", "inner", "unconv", "wall_s");
@@ -105,17 +85,17 @@ int main(int argc, char** argv) {
     for (double dt : {0.5, 0.25, 0.125, 0.0625}) {
       MarchParams mp;
       mp.dt = dt;
-      dts.push_back(row("dt", dt, respond(E, S, grid, w0, at.mu, mp, sp, hs.omega)));
+      dts.push_back(row("dt", dt, run(model, at.mu, mp, hs.omega)));
     }
     for (double d : {2.0, 3.0, 4.0, 6.0}) {
       MarchParams mp;
       mp.inner_drop = d;
-      inner.push_back(row("inner_drop", d, respond(E, S, grid, w0, at.mu, mp, sp, hs.omega)));
+      inner.push_back(row("inner_drop", d, run(model, at.mu, mp, hs.omega)));
     }
     for (double a : {0.1, 0.01, 0.001}) {
       MarchParams mp;
       mp.pitch_deg = a;
-      j["amplitude_study"].push_back(row("pitch_deg", a, respond(E, S, grid, w0, at.mu, mp, sp, hs.omega)));
+      j["amplitude_study"].push_back(row("pitch_deg", a, run(model, at.mu, mp, hs.omega)));
     }
     j["eigenvalue_at_1.02"] = {ev.re, ev.im};
     j["dt_study"] = dts;
@@ -126,10 +106,10 @@ int main(int argc, char** argv) {
   t = now();
   long long inner_total = 0;
   const BracketResult br = bisect_flutter(0.95 * hs.mu, 1.05 * hs.mu, mp.bracket_width, [&](double u) {
-    const Response r = respond(E, S, grid, w0, u, mp, sp, hs.omega);
-    inner_total += r.m.inner_iterations;
-    if (comm.root()) std::printf("  bracket run Ubar %.6f: growth %+.5e (%.1f s)\n", u, r.fit.growth_rate, r.m.wall_s);
-    return r.fit.ok && r.m.ok ? r.fit.growth_rate : NAN;
+    const Response r = run(model, u, mp, hs.omega);
+    inner_total += r.run.inner_iterations;
+    if (comm.root()) std::printf("  bracket run Ubar %.6f: growth %+.5e (%.1f s)\n", u, r.fit.growth_rate, r.run.wall_s);
+    return r.fit.ok && r.run.ok ? r.fit.growth_rate : NAN;
   });
   const double t_bracket = now() - t;
   if (comm.root())

@@ -9,8 +9,7 @@
 #include <random>
 
 #include "blocks/cmesh.hpp"
-#include "src/flutter/aeroelastic.hpp"
-#include "src/hopf/hopf_solver.hpp"
+#include "src/flutter/flutter.hpp"
 #include "src/march/response_fit.hpp"
 #include "src/march/time_march.hpp"
 #include "src/solvers/steady.hpp"
@@ -65,45 +64,33 @@ struct Check {
   double mu_s, mach, ubar_start, omega_start;
 };
 
-// Hopf point on the coarse grid, then responses at 0.98 and 1.02 times it.
+// Hopf point on the coarse grid, then responses at 0.98 and 1.02 times it (through the flutter library).
 void responses_either_side(const Check& c) {
   const Comm comm;
-  const std::vector<Block> grid = coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), 4);
-  const Layout L(grid, comm.size());
-  FlowConfig cfg;
-  cfg.inf = freestream(c.mach, 0.0, 1.4);
-  Euler E(L, comm, cfg);
-  Field w0 = E.make_field();
-  E.fill(w0, cfg.inf);
-  SteadyParams sp;
-  sp.residual_drop = 12;
-  sp.polish = true;
-  ASSERT_TRUE(solve_steady(E, w0, sp).converged);
-  StructureParams st;
-  st.mu_s = c.mu_s;
-  const StructureModel S(st);
-  AeroelasticProblem pb(E, S, w0, 0.0);
-  HopfParams hp;
-  HopfState hs;
-  hs.mu = c.ubar_start;
-  hs.omega = inverse_power(pb, c.omega_start, hs, hp).im;
-  const HopfResult hr = solve_hopf(pb, hs, hp);
-  ASSERT_TRUE(hr.converged) << hr.reason;
+  ModelParams p;
+  p.flow.mach = c.mach;
+  p.structure.mu_s = c.mu_s;
+  p.hopf.ubar_start = c.ubar_start, p.hopf.omega_start = c.omega_start;
+  CoupledModel model =
+      build_model(p, make_layout(coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), 4), comm), comm);
+  const HopfPoint pt = solve_point(model, false);
+  ASSERT_TRUE(pt.converged()) << pt.newton.reason;
+  const HopfState& hs = pt.state;
+  const HopfParams& hp = p.hopf;
   MarchParams mp;  // the defaults: dt 0.125, 3 orders per step, 0.001 deg, 4 cycles
-  const int per_cycle = int(std::lround(2 * M_PI / hs.omega / mp.dt)), steps = mp.cycles * per_cycle;
+  const int per_cycle = steps_per_cycle(mp, hs.omega);
   double g[2], w[2];
   int side = 0;
   for (double f : {0.98, 1.02}) {
-    Field wf = w0;
-    const MarchResult m = time_march(E, S, grid, wf, Eigen::Vector4d(0, 0, mp.pitch_deg * M_PI / 180, 0), 0.0,
-                                     f * hs.mu, steps, mp, sp);
+    const Response resp = respond(model, mp, f * hs.mu, per_cycle, mp.cycles, false);
+    const MarchResult& m = resp.run;
     ASSERT_TRUE(m.ok) << m.reason;
     EXPECT_EQ(m.steps_not_converged, 0);
-    const ResponseFit fit = fit_march(m, mp, per_cycle * mp.dt);
+    const ResponseFit& fit = resp.fit;
     ASSERT_TRUE(fit.ok) << fit.reason;
     HopfState at = hs;
     at.mu = f * hs.mu;
-    const PowerResult ev = inverse_power(pb, hs.omega, at, hp);
+    const PowerResult ev = inverse_power(*model.problem, hs.omega, at, hp);
     if (comm.root())
       std::printf("mu_s %g, M %g: Hopf Ubar* %.6f, omega %.6f; at %.2f Ubar*: response %+.4e %.6f i, eigenvalue %+.4e %.6f i\n",
                   c.mu_s, c.mach, hs.mu, hs.omega, f, fit.growth_rate, fit.frequency, ev.re, ev.im);

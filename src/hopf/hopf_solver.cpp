@@ -6,6 +6,7 @@
 
 #include "src/hopf/bordered.hpp"
 #include "src/linalg/krylov.hpp"
+#include "src/linalg/step_control.hpp"
 
 namespace hopf {
 namespace {
@@ -111,15 +112,19 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
     VectorXd d1, d2;
     double dmu = 0, dw = 0;
     sys.split(z, d1, d2, dmu, dw);
-    // relaxed update; halve psi while the residual grows tenfold (or turns NaN)
-    double psi = p.relaxation, rnew = NAN;
+    // relaxed update (eq. 26); halve psi while the residual grows tenfold (or turns NaN), 6 tries
+    StepControl damping{p.relaxation, 0.5, 1.0, p.relaxation, p.relaxation / 32};
+    double rnew = NAN;
     HopfState trial;
-    for (int tries = 0; tries < 6; ++tries, psi *= 0.5) {
+    while (true) {
+      const double psi = damping.scale;
       trial = s;
       trial.P1 += psi * d1, trial.P2 += psi * d2, trial.mu += psi * dmu, trial.omega += psi * dw;
       rnew = hopf_residual(pb, trial, &r1, &r2, &r3, &r4);
       if (std::isfinite(rnew) && rnew < 10.0 * rn && trial.mu > 0) break;
+      if (!damping.reject(psi)) break;
     }
+    const double psi = damping.scale;
     if (!std::isfinite(rnew) || !(trial.mu > 0)) {
       res.reason = "Newton step " + std::to_string(it) + " diverged (|R_A| = " + std::to_string(rnew) + ")";
       break;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "src/physics/loads.hpp"
+#include "src/linalg/step_control.hpp"
 #include "src/solvers/implicit.hpp"
 #include "src/solvers/steady.hpp"
 #include "src/structure/grid_motion.hpp"
@@ -52,7 +53,8 @@ MarchResult time_march(Euler& E, const StructureModel& S, const std::vector<Bloc
     const Eigen::Vector4d srcs = (a1 * wsn + a2 * wsm) / p.dt;
     if (bdf2) w = 2.0 * wn - wm, ws = 2.0 * wsn - wsm;  // predictor: linear extrapolation
     const Eigen::Matrix4d Ms = a0 / p.dt * Eigen::Matrix4d::Identity() - Ass;
-    double rf0 = 0, rs0 = 0, rf = 0, cfl_scale = 1.0, drop = 0;
+    double rf0 = 0, rs0 = 0, rf = 0, drop = 0;
+    StepControl damping{1.0, 0.25, 1.0, 1.0, 1e-6};  // the pseudo-CFL's, per real step
     Loads L;
     int k = 0;
     for (;; ++k) {
@@ -78,14 +80,13 @@ MarchResult time_march(Euler& E, const StructureModel& S, const std::vector<Bloc
         break;
       }
       // fluid: (a0/dt + 1/dtau - A) dw = R*, the CFL cut when the update turns unphysical
-      E.local_timestep(wf, cfl_scale * p.pseudo_cfl, D);
+      E.local_timestep(wf, damping.scale * p.pseudo_cfl, D);
       for (double& d : D) d = a0 / p.dt + 1.0 / d;
       const KrylovResult kr = sys.solve(E, wf, D, r, dw);
       res.linear_iterations += kr.iterations;
       E.scatter(Eigen::VectorXd(w + dw).data(), R);
       if (!physical(E, R)) {
-        cfl_scale *= 0.25;
-        if (cfl_scale < 1e-6) {
+        if (!damping.reject(damping.scale)) {
           res.reason = "no admissible inner update at real step " + std::to_string(step);
           break;
         }

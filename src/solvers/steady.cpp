@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "src/physics/loads.hpp"
+#include "src/linalg/step_control.hpp"
 #include "src/solvers/implicit.hpp"
 
 namespace hopf {
@@ -104,7 +105,9 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
   res.residual_initial = rnorm;
   const double r_target = reference > 0 ? reference : rnorm;  // convergence: r_target * 10^-drop
   double r_ref = reference > 0 ? reference : rnorm;  // SER reference
-  double cfl_scale = 1.0;
+  // the CFL's damping: a quarter after a rejected update, doubled (to 1) after an accepted one; no
+  // update below CFL 0.01
+  StepControl damping{1.0, 0.25, 2.0, 1.0, 1e-2};
   int polished = 0;
   bool extended = false;  // the polish's residual in binary128 (physics/quad.hpp, Euler::residual)
   int retries = 0;  // rejected updates since the last accepted one
@@ -141,7 +144,7 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
         ++polished;
       }
     }
-    const double cfl = std::min(p.cfl_max, cfl_scale * p.cfl_start * std::max(1.0, r_ref / rnorm));
+    const double cfl = std::min(p.cfl_max, damping.scale * p.cfl_start * std::max(1.0, r_ref / rnorm));
     E.local_timestep(w, cfl, D);
     for (double& d : D) d = 1.0 / d;  // D = I / dt
     E.gather(R, b.data());
@@ -160,8 +163,7 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
       retry_reason = krylov + (admissible ? "residual not finite at " + first_bad_cell(E, R, false)
                                           : "update not admissible at " + first_bad_cell(E, wnew, true));
       ++retries;
-      cfl_scale *= 0.25;
-      if (0.25 * cfl < 1e-2) {  // the next try would be below CFL 0.01: give up
+      if (!damping.reject(cfl)) {  // the next try would be below CFL 0.01: give up
         std::string where = first_bad_cell(E, R, false);  // the residual first: it is where a NaN starts
         if (where.empty()) where = first_bad_cell(E, wnew, true);
         res.reason = "no admissible step even at CFL 0.01 (step " + std::to_string(step) + ", |R| " +
@@ -172,7 +174,7 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
       --step;
       continue;
     }
-    cfl_scale = std::min(1.0, cfl_scale * 2.0);
+    damping.accept();
     w = wnew;
     if (E.config().farfield_vortex) {
       update_vortex();
