@@ -79,7 +79,9 @@ int main(int argc, char** argv) {
     auto report = [&](const char* name, double s, double bytes) {
       rows.push_back({{"kernel", name}, {"ms", 1e3 * s}, {"bytes", bytes}, {"GB_per_s", bytes / s / 1e9}});
     };
-    // minimal traffic: each state and result value once (residual), each block once (matrices)
+    // minimal traffic: each state and result value once (residual), each block once (matrices); the
+    // kernels read a halo filled once here (its exchange is bench_halo's figure)
+    E.fill_halo(w);
     report("residual", best_time(comm, reps, [&] { E.residual(w, R); }), cells * 4 * 8 * 2);
     report("residual binary128 (polish)", best_time(comm, quick ? 1 : 3, [&] { E.residual(w, R, true); }), cells * 4 * 8 * 2);
     report("jacobian exact (Dual<16>)", best_time(comm, reps, [&] { E.jacobian_exact(w, A); }), A.nnz_blocks() * 16.0 * 8);

@@ -13,7 +13,7 @@
 #include "bench/bench_common.hpp"
 #include "blocks/cmesh.hpp"
 #include "io/output.hpp"
-#include "src/physics/loads.hpp"
+#include "src/discretisation/loads.hpp"
 #include "src/solvers/steady.hpp"
 
 using namespace hopf;

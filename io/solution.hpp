@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "src/physics/global_state.hpp"
+#include "src/discretisation/global_state.hpp"
 
 namespace hopf {
 

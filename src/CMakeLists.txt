@@ -1,22 +1,28 @@
 # One library per subfolder, each linking only the ones below it (src/check_layers.cmake checks the
 # includes at every build, so a wrong-way include is a build error):
-#   linalg <- physics <- structure <- solvers <- march <- flutter <- python
+#   physics (point kernels) <- discretisation (+ linalg, mpi) <- solvers <- march <- flutter <- python
+#   physics <- structure <- march
 #   linalg <- hopf (the Hopf solver over an abstract problem: no grid) <- flutter
 add_library(hopf_linalg INTERFACE)  # block-sparse matrices, BILU(0), Krylov: header-only templates
 target_link_libraries(hopf_linalg INTERFACE hopf_mpi)
 
-add_library(hopf_physics physics/flow_params.cpp physics/euler.cpp physics/loads.cpp physics/global_state.cpp)
-target_link_libraries(hopf_physics PUBLIC hopf_linalg hopf_blocks hopf_mpi)
+add_library(hopf_physics physics/flow_params.cpp)  # point kernels (gas, MUSCL, Osher, boundaries): headers
+target_link_libraries(hopf_physics PUBLIC hopf_blocks)
 # binary128 arithmetic of the extended-precision residual (physics/quad.hpp): GCC's libquadmath on x86-64
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_link_libraries(hopf_physics PUBLIC quadmath)
 endif()
 
+# the discretisation over the grid: faces, residual, Jacobians, products, loads, fields over the ranks
+add_library(hopf_discretisation discretisation/grid.cpp discretisation/residual.cpp discretisation/jacobians.cpp
+            discretisation/loads.cpp discretisation/global_state.cpp)
+target_link_libraries(hopf_discretisation PUBLIC hopf_physics hopf_linalg hopf_mpi)
+
 add_library(hopf_structure structure/structure_params.cpp structure/structure_model.cpp structure/grid_motion.cpp)
 target_link_libraries(hopf_structure PUBLIC hopf_physics)
 
 add_library(hopf_solvers solvers/steady_params.cpp solvers/steady.cpp solvers/implicit.cpp)
-target_link_libraries(hopf_solvers PUBLIC hopf_physics)
+target_link_libraries(hopf_solvers PUBLIC hopf_discretisation)
 
 add_library(hopf_march march/march_params.cpp march/response_fit.cpp march/time_march.cpp)
 target_link_libraries(hopf_march PUBLIC hopf_solvers hopf_structure)

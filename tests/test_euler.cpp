@@ -10,7 +10,7 @@
 #include "src/linalg/operator.hpp"
 #include "src/physics/boundary.hpp"
 #include "src/physics/dual.hpp"
-#include "src/physics/euler.hpp"
+#include "src/discretisation/euler.hpp"
 #include "src/physics/osher.hpp"
 #include "src/physics/quad.hpp"
 
@@ -131,6 +131,7 @@ TEST(Euler, FreeStreamPreservedAtRestAndUnderRigidMotion) {
         }
       E.set_grid(gs);
     }
+    E.fill_halo(w);
     E.residual(w, R);
     // cells whose stencils do not reach the wall: the free stream is not a wall solution
     double worst = 0;
@@ -160,13 +161,17 @@ double fd_error(Euler& E, Field& w, const BlockMatrix<4>& A, const Field& v, Fie
   const double h = 1e-7;  // central differences: truncation error ~ h^2, round-off ~ 1e-16 / h
   Field wp = w, wm = w, R = E.make_field();
   for (size_t s = 0; s < w.slots() * 4; ++s) wp.data()[s] += h * v.data()[s], wm.data()[s] -= h * v.data()[s];
+  E.fill_halo(wp);
   E.residual(wp, R);
   E.gather(R, rp.data());
+  E.fill_halo(wm);
   E.residual(wm, R);
   E.gather(R, rm.data());
   const Eigen::VectorXd fd = (rp - rm) / (2 * h);
   if (jvp_out) {
     Field vv = v, Av = E.make_field();
+    E.fill_halo(w);
+    E.fill_halo(vv);
     E.jvp(w, vv, Av);
     E.gather(Av, rp.data());
     const double e = std::sqrt(E.comm().sum((rp - y).squaredNorm()) / E.comm().sum(y.squaredNorm()));
@@ -197,6 +202,7 @@ TEST(Euler, ExactJacobianAndJvpMatchFiniteDifferences) {
     Field w = E.make_field();
     perturbed_flow(E, L, w, 0.15);
     BlockMatrix<4> A = E.pattern_exact();
+    E.fill_halo(w);
     E.jacobian_exact(w, A);
     for (unsigned seed : {1u, 2u}) {
       const Field v = random_direction(E, w, seed);
@@ -214,13 +220,16 @@ TEST(Euler, ModifiedJacobianIsTheExactOneForFirstOrderStates) {
   Field w = E.make_field();
   perturbed_flow(E, L, w, 0.1);
   BlockMatrix<4> A = E.pattern_exact(), M = E.pattern_modified();
+  E.fill_halo(w);
   E.jacobian_exact(w, A);
+  E.fill_halo(w);
   E.jacobian_modified(w, M);
   const Field v = random_direction(E, w, 7);
   EXPECT_LT(fd_error(E, w, M, v), 1e-6);
   EXPECT_LT(fd_error(E, w, A, v), 1e-6);
   // and with MUSCL on, Abar is a different (5-point) matrix than A
   E.config().muscl.first_order = false;
+  E.fill_halo(w);
   E.jacobian_modified(w, M);
   EXPECT_GT(fd_error(E, w, M, v), 1e-3);
   EXPECT_LT(M.nnz_blocks(), A.nnz_blocks());
@@ -234,7 +243,9 @@ TEST(Euler, ResidualIndependentOfRankCount) {
   Field w = E.make_field(), R = E.make_field(), w1 = E1.make_field(), R1 = E1.make_field();
   perturbed_flow(E, L, w, 0.2);
   perturbed_flow(E1, L1, w1, 0.2);
+  E.fill_halo(w);
   E.residual(w, R);
+  E1.fill_halo(w1);
   E1.residual(w1, R1);
   std::vector<int> where(L.cells());
   for (size_t c = 0; c < E1.cell_slot().size(); ++c) where[E1.cell_global()[c]] = int(c);
@@ -314,7 +325,9 @@ TEST(Euler, ExtendedResidualIsTheSameSchemeWithLessRoundOff) {
   Euler E(L, comm, config(0.8, 2.0));
   Field w = E.make_field(), R = E.make_field(), Rx = E.make_field();
   perturbed_flow(E, L, w, 0.2);
+  E.fill_halo(w);
   E.residual(w, R);
+  E.fill_halo(w);
   E.residual(w, Rx, true);
   double diff = 0, norm = 0;
   for (size_t c : E.cell_slot())

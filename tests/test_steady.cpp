@@ -8,7 +8,7 @@
 #include <cstdio>
 
 #include "blocks/cmesh.hpp"
-#include "src/physics/loads.hpp"
+#include "src/discretisation/loads.hpp"
 #include "src/solvers/steady.hpp"
 
 using namespace hopf;

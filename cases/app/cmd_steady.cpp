@@ -12,7 +12,7 @@
 #include "io/grid_setup.hpp"
 #include "io/output.hpp"
 #include "io/solution.hpp"
-#include "src/physics/loads.hpp"
+#include "src/discretisation/loads.hpp"
 #include "src/solvers/steady.hpp"
 
 namespace hopf {

@@ -4,6 +4,8 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include <filesystem>
@@ -13,6 +15,7 @@
 
 #include "blocks/error.hpp"
 #include "cases/app/commands.hpp"
+#include "src/discretisation/euler.hpp"
 #include "io/output.hpp"
 #include "src/flutter/sweep_params.hpp"
 
@@ -127,8 +130,25 @@ const Command kCommands[] = {
 
 }  // namespace
 
+namespace {
+
+// The fault-handling tests' hook (tests/test_cli.sh, test_bad_input.sh): HOPF_INJECT_NAN=RANK:CALL puts a
+// NaN into the residual from its CALL-th evaluation on, HOPF_INJECT_THROW=RANK:CALL throws there.
+void inject_faults_from_environment() {
+  hopf::FaultInjection f;
+  if (const char* e = std::getenv("HOPF_INJECT_NAN")) std::sscanf(e, "%d:%ld", &f.rank, &f.call);
+  if (const char* e = std::getenv("HOPF_INJECT_THROW")) {
+    std::sscanf(e, "%d:%ld", &f.rank, &f.call);
+    f.throw_instead = true;
+  }
+  hopf::inject_faults(f);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   hopf::MpiSession mpi(argc, argv);
+  inject_faults_from_environment();
   const hopf::Comm comm;
   CLI::App app{"hopf: flutter boundaries as Hopf bifurcation points of the coupled Euler / pitch-plunge system"};
   app.require_subcommand(1);

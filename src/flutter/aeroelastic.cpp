@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "src/physics/dual.hpp"
-#include "src/physics/loads.hpp"
+#include "src/discretisation/loads.hpp"
 #include "src/structure/grid_motion.hpp"
 
 namespace hopf {
@@ -14,11 +14,13 @@ AeroelasticProblem::AeroelasticProblem(Euler& E, const StructureModel& S, const 
       Abar_(E.pattern_modified()), buf_(E.make_field()) {
   const int nf = fluid_size();
   E_.set_grid(GridState::at_rest(reference_));
+  E_.fill_halo(w0_);
   E_.jacobian_modified(w0_, Abar_);
   // A_ff, exact: w0 does not change during a Hopf solve, so it is assembled once here and every product
   // A_ff x is a block SpMV (the dual-number product "dual" gives the same to round-off, ~20x dearer)
   if (products_ == Products::exact) {
     Aff_ = E_.pattern_exact();
+    E_.fill_halo(w0_);
     E_.jacobian_exact(w0_, Aff_);
   }
   // A_fs: R_f(w_f0) with the grid moved by +-eps along each structural unknown (eq. 9-10)
@@ -30,9 +32,11 @@ AeroelasticProblem::AeroelasticProblem(Euler& E, const StructureModel& S, const 
     Eigen::Vector4d ws = Eigen::Vector4d::Zero();
     ws[k] = eps;
     set_structure(ws);
+    E_.fill_halo(w0_);
     E_.residual(w0_, R);
     E_.gather(R, rp.data());
     set_structure(-ws);
+    E_.fill_halo(w0_);
     E_.residual(w0_, R);
     E_.gather(R, rm.data());
     Afs_[k] = (rp - rm) / (2 * eps);
@@ -115,8 +119,10 @@ void AeroelasticProblem::apply_A(double ubar, const VectorXd& x, VectorXd& y) {
     if (h > 0) {
       exchange_halo(E_.halo(), v);
       for (size_t s = 0; s < v.slots() * 4; ++s) wp.data()[s] += h * v.data()[s], wm.data()[s] -= h * v.data()[s];
+      E_.fill_halo(wp);
       E_.residual(wp, Av);
       E_.gather(Av, a.data());
+      E_.fill_halo(wm);
       E_.residual(wm, Av);
       E_.gather(Av, b.data());
       yf = (a - b) / (2 * h);
@@ -125,6 +131,8 @@ void AeroelasticProblem::apply_A(double ubar, const VectorXd& x, VectorXd& y) {
     exchange_halo(E_.halo(), v);
     multiply(Aff_, v.data(), yf.data());
   } else {  // "dual": matrix-free, one dual-number residual evaluation
+    E_.fill_halo(w0_);
+    E_.fill_halo(v);
     E_.jvp(w0_, v, Av);
     E_.gather(Av, yf.data());
   }
@@ -146,6 +154,7 @@ void AeroelasticProblem::apply_Amu(double ubar, const VectorXd& x, VectorXd& y) 
 void AeroelasticProblem::coupled_residual(Field& wf, const Eigen::Vector4d& ws, double ubar, Field& Rf,
                                           Eigen::Vector4d& Rs) {
   set_structure(ws);
+  E_.fill_halo(wf);
   E_.residual(wf, Rf);
   const Loads L = compute_loads(E_, wf, alpha_inf_, S_.params().x_ea, S_.params().y_ea + ws[kH]);
   Rs = S_.residual(ws, L.CL, L.CM, ubar);
@@ -157,6 +166,7 @@ std::vector<Triplet> AeroelasticProblem::triplets(double ubar, bool exact) {
   const Comm& comm = E.comm();
   const int nc = E_.layout().cells();
   BlockMatrix<4> A = exact ? E.pattern_exact() : E.pattern_modified();
+  E.fill_halo(w0_);
   if (exact) E.jacobian_exact(w0_, A);
   else A = Abar_;
   // this rank's fluid rows: A_ff, the A_fs columns, and the A_sf rows

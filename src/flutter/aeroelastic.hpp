@@ -12,7 +12,7 @@
 
 #include "src/hopf/hopf_params.hpp"
 #include "src/hopf/problem.hpp"
-#include "src/physics/euler.hpp"
+#include "src/discretisation/euler.hpp"
 #include "src/structure/structure_model.hpp"
 
 namespace hopf {

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "blocks/error.hpp"
-#include "src/physics/global_state.hpp"
+#include "src/discretisation/global_state.hpp"
 
 namespace hopf {
 

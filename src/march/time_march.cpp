@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "src/physics/loads.hpp"
+#include "src/discretisation/loads.hpp"
 #include "src/linalg/step_control.hpp"
 #include "src/solvers/implicit.hpp"
 #include "src/solvers/steady.hpp"
@@ -60,6 +60,7 @@ MarchResult time_march(Euler& E, const StructureModel& S, const std::vector<Bloc
     for (;; ++k) {
       move(ws);
       E.scatter(w.data(), wf);
+      E.fill_halo(wf);
       E.residual(wf, R);
       E.gather(R, r.data());
       r -= a0 / p.dt * w + src;

@@ -17,7 +17,7 @@
 
 #include "src/march/march_params.hpp"
 #include "src/march/response_fit.hpp"
-#include "src/physics/euler.hpp"
+#include "src/discretisation/euler.hpp"
 #include "src/solvers/steady_params.hpp"
 #include "src/structure/structure_model.hpp"
 

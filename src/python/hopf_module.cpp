@@ -17,8 +17,8 @@
 #include "io/case_file.hpp"
 #include "io/grid_setup.hpp"
 #include "src/flutter/flutter.hpp"
-#include "src/physics/global_state.hpp"
-#include "src/physics/loads.hpp"
+#include "src/discretisation/global_state.hpp"
+#include "src/discretisation/loads.hpp"
 
 namespace py = pybind11;
 using namespace hopf;

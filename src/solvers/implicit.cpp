@@ -27,10 +27,12 @@ void negate_add_diagonal(BlockMatrix<4>& A, const std::vector<double>& D) {
 
 KrylovResult ImplicitSystem::solve(const Euler& E, Field& w, const std::vector<double>& D, const Eigen::VectorXd& b,
                                    Eigen::VectorXd& x) {
+  E.fill_halo(w);
   E.jacobian_modified(w, M_);
   negate_add_diagonal(M_, D);
   BILU0<4> ilu(M_);
   if (newton_krylov_) {
+    E.fill_halo(w);
     E.jacobian_exact(w, A_);
     negate_add_diagonal(A_, D);
   }

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "src/linalg/krylov.hpp"
-#include "src/physics/euler.hpp"
+#include "src/discretisation/euler.hpp"
 #include "src/solvers/steady_params.hpp"
 
 namespace hopf {

@@ -4,13 +4,14 @@
 #include <cmath>
 #include <cstdio>
 
-#include "src/physics/loads.hpp"
+#include "src/discretisation/loads.hpp"
 #include "src/linalg/step_control.hpp"
 #include "src/solvers/implicit.hpp"
 
 namespace hopf {
 
 double residual_norm(const Euler& E, Field& w, Field& R, bool extended) {
+  E.fill_halo(w);
   E.residual(w, R, extended);
   double s = 0;
   for (size_t c : E.cell_slot())

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "src/physics/euler.hpp"
+#include "src/discretisation/euler.hpp"
 #include "src/solvers/steady_params.hpp"
 
 namespace hopf {

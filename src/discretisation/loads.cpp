@@ -1,4 +1,4 @@
-#include "src/physics/loads.hpp"
+#include "src/discretisation/loads.hpp"
 
 #include <algorithm>
 #include <array>

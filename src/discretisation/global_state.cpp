@@ -1,4 +1,4 @@
-#include "src/physics/global_state.hpp"
+#include "src/discretisation/global_state.hpp"
 
 namespace hopf {
 

@@ -3,7 +3,7 @@
 // rank count), for checkpoints, solution files and starts from another run.
 #include <vector>
 
-#include "src/physics/euler.hpp"
+#include "src/discretisation/euler.hpp"
 
 namespace hopf {
 

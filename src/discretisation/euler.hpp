@@ -26,6 +26,17 @@ struct FlowConfig {
   double vortex_x = 0.25, vortex_y = 0.0;
 };
 
+// A test hook for fault handling: from the call-th residual on, a NaN in rank `rank`'s first cell, or
+// (throw_instead) at the call-th residual an exception on that rank only. Set by the command line
+// from HOPF_INJECT_NAN / HOPF_INJECT_THROW=RANK:CALL; taken by every Euler made afterwards.
+struct FaultInjection {
+  int rank = -1;
+  long call = 0;
+  bool throw_instead = false;
+};
+void inject_faults(const FaultInjection& f);
+const FaultInjection& injected_faults();
+
 class Euler {
  public:
   enum Kind : uint8_t { kCell = 0, kWall = 1, kFar = 2 };  // what a stencil position holds
@@ -61,18 +72,21 @@ class Euler {
   Field make_field() const { return Field(layout_, comm_, 4); }
   void fill(Field& w, const Prim<double>& q) const;  // uniform state
 
-  // R(w) on the interior cells (w's halo is exchanged first). extended: the face fluxes and their sums
+  // Fills f's halo from the ranks and blocks around (the kernels below read it and never fill it).
+  void fill_halo(Field& f) const { exchange_halo(halo_, f); }
+
+  // R(w) on the interior cells; w's halo filled by the caller (fill_halo). extended: the face fluxes and their sums
   // in binary128 (quad.hpp), R rounded to double once at the end. Its round-off is then far below that
   // of the converged state's own rounding, so Newton steps on it end on the double nearest the root
   // (to an ulp or so), whatever path, and whatever rank count, led there. About 115x the cost.
-  void residual(Field& w, Field& R, bool extended = false) const;
-  // Exact A = dR/dw, and the modified-order Abar, on their patterns.
-  void jacobian_exact(Field& w, BlockMatrix<4>& A) const;
-  void jacobian_modified(Field& w, BlockMatrix<4>& A) const;
+  void residual(const Field& w, Field& R, bool extended = false) const;
+  // Exact A = dR/dw, and the modified-order Abar, on their patterns (w's halo filled).
+  void jacobian_exact(const Field& w, BlockMatrix<4>& A) const;
+  void jacobian_modified(const Field& w, BlockMatrix<4>& A) const;
   BlockMatrix<4> pattern_exact() const;     // cross stencil, two cells each way
   BlockMatrix<4> pattern_modified() const;  // face neighbours only
-  // Av = A v exactly (v's and w's halos are exchanged first).
-  void jvp(Field& w, Field& v, Field& Av) const;
+  // Av = A v exactly (v's and w's halos filled by the caller).
+  void jvp(const Field& w, const Field& v, Field& Av) const;
   // Far-field states for a circulation C_l (only with FlowConfig::farfield_vortex).
   void set_farfield_circulation(double CL);
   // Local pseudo-time steps dt_i = cfl vol_i / sum_faces (|q| + a) S.
@@ -99,7 +113,7 @@ class Euler {
 
  private:
   template <class T>
-  void residual_as(Field& w, Field& R) const;
+  void residual_as(const Field& w, Field& R) const;
   template <class T>
   Cons<T> face_flux(const Face& f, const std::array<Cons<T>, 4>& w) const;
   template <class T>
@@ -120,9 +134,7 @@ class Euler {
   std::vector<double> volume_;
   std::vector<WallFace> walls_;
   std::vector<std::array<int, 3>> cell_ij_;  // per local cell: block, i, j
-  int inject_rank_ = -1;                      // test hook HOPF_INJECT_NAN=RANK:CALL (euler.cpp)
-  long inject_call_ = 0;
-  bool inject_throw_ = false;                 // HOPF_INJECT_THROW=RANK:CALL: throw instead
+  FaultInjection fault_;                      // the test hook, as injected_faults() was at construction
   mutable long residual_calls_ = 0;
   std::vector<std::array<int, 3>> face_origin_;  // local sub-block, i, j of the face's first point (block indices)
   std::vector<uint8_t> face_dir_;                // 0: i-face, 1: j-face

@@ -7,7 +7,7 @@
 // C_m about the elastic axis (x_ea, y_ea), nose-up positive (DESIGN.md s1). rho = U = c = 1 here.
 #include <vector>
 
-#include "src/physics/euler.hpp"
+#include "src/discretisation/euler.hpp"
 
 namespace hopf {
 
