@@ -9,7 +9,7 @@
 #include <random>
 
 #include "blocks/cmesh.hpp"
-#include "src/flutter/aeroelastic.hpp"
+#include "src/flutter/model.hpp"
 #include "src/hopf/hopf_solver.hpp"
 #include "src/solvers/steady.hpp"
 
@@ -17,26 +17,22 @@ using namespace hopf;
 
 namespace {
 
+// The light case at M = 0.5 on the very coarse grid, through the flutter library (steady state to 12
+// orders and the binary128 polish, as every Hopf command takes it).
 struct Coupled {
-  std::unique_ptr<Layout> L;
-  std::unique_ptr<Euler> E;
-  std::unique_ptr<Field> w0;
-  std::unique_ptr<AeroelasticProblem> pb;
+  CoupledModel m;
+  Euler* E = nullptr;
+  Field* w0 = nullptr;
+  AeroelasticProblem* pb = nullptr;
 };
 
 Coupled make(const Comm& comm, Products products = Products::exact) {
+  ModelParams p;  // light case, Table 1
+  p.flow.mach = 0.5;
+  p.hopf.products = products;
   Coupled s;
-  s.L = std::make_unique<Layout>(coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), 8), comm.size());
-  FlowConfig cfg;
-  cfg.inf = freestream(0.5, 0.0, 1.4);
-  s.E = std::make_unique<Euler>(*s.L, comm, cfg);
-  s.w0 = std::make_unique<Field>(s.E->make_field());
-  s.E->fill(*s.w0, cfg.inf);
-  SteadyParams sp;
-  sp.residual_drop = 12;
-  EXPECT_TRUE(solve_steady(*s.E, *s.w0, sp).converged);
-  StructureParams st;  // light case, Table 1
-  s.pb = std::make_unique<AeroelasticProblem>(*s.E, StructureModel(st), *s.w0, 0.0, products);
+  s.m = build_model(p, make_layout(coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), 8), comm), comm);
+  s.E = s.m.euler.get(), s.w0 = s.m.w0.get(), s.pb = s.m.problem.get();
   return s;
 }
 
