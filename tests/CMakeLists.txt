@@ -47,3 +47,7 @@ if(TARGET hopf_python)
 endif()
 # A wrong-way include fails the build: the include check on a planted one.
 add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_layers.sh ${CMAKE_COMMAND} ${PROJECT_SOURCE_DIR})
+# The C++ example (cases/example_point.cpp): the Hopf point, and its eigenvalue decaying below, growing above.
+add_test(NAME example_point COMMAND ${MPIEXEC_EXE} -n 2 $<TARGET_FILE:example_point> ${PROJECT_SOURCE_DIR}/cases/naca0012_light.toml)
+set_tests_properties(example_point PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV}" PROCESSORS 2 TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "Hopf point: converged[^\n]*\n  at 0.98 Ubar[*]: eigenvalue -[^\n]*\n  at 1.02 Ubar[*]: eigenvalue [+]")
