@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 
 #include <cctype>
+#include <functional>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -179,6 +180,44 @@ void check_case(const Case& c) {
   check(c.sweep);
   check(c.hopf);
   check(c.march);
+}
+
+void apply_overrides(Case& c, const Overrides& o, const std::string& where, const std::string& prefix) {
+  auto fail = [&](const char* name, const std::string& value, const std::string& what) {
+    throw Error(where + prefix + name + " " + value + ": " + what);
+  };
+  auto apply = [&](const char* name, const std::string& value, const std::function<void()>& set) {
+    set();
+    try {
+      check_case(c);
+    } catch (const Error& e) {
+      fail(name, value, e.what());
+    }
+  };
+  auto text = [](double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  };
+  if (o.level) apply("level", *o.level, [&] { c.level = *o.level; });
+  if (o.mach) apply("mach", text(*o.mach), [&] { c.flow.mach = *o.mach; });
+  if (o.alpha_deg) apply("alpha", text(*o.alpha_deg), [&] { c.flow.alpha_deg = *o.alpha_deg; });
+  if (o.mach_list) {
+    try {
+      c.sweep.mach = parse_mach_list(*o.mach_list);
+    } catch (const Error& e) {
+      fail("mach", *o.mach_list, e.what());
+    }
+  }
+  if (o.cycles) apply("cycles", std::to_string(*o.cycles), [&] { c.march.cycles = *o.cycles; });
+  if (o.dt) apply("dt", text(*o.dt), [&] { c.march.dt = *o.dt; });
+}
+
+void check_value(const std::string& name, double v, const Range& r, const std::string& where) {
+  if (r.allows(v)) return;
+  std::ostringstream m;
+  m << where << name << " " << v << ": " << r.rule();
+  throw Error(m.str());
 }
 
 ModelParams model_params(const Case& c) { return ModelParams{c.flow, c.structure, c.solver, c.hopf}; }

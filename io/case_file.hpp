@@ -3,6 +3,7 @@
 // has a default there or is required here; unknown keys, wrong types and impossible values are
 // errors naming the file and the key.
 #include <map>
+#include <optional>
 #include <string>
 
 #include "blocks/cmesh.hpp"
@@ -71,6 +72,18 @@ Case read_case(const std::string& path);
 
 // Re-checks after command-line overrides; throws naming the option.
 void check_case(const Case& c);
+
+// Values that override the case file (command-line options, Python keywords), each checked as its
+// case-file key is; the error names the override as `prefix` + name (e.g. "--mach") and its value, after
+// `where` (e.g. "command line: ").
+struct Overrides {
+  std::optional<std::string> level, mach_list;
+  std::optional<double> mach, alpha_deg, dt;
+  std::optional<int> cycles;
+};
+void apply_overrides(Case& c, const Overrides& o, const std::string& where = "", const std::string& prefix = "");
+// A run value that is no case-file key (Ubar, a shift, a count): hopf::Error unless r allows it.
+void check_value(const std::string& name, double v, const Range& r, const std::string& where = "");
 
 // What a sweep's restart must match: every setting the steady state or the Hopf point depends on.
 std::map<std::string, std::string> restart_fingerprint(const Case& c);

@@ -21,53 +21,14 @@
 
 namespace hopf {
 
-namespace {
-
-// A number given on the command line that is no case-file key: finite and within its range.
-void check_option(const char* name, const std::optional<double>& v, double lo, double hi, bool lo_open, const char* what) {
-  if (!v) return;
-  const bool ok = std::isfinite(*v) && (lo_open ? *v > lo : *v >= lo) && *v < hi;
-  if (!ok) {
-    std::ostringstream m;
-    m << "command line: " << name << " " << *v << ": " << what;
-    throw Error(m.str());
-  }
-}
-
-}  // namespace
-
 Case load_case(const Options& o) {
   Case c = read_case(o.case_path);
-  // each override is checked as its case-file key is, and the error names the option
-  auto apply = [&](const char* option, const std::string& value, const std::function<void()>& set) {
-    set();
-    try {
-      check_case(c);
-    } catch (const Error& e) {
-      throw Error(std::string("command line: ") + option + " " + value + ": " + e.what());
-    }
-  };
-  auto text = [](double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-  };
-  if (o.level) apply("--level", *o.level, [&] { c.level = *o.level; });
-  if (o.mach) apply("--mach", text(*o.mach), [&] { c.flow.mach = *o.mach; });
-  if (o.alpha_deg) apply("--alpha", text(*o.alpha_deg), [&] { c.flow.alpha_deg = *o.alpha_deg; });
-  if (o.mach_list) {
-    try {
-      c.sweep.mach = parse_mach_list(*o.mach_list);
-    } catch (const Error& e) {
-      throw Error(std::string("command line: --mach ") + *o.mach_list + ": " + e.what());
-    }
-  }
-  if (o.cycles) apply("--cycles", std::to_string(*o.cycles), [&] { c.march.cycles = *o.cycles; });
-  if (o.dt) apply("--dt", text(*o.dt), [&] { c.march.dt = *o.dt; });
-  check_option("--ubar", o.ubar, 0.0, 1e6, true, "must be a positive number");
-  check_option("--shift", o.shift, 0.0, 1e6, true, "must be a positive number");
-  check_option("--margin", o.margin, 0.0, 0.5, true, "must lie in (0, 0.5)");
-  if (o.count) check_option("--count", double(*o.count), 1.0, 100000.0, false, "must be at least 1");
+  apply_overrides(c, Overrides{o.level, o.mach_list, o.mach, o.alpha_deg, o.dt, o.cycles}, "command line: ", "--");
+  const std::string where = "command line: ";
+  if (o.ubar) check_value("--ubar", *o.ubar, positive("must be a positive number"), where);
+  if (o.shift) check_value("--shift", *o.shift, positive("must be a positive number"), where);
+  if (o.margin) check_value("--margin", *o.margin, open(0.0, 0.5), where);
+  if (o.count) check_value("--count", *o.count, at_least(1), where);
   return c;
 }
 

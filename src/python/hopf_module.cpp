@@ -25,13 +25,16 @@ using namespace hopf;
 
 namespace {
 
-// The case file with the overrides a caller gave, each checked as its case-file key is.
-Case load(const std::string& path, const std::optional<std::string>& level, const std::optional<double>& mach) {
+// The case file with the keyword overrides a caller gave, each checked as its case-file key is.
+Case load(const std::string& path, const Overrides& o) {
   Case c = read_case(path);
-  if (level) c.level = *level;
-  if (mach) c.flow.mach = *mach;
-  check_case(c);
+  apply_overrides(c, o);
   return c;
+}
+Case load(const std::string& path, const std::optional<std::string>& level, const std::optional<double>& mach) {
+  Overrides o;
+  o.level = level, o.mach = mach;
+  return load(path, o);
 }
 
 py::array_t<double> array(const std::vector<double>& v) { return py::array_t<double>(v.size(), v.data()); }
@@ -70,9 +73,9 @@ py::dict mesh(const std::string& path, std::optional<std::string> level) {
 
 py::dict steady(const std::string& path, std::optional<std::string> level, std::optional<double> mach,
                 std::optional<double> alpha, bool progress) {
-  Case c = load(path, level, mach);
-  if (alpha) c.flow.alpha_deg = *alpha;
-  check_case(c);
+  Overrides o;
+  o.level = level, o.mach = mach, o.alpha_deg = alpha;
+  const Case c = load(path, o);
   const Comm comm;
   const auto layout = make_layout(case_grid(c), comm, c.partition);
   Euler E(*layout, comm, flow_config(c.flow, c.solver));
@@ -114,9 +117,9 @@ py::dict point(const std::string& path, std::optional<std::string> level, std::o
 py::dict spectrum_of(const std::string& path, double ubar, std::optional<std::string> level, std::optional<double> mach,
                      int count, std::optional<double> shift) {
   const Case c = load(path, level, mach);
-  if (!(std::isfinite(ubar) && ubar > 0)) throw Error("ubar = " + std::to_string(ubar) + ": must be a positive number");
-  if (count < 1) throw Error("count = " + std::to_string(count) + ": must be at least 1");
-  if (shift && !(std::isfinite(*shift) && *shift > 0)) throw Error("shift: must be a positive number");
+  check_value("ubar", ubar, positive("must be a positive number"));
+  check_value("count", count, at_least(1));
+  if (shift) check_value("shift", *shift, positive("must be a positive number"));
   const Comm comm;
   CoupledModel m = model_of(c, comm, false);
   const Spectrum s = spectrum(m, ubar, count, shift ? *shift : (c.hopf.omega_start > 0 ? c.hopf.omega_start : 0.5));
@@ -127,11 +130,11 @@ py::dict spectrum_of(const std::string& path, double ubar, std::optional<std::st
 }
 
 py::dict sweep(const std::string& path, std::optional<std::string> level, py::object mach) {
-  Case c = load(path, level, std::nullopt);
-  if (!mach.is_none()) {
-    if (py::isinstance<py::str>(mach)) c.sweep.mach = parse_mach_list(mach.cast<std::string>());
-    else c.sweep.mach = mach.cast<std::vector<double>>(), check_mach_list(c.sweep.mach);
-  }
+  Overrides o;
+  o.level = level;
+  if (py::isinstance<py::str>(mach)) o.mach_list = mach.cast<std::string>();
+  Case c = load(path, o);
+  if (!mach.is_none() && !o.mach_list) c.sweep.mach = mach.cast<std::vector<double>>(), check_mach_list(c.sweep.mach);
   const Comm comm;
   const std::vector<SweepPoint> pts = by_mach(run_sweep(model_params(c), c.sweep, make_layout(case_grid(c), comm, c.partition), comm));
   std::vector<double> M, U, W;
@@ -150,11 +153,10 @@ py::dict sweep(const std::string& path, std::optional<std::string> level, py::ob
 
 py::dict march(const std::string& path, double ubar, std::optional<std::string> level, std::optional<double> mach,
                std::optional<int> cycles, std::optional<double> dt, bool progress) {
-  Case c = load(path, level, mach);
-  if (cycles) c.march.cycles = *cycles;
-  if (dt) c.march.dt = *dt;
-  check_case(c);
-  if (!(std::isfinite(ubar) && ubar > 0)) throw Error("ubar = " + std::to_string(ubar) + ": must be a positive number");
+  Overrides o;
+  o.level = level, o.mach = mach, o.cycles = cycles, o.dt = dt;
+  const Case c = load(path, o);
+  check_value("ubar", ubar, positive("must be a positive number"));
   const Comm comm;
   const int per_cycle = steps_per_cycle(c.march, c.march.period_omega > 0 ? c.march.period_omega : c.hopf.omega_start);
   CoupledModel m = model_of(c, comm, false);
