@@ -44,6 +44,39 @@ void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsor
               {"ranks", info.ranks}, {"points", list}, {"wall_s", info.wall_s}});
 }
 
+nlohmann::json write_vg(const std::string& base, const VgDiagram& d, const std::string& title) {
+  write_file_atomic(base + ".csv", [&](std::ostream& f) {
+    f.precision(15);
+    f << "ubar,mode,real,imag,damping,omega_over_omega_alpha,pitch_fraction,overlap\n";
+    for (size_t j = 0; j < d.ubar.size(); ++j)
+      for (size_t k = 0; k < d.modes.size(); ++k) {
+        const VgSample& s = d.modes[k].samples[j];
+        f << s.ubar << "," << k + 1 << "," << s.lambda.real() << "," << s.lambda.imag() << "," << s.damping() << ","
+          << s.frequency_ratio() << "," << s.pitch_fraction << "," << s.overlap << "\n";
+      }
+  });
+  PlotSpec g{"Damping: " + title, "Ubar", "g = 2 Re(lambda) / Im(lambda)", {}},
+      w{"Frequency", "Ubar", "omega / omega_alpha", {}};
+  for (size_t k = 0; k < d.modes.size(); ++k) {
+    const char* kind = k == 0 ? " (plunge-like)" : k == 1 ? " (pitch-like)" : "";
+    Series sg{"mode " + std::to_string(k + 1) + kind, {}, {}, "linespoints"}, sw = sg;
+    for (const VgSample& s : d.modes[k].samples)
+      sg.x.push_back(s.ubar), sg.y.push_back(s.damping()), sw.x.push_back(s.ubar), sw.y.push_back(s.frequency_ratio());
+    g.series.push_back(sg), w.series.push_back(sw);
+  }
+  Series hg{"Hopf points (g = 0)", {}, {}, "points pt 7 ps 2"}, hw = hg;
+  nlohmann::json list = nlohmann::json::array();
+  for (const VgCrossing& c : d.crossings) {
+    hg.x.push_back(c.ubar), hg.y.push_back(0.0), hw.x.push_back(c.ubar), hw.y.push_back(c.omega * c.ubar / 2);
+    list.push_back({{"mode", c.mode + 1}, {"ubar", c.ubar}, {"omega", c.omega}, {"omega_over_omega_alpha", c.omega * c.ubar / 2},
+                    {"destabilising", c.destabilising}});
+  }
+  if (!hg.x.empty()) g.series.push_back(hg), w.series.push_back(hw);
+  plot_png(base + ".png", std::vector<PlotSpec>{g, w});
+  return {{"crossings", list}, {"modes", int(d.modes.size())}, {"ubar_values", int(d.ubar.size())},
+          {"min_overlap", d.min_overlap}, {"factorisations", d.factorisations}, {"vg_wall_s", d.wall_s}};
+}
+
 std::vector<BoundaryPoint> read_boundary(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw Error("--check '" + path + "': cannot open");

@@ -9,6 +9,7 @@
 #include "io/output.hpp"
 #include "src/flutter/response.hpp"
 #include "src/flutter/sweep.hpp"
+#include "src/flutter/vg.hpp"
 
 namespace hopf {
 
@@ -24,6 +25,11 @@ void write_boundary(const std::string& dir, const std::vector<SweepPoint>& point
 
 // The converged points of a hopf sweep boundary.csv (columns by name); throws naming the file and line.
 std::vector<BoundaryPoint> read_boundary(const std::string& path);
+
+// BASE.csv (one row per Ubar and mode) and BASE.png (damping and frequency against Ubar, one line per
+// mode, the crossings marked) of a damping diagram, rank 0 only, e.g. base DIR/vg; the crossings and
+// the run's figures as JSON (for summary.json). title: the section, case, Mach number and grid.
+nlohmann::json write_vg(const std::string& base, const VgDiagram& d, const std::string& title);
 
 // t, h, alpha, CL, CM, inner iterations and drop per real step.
 void write_history(const std::string& path, const MarchResult& m);

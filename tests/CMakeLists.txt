@@ -29,6 +29,7 @@ hopf_test(test_linalg SOURCES test_linalg.cpp RANKS 1 LIBS hopf_core)
 hopf_test(test_steady SOURCES test_steady.cpp RANKS 1 2 3 LIBS hopf_core)
 hopf_test(test_hopf_toy SOURCES test_hopf_toy.cpp RANKS 1 2 3 LIBS hopf_core)
 hopf_test(test_structure SOURCES test_structure.cpp RANKS 1 LIBS hopf_core)
+hopf_test(test_vg SOURCES test_vg.cpp RANKS 1 LIBS hopf_core)
 hopf_test(test_aeroelastic SOURCES test_aeroelastic.cpp RANKS 1 2 LIBS hopf_core)
 hopf_test(test_march SOURCES test_march.cpp RANKS 2 LIBS hopf_core)
 hopf_test(test_io SOURCES test_case_file.cpp test_plot3d.cpp RANKS 1 LIBS hopf_io)
@@ -40,6 +41,9 @@ add_test(NAME sweep_restart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_
 set_tests_properties(sweep_restart PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=${MPIEXEC_EXE}" TIMEOUT 900)
 add_test(NAME bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input.sh $<TARGET_FILE:hopf> ${PROJECT_SOURCE_DIR})
 set_tests_properties(bad_input PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=${MPIEXEC_EXE}" TIMEOUT 1200)
+# Damping diagrams (hopf vg): the crossing at the Hopf point, damping and frequency against time marching.
+add_test(NAME vg COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_vg.sh $<TARGET_FILE:hopf> ${PROJECT_SOURCE_DIR})
+set_tests_properties(vg PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=${MPIEXEC_EXE}" TIMEOUT 900)
 if(TARGET hopf_python)
   add_test(NAME python COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_python.sh $<TARGET_FILE:hopf> ${PROJECT_SOURCE_DIR}
                                     ${Python_EXECUTABLE} ${PROJECT_BINARY_DIR}/python)

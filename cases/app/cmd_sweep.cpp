@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "blocks/error.hpp"
 #include "cases/app/commands.hpp"
@@ -29,6 +30,28 @@ std::vector<SweepPoint> resume_from(const std::string& path, const std::map<std:
     if (!settings.count(k))
       throw Error("checkpoint '" + path + "' was made with other settings: " + k + " there is '" + v + "', here (missing)");
   return old.points;
+}
+
+// --vg LO:HI:N: a damping diagram at each converged point over N values from LO to HI times its Ubar,
+// the model rebuilt from the point's steady state: DIR/vg_M<mach>.csv, .png.
+void write_sweep_vg(const Options& o, const Case& c, const std::vector<SweepPoint>& points,
+                    std::shared_ptr<const Layout> layout, const Comm& comm) {
+  const std::vector<double> fraction = parse_range(*o.vg, "command line: --vg");
+  for (const SweepPoint& p : by_mach(points)) {
+    if (!p.converged) continue;
+    ModelParams mp = model_params(c);
+    mp.flow.mach = p.mach;
+    CoupledModel m = build_model(mp, layout, comm, false, &p.state);
+    std::vector<double> ubar;
+    for (double f : fraction) ubar.push_back(f * p.ubar);
+    if (comm.root()) std::printf("hopf sweep --vg: M = %.6g, Ubar %.6g to %.6g\n", p.mach, ubar.front(), ubar.back());
+    const VgDiagram d = damping_diagram(m, ubar, o.modes.value_or(2));
+    char name[32];
+    std::snprintf(name, sizeof name, "vg_M%.4f", p.mach);
+    std::ostringstream title;
+    title << section_name(c) << ", mu_s = " << c.structure.mu_s << ", M = " << p.mach << ", " << c.level << " grid";
+    on_root(comm, [&] { write_vg((std::filesystem::path(o.out) / name).string(), d, title.str()); });
+  }
 }
 
 }  // namespace
@@ -71,6 +94,7 @@ int run_sweep(const Options& o, const Comm& comm) {
       write_boundary(o.out, ck.points, info);
     });
   });
+  if (o.vg) write_sweep_vg(o, c, ck.points, layout, comm);
   info.wall_s = seconds_since(t0);
   int ok = 0;
   for (const SweepPoint& p : ck.points) ok += p.converged;

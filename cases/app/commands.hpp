@@ -16,7 +16,8 @@ struct Options {
   std::optional<std::string> level, mach_list;
   std::optional<double> mach, alpha_deg, ubar, shift, dt;
   std::optional<int> cycles, count;
-  std::optional<std::string> bracket, check, check_mach;
+  std::optional<std::string> bracket, check, check_mach, ubar_range, vg;
+  std::optional<int> modes;
   std::optional<double> margin;
   bool restart = false, overwrite = false;
 };
@@ -43,6 +44,7 @@ int run_spectrum(const Options& o, const Comm& comm);
 int run_export(const Options& o, const Comm& comm);
 int run_sweep(const Options& o, const Comm& comm);
 int run_march(const Options& o, const Comm& comm);
+int run_vg(const Options& o, const Comm& comm);
 int run_check(const Options& o, const Comm& comm, const Case& c);  // hopf march --check
 
 }  // namespace hopf

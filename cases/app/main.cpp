@@ -18,6 +18,7 @@
 #include "src/discretisation/euler.hpp"
 #include "io/output.hpp"
 #include "src/flutter/sweep_params.hpp"
+#include "src/flutter/vg.hpp"
 
 namespace hopf {
 
@@ -25,10 +26,13 @@ Case load_case(const Options& o) {
   Case c = read_case(o.case_path);
   apply_overrides(c, Overrides{o.level, o.mach_list, o.mach, o.alpha_deg, o.dt, o.cycles}, "command line: ", "--");
   const std::string where = "command line: ";
+  if (o.vg) parse_range(*o.vg, "command line: --vg");  // before any work
+  if (o.ubar_range) parse_range(*o.ubar_range, "command line: --ubar");
   if (o.ubar) check_value("--ubar", *o.ubar, positive("must be a positive number"), where);
   if (o.shift) check_value("--shift", *o.shift, positive("must be a positive number"), where);
   if (o.margin) check_value("--margin", *o.margin, open(0.0, 0.5), where);
   if (o.count) check_value("--count", *o.count, at_least(1), where);
+  if (o.modes) check_value("--modes", *o.modes, at_least(1), where);
   return c;
 }
 
@@ -86,6 +90,7 @@ const Command kCommands[] = {
     {"sweep", "Flutter boundary over a Mach list, with continuation and checkpoints", nullptr},
     {"march", "Coupled time-marching response at a given Ubar (or a bisection on Ubar)", nullptr},
     {"spectrum", "Eigenvalues of the coupled Jacobian nearest the imaginary axis", nullptr},
+    {"vg", "Damping and frequency of the aeroelastic modes along a list of Ubar values (V-g diagram)", nullptr},
     {"export", "Jacobians and the Hopf system as MatrixMarket files", nullptr},
 };
 
@@ -125,10 +130,12 @@ int main(int argc, char** argv) {
     s->add_option("--out", o.out, "output folder (default: out/<case>_<command>)");
     s->add_flag("--overwrite", o.overwrite, "replace the results of an earlier run in the output folder");
   }
-  for (const char* n : {"steady", "point", "march", "spectrum", "export"})
+  for (const char* n : {"steady", "point", "march", "spectrum", "vg", "export"})
     sub[n]->add_option("--mach", o.mach, "free-stream Mach number (default: the case file's)");
   sub["steady"]->add_option("--alpha", o.alpha_deg, "incidence in degrees (default: the case file's)");
   sub["sweep"]->add_option("--mach", o.mach_list, "Mach list: 0.5:0.95:0.05 or 0.8,0.81,0.82");
+  sub["sweep"]->add_option("--vg", o.vg, "LO:HI:N: after the sweep, a damping diagram at each point over LO..HI times its Ubar");
+  sub["sweep"]->add_option("--modes", o.modes, "with --vg: modes to follow (default 2)");
   sub["sweep"]->add_flag("--restart", o.restart, "continue after the last point of DIR/checkpoint.h5");
   sub["march"]->add_option("--ubar", o.ubar, "reduced velocity Ubar (not with --bracket)");
   sub["march"]->add_option("--cycles", o.cycles, "cycles of 2 pi / march.period_omega to march (default march.cycles = 4)");
@@ -140,6 +147,8 @@ int main(int argc, char** argv) {
   sub["spectrum"]->add_option("--ubar", o.ubar, "reduced velocity Ubar")->required();
   sub["spectrum"]->add_option("--count", o.count, "eigenvalues to report (default 10)");
   sub["spectrum"]->add_option("--shift", o.shift, "grids over 6000 unknowns: eigenvalues nearest i*SHIFT (default hopf.omega_start)");
+  sub["vg"]->add_option("--ubar", o.ubar_range, "LO:HI:N: N reduced velocities from LO to HI")->required();
+  sub["vg"]->add_option("--modes", o.modes, "modes to follow (default 2: the plunge- and pitch-like modes)");
   sub["export"]->add_option("--ubar", o.ubar, "reduced velocity Ubar (default: the converged Hopf point)");
   try {
     app.parse(argc, argv);
@@ -164,7 +173,7 @@ int main(int argc, char** argv) {
     if (o.command == c.name && c.issue) {
       if (comm.root())
         std::cerr << "hopf " << c.name << ": not built yet; it arrives with " << c.issue
-                  << ". Available now: hopf mesh, steady, point, sweep, march, spectrum, export.\n";
+                  << ". Available now: hopf mesh, steady, point, sweep, march, spectrum, vg, export.\n";
       return 3;
     }
   try {
@@ -175,6 +184,7 @@ int main(int argc, char** argv) {
     if (o.command == "export") return hopf::run_export(o, comm);
     if (o.command == "sweep") return hopf::run_sweep(o, comm);
     if (o.command == "march") return hopf::run_march(o, comm);
+    if (o.command == "vg") return hopf::run_vg(o, comm);
   } catch (const hopf::Error& e) {
     return hopf::fail(comm, o.command, e.what(), 2);
   } catch (const std::exception& e) {

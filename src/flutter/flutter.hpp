@@ -6,9 +6,11 @@
 //   spectrum.hpp  eigenvalues of the coupled Jacobian (dense, shift-invert Arnoldi)
 //   sweep.hpp     the flutter boundary over a Mach list (continuation, step control, check_lowest)
 //   response.hpp  time-marching responses, the bracket search on Ubar, the boundary check
+//   vg.hpp        damping diagrams: the aeroelastic modes followed along Ubar
 #include "src/flutter/model.hpp"
 #include "src/flutter/point.hpp"
 #include "src/flutter/response.hpp"
 #include "src/flutter/spectrum.hpp"
 #include "src/flutter/start.hpp"
 #include "src/flutter/sweep.hpp"
+#include "src/flutter/vg.hpp"

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# hopf vg on the coarse grid, light case, M = 0.5 (issue 20's V-g acceptance):
+#  - the pitch-like mode's damping crosses zero at the direct Hopf point's Ubar (1e-4 relative, by the
+#    cubic interpolation of a 20-value Ubar list), and its frequency there is the Hopf omega (1e-4);
+#  - at three Ubar values (g -0.27, -0.07, +0.16) the damping and frequency equal the time-marching
+#    matrix-pencil fit of `hopf march` (dt 0.0625) within 3% and 0.5%;
+#  - the modes keep their identity (eigenvector overlap between neighbouring Ubar values above 0.99);
+#  - sweep --vg writes one diagram per point; bad --ubar / --modes values end with exit 2.
+set -u
+hopf=$1; root=$2; mpiexec=${MPIEXEC:-mpiexec}
+source "$(dirname "$0")/harness.sh"
+case=$root/cases/naca0012_light.toml
+run() { "$mpiexec" -n 2 "$hopf" "$@" >>"$work/log" 2>&1; }
+py() { python3 -c "$@"; }
+
+run point "$case" --level coarse --out "$work/point" && ok || bad "hopf point failed"
+run vg "$case" --level coarse --ubar 1.5:1.975:20 --out "$work/vg" && ok || bad "hopf vg failed (log: $(tail -3 "$work/log"))"
+py "
+import json, sys
+p = json.load(open('$work/point/summary.json')); v = json.load(open('$work/vg/summary.json'))
+on = [c for c in v['crossings'] if c['destabilising']]
+if len(on) != 1 or on[0]['mode'] != 2: sys.exit('expected one onset, of mode 2: %s' % v['crossings'])
+du = abs(on[0]['ubar'] - p['ubar']) / p['ubar']; dw = abs(on[0]['omega'] - p['omega']) / p['omega']
+print('  V-g crossing Ubar %.8f omega %.8f, Hopf point %.8f %.8f: relative %.1e, %.1e' % (on[0]['ubar'], on[0]['omega'], p['ubar'], p['omega'], du, dw))
+if du > 1e-4 or dw > 1e-4: sys.exit('crossing differs from the Hopf point')
+if v['min_overlap'] < 0.99: sys.exit('eigenvector overlap %g' % v['min_overlap'])
+" && ok || bad "V-g crossing vs the Hopf point"
+
+for u in 1.5 1.6 1.75; do
+  run march "$case" --level coarse --ubar $u --dt 0.0625 --out "$work/m$u" || { bad "hopf march at $u failed"; continue; }
+  py "
+import csv, json, sys
+row = [r for r in csv.DictReader(open('$work/vg/vg.csv')) if r['mode'] == '2' and abs(float(r['ubar']) - $u) < 1e-12][0]
+re, im = float(row['real']), float(row['imag'])
+m = json.load(open('$work/m$u/summary.json'))
+g_e, g_m = 2 * re / im, 2 * m['growth_rate'] / m['frequency']
+dg, dw = abs(g_m - g_e) / abs(g_e), abs(m['frequency'] - im) / im
+print('  Ubar $u: damping %+.5f (eigenvalue) %+.5f (march), %.2f%%; frequency %.6f %.6f, %.3f%%' % (g_e, g_m, 100 * dg, im, m['frequency'], 100 * dw))
+if dg > 0.03 or dw > 0.005: sys.exit('V-g and time marching differ')
+" && ok || bad "V-g vs time marching at Ubar $u"
+done
+
+run sweep "$case" --level coarse --mach 0.5 --vg 0.9:1.1:5 --out "$work/sweep" && ok || bad "sweep --vg failed"
+[ "$(wc -l <"$work/sweep/vg_M0.5000.csv")" -eq 11 ] && ok || bad "sweep --vg: vg_M0.5000.csv should hold 5 Ubar x 2 modes"
+
+for args in "--ubar 1.5:1.5:3" "--ubar 1.5:1.8" "--ubar -1:2:3" "--ubar 1:2:1" "--ubar 1:nan:4" "--ubar 1.5:1.8:4 --modes 0"; do
+  "$mpiexec" -n 1 "$hopf" vg "$case" --level vcoarse $args --out "$work/bad" >"$work/bad.log" 2>&1
+  rc=$?
+  if [ $rc -eq 2 ] && grep -q "command line: --" "$work/bad.log"; then ok; else bad "vg $args: exit $rc, $(cat "$work/bad.log")"; fi
+done
+[ ! -e "$work/bad" ] && ok || bad "a refused vg created its output folder"
+finish
