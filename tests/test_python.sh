@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The Python module: hopf.point gives the command line's Ubar to 1e-12 relative (coarse grid, M = 0.5), in
 # one process and under mpirun on 2 ranks (the same dict on both); errors arrive as hopf.Error naming the
-# key; the other functions return their arrays.
+# key; the other functions return their arrays; hopf.vg's crossing is the Hopf point (vcoarse, 1e-4).
 set -u
 hopf=$1; root=$2; python=$3; module=$4; mpiexec=${MPIEXEC:-mpiexec}
 source "$(dirname "$0")/harness.sh"
@@ -38,6 +38,16 @@ st = hopf.steady("$case", level="vcoarse")
 assert st["converged"] and st["state"].shape == (st["cells"], 4) and abs(st["CL"]) < 1e-8, st["CL"]
 m = hopf.mesh("$case", level="vcoarse")
 assert sum((b["x"].shape[0] - 1) * (b["x"].shape[1] - 1) for b in m["blocks"]) == m["cells"]
+p = hopf.point("$case", level="vcoarse")
+v = hopf.vg("$case", ubar=list(np.linspace(0.9, 1.1, 12) * p["ubar"]), level="vcoarse")
+assert v["eigenvalues"].shape == (2, 12) and v["damping"].shape == (2, 12), v["eigenvalues"].shape
+on = [c for c in v["crossings"] if c["destabilising"]]
+assert len(on) == 1 and abs(on[0]["ubar"] / p["ubar"] - 1) < 1e-4, (on, p["ubar"])
+try:
+    hopf.vg("$case", ubar="1:2", level="vcoarse")
+    raise SystemExit("ubar '1:2' accepted")
+except hopf.Error as e:
+    assert "LO:HI:N" in str(e), e
 print("api ok")
 PY
 finish

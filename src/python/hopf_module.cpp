@@ -129,6 +129,35 @@ py::dict spectrum_of(const std::string& path, double ubar, std::optional<std::st
                   py::arg("unknowns") = s.unknowns);
 }
 
+// ubar: a list of values or "LO:HI:N".
+py::dict vg(const std::string& path, py::object ubar, std::optional<std::string> level, std::optional<double> mach, int modes,
+            bool progress) {
+  const Case c = load(path, level, mach);
+  const std::vector<double> u =
+      py::isinstance<py::str>(ubar) ? parse_range(ubar.cast<std::string>(), "ubar") : ubar.cast<std::vector<double>>();
+  for (double x : u) check_value("ubar", x, positive("must be a positive number"));
+  check_value("modes", modes, at_least(1));
+  const Comm comm;
+  CoupledModel m = model_of(c, comm, false);
+  const VgDiagram d = damping_diagram(m, u, modes, progress);
+  const size_t nu = u.size(), nm = d.modes.size();
+  py::array_t<std::complex<double>> ev({nm, nu});
+  py::array_t<double> g({nm, nu}), w({nm, nu}), pitch({nm, nu});
+  for (size_t k = 0; k < nm; ++k)
+    for (size_t j = 0; j < nu; ++j) {
+      const VgSample& s = d.modes[k].samples[j];
+      ev.mutable_at(k, j) = s.lambda, g.mutable_at(k, j) = s.damping(), w.mutable_at(k, j) = s.frequency_ratio();
+      pitch.mutable_at(k, j) = s.pitch_fraction;
+    }
+  py::list crossings;
+  for (const VgCrossing& x : d.crossings)
+    crossings.append(py::dict(py::arg("mode") = x.mode + 1, py::arg("ubar") = x.ubar, py::arg("omega") = x.omega,
+                              py::arg("destabilising") = x.destabilising));
+  return py::dict(py::arg("ubar") = array(u), py::arg("eigenvalues") = ev, py::arg("damping") = g,
+                  py::arg("omega_over_omega_alpha") = w, py::arg("pitch_fraction") = pitch, py::arg("crossings") = crossings,
+                  py::arg("min_overlap") = d.min_overlap);
+}
+
 py::dict sweep(const std::string& path, std::optional<std::string> level, py::object mach) {
   Overrides o;
   o.level = level;
@@ -203,6 +232,9 @@ PYBIND11_MODULE(hopf, mod) {
   mod.def("spectrum", &spectrum_of, "eigenvalues of the coupled Jacobian at Ubar, largest real part first", py::arg("case"),
           py::arg("ubar"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("count") = 10,
           py::arg("shift") = py::none());
+  mod.def("vg", &vg, "damping diagram: the modes' eigenvalues along Ubar (a list or 'LO:HI:N'), rows = modes",
+          py::arg("case"), py::arg("ubar"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("modes") = 2,
+          py::arg("progress") = false);
   mod.def("sweep", &sweep, "the flutter boundary over a Mach list (a list or '0.5:0.95:0.05'; default the case's)",
           py::arg("case"), py::arg("level") = py::none(), py::arg("mach") = py::none());
   mod.def("march", &march, "a coupled time-marching response at Ubar: growth rate, frequency, histories", py::arg("case"),
