@@ -46,6 +46,32 @@ TEST(Structure, LiftPushesUpAndAmuMatchesFiniteDifferences) {
   EXPECT_LT((fd - S.A_mu(u)).norm(), 1e-8 * fd.norm());
 }
 
+TEST(Structure, CubicPitchSpringAndItsTangent) {
+  StructureParams p;
+  const StructureModel linear(p);
+  p.k_alpha3 = 40.0;  // hardening
+  const StructureModel cubic(p);
+  const double ubar = 1.7, CL = 0.03, CM = -0.01;
+  const Eigen::Vector4d ws(0.01, -0.02, 0.15, 0.05);
+  // the residual: the linear one plus M^-1 times the extra spring moment -K_32 k alpha^3 in the last row
+  const Eigen::Vector4d extra = cubic.residual(ws, CL, CM, ubar) - linear.residual(ws, CL, CM, ubar);
+  const Eigen::Vector4d moment = cubic.mass() * extra;
+  EXPECT_NEAR(moment[3], -cubic.stiffness(ubar)(3, 2) * 40.0 * std::pow(0.15, 3), 1e-15);
+  EXPECT_NEAR(moment.head(3).norm(), 0.0, 1e-15);
+  // the tangent against central differences of the residual
+  const Eigen::Matrix4d A = cubic.A_ss_structural(ubar, ws);
+  for (int j = 0; j < 4; ++j) {
+    const double h = 1e-6;
+    Eigen::Vector4d a = ws, b = ws;
+    a[j] += h, b[j] -= h;
+    const Eigen::Vector4d fd = (cubic.residual(a, CL, CM, ubar) - cubic.residual(b, CL, CM, ubar)) / (2 * h);
+    EXPECT_LT((fd - A.col(j)).norm(), 1e-8) << "column " << j;
+  }
+  // about alpha = 0 nothing changes: the Hopf point does not see the cubic spring
+  EXPECT_EQ(cubic.A_ss_structural(ubar, Eigen::Vector4d::Zero()), linear.A_ss_structural(ubar));
+  EXPECT_EQ(linear.A_ss_structural(ubar, ws), linear.A_ss_structural(ubar));
+}
+
 TEST(GridMotion, PitchRaisesTheLeadingEdgeAndSpeedsAreTheTimeDerivative) {
   const auto g = coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), 8);
   const double xea = 0.4, yea = 0.0;

@@ -64,7 +64,9 @@ int run_march(const Options& o, const Comm& comm) {
                       {"reason", o.bracket ? br.reason : (last.run.ok ? last.fit.reason : last.run.reason)},
                       {"steady_wall_s", m.steady.wall_s}, {"wall_s", wall_s}};
   const nlohmann::json lj = response_json(last);  // the (last) response's figures at the top level too
-  for (const char* k : {"growth_rate", "frequency", "growth_rate_peaks", "frequency_peaks"}) j[k] = lj[k];
+  for (const char* k : {"growth_rate", "frequency", "growth_rate_peaks", "frequency_peaks", "pitch_amplitude_deg",
+                        "plunge_amplitude", "amplitude_change_per_cycle", "settling"})
+    j[k] = lj[k];
   if (o.bracket) {
     nlohmann::json list = nlohmann::json::array();
     for (const Response& r : runs) list.push_back(response_json(r));

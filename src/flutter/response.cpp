@@ -36,14 +36,24 @@ Response respond(CoupledModel& m, const MarchParams& mp, double ubar, int per_cy
                                    step, s.t, s.alpha, s.h, s.CL, s.inner, s.drop, el);
                        std::fflush(stdout);
                      });
-  if (!r.run.ok) return r;
+  if (!r.run.ok) {
+    r.settled.state = "diverged";
+    return r;
+  }
   r.fit = fit_march(r.run, mp, mp.dt * per_cycle);
+  std::vector<std::vector<double>> ch(2);
+  for (const MarchSample& s : r.run.history) ch[0].push_back(s.alpha), ch[1].push_back(s.h);
+  r.settled = settling(ch, mp.dt, r.fit.ok && r.fit.frequency > 0 ? 2 * M_PI / r.fit.frequency : mp.dt * per_cycle);
   if (say)
     std::printf("  response at Ubar = %.6g: growth rate %+.5e, frequency %.6f (%d modes; peaks: %+.5e, %.6f, %d), %s; "
                 "%lld inner iterations (%.2f per step), %.1f s\n",
                 ubar, r.fit.growth_rate, r.fit.frequency, r.fit.modes, r.fit.growth_rate_peaks, r.fit.frequency_peaks,
                 r.fit.peaks, r.fit.ok ? (r.fit.growth_rate < 0 ? "decays" : "grows") : r.fit.reason.c_str(),
                 r.run.inner_iterations, double(r.run.inner_iterations) / std::max(1, steps), r.run.wall_s);
+  if (say && r.settled.ok)
+    std::printf("  last cycle: pitch amplitude %.5g deg, plunge %.5g, %+.3f%% per cycle: %s\n",
+                r.settled.pitch_amplitude * 180 / M_PI, r.settled.plunge_amplitude, 100 * r.settled.change_per_cycle,
+                r.settled.state.c_str());
   return r;
 }
 

@@ -16,6 +16,7 @@ struct Response {
   double ubar = 0;
   MarchResult run;  // the pitch / plunge / load history
   ResponseFit fit;  // growth rate and frequency (fit_march)
+  Settling settled; // the last two cycles' amplitudes (limit cycles); state "diverged" when the march failed
   bool ok() const { return run.ok && fit.ok; }
   bool decays() const { return fit.growth_rate < 0; }
 };

@@ -105,4 +105,22 @@ ResponseFit fit_response(const std::vector<std::vector<double>>& channels, doubl
   return f;
 }
 
+Settling settling(const std::vector<std::vector<double>>& channels, double dt, double period, double settle_tol) {
+  Settling s;
+  const size_t n = channels.empty() ? 0 : channels[0].size();
+  const size_t per = size_t(std::lround(period / dt));
+  if (channels.size() < 2 || per < 2 || n < 2 * per + 1) return s;
+  auto half_range = [&](const std::vector<double>& c, size_t from, size_t to) {
+    const auto [lo, hi] = std::minmax_element(c.begin() + long(from), c.begin() + long(to));
+    return 0.5 * (*hi - *lo);
+  };
+  const double last = half_range(channels[0], n - per, n), before = half_range(channels[0], n - 2 * per, n - per);
+  s.ok = before > 0;
+  s.pitch_amplitude = last;
+  s.plunge_amplitude = half_range(channels[1], n - per, n);
+  s.change_per_cycle = before > 0 ? last / before - 1 : 0;
+  s.state = std::abs(s.change_per_cycle) < settle_tol ? "settled" : s.change_per_cycle > 0 ? "growing" : "decaying";
+  return s;
+}
+
 }  // namespace hopf

@@ -22,6 +22,17 @@ struct ResponseFit {
   double t_from = 0, t_to = 0;            // the fit window
 };
 
+// The amplitude at the end of a response, for limit cycles: half the peak-to-peak range of each channel
+// over the last cycle and over the one before; state "settled" when the pitch amplitude changed by less
+// than settle_tol (relative) from one to the other, else "growing" or "decaying".
+struct Settling {
+  bool ok = false;  // two full cycles in the history
+  double pitch_amplitude = 0, plunge_amplitude = 0;  // last cycle (channel 0, 1)
+  double change_per_cycle = 0;                        // pitch: last / previous - 1
+  std::string state;                                  // settled, growing, decaying
+};
+Settling settling(const std::vector<std::vector<double>>& channels, double dt, double period, double settle_tol = 0.01);
+
 // channels[c][k] sampled at t0 + k dt (all the same length); the window starts at t_from;
 // period: about one cycle (sets the thinning).
 ResponseFit fit_response(const std::vector<std::vector<double>>& channels, double dt, double t0, double t_from,

@@ -44,7 +44,6 @@ MarchResult time_march(Euler& E, const StructureModel& S, const std::vector<Bloc
   move(ws);
   res.history.push_back(sample(0.0, ws, loads(wf, ws), 0, 0.0));
   if (monitor) monitor(0, res.history.back());
-  const Eigen::Matrix4d Ass = S.A_ss_structural(ubar);
   std::vector<double> D;
   for (int step = 1; step <= steps; ++step) {
     const bool bdf2 = step > 1;
@@ -52,7 +51,6 @@ MarchResult time_march(Euler& E, const StructureModel& S, const std::vector<Bloc
     const Eigen::VectorXd src = (a1 * wn + a2 * wm) / p.dt;  // R* = R - a0 w / dt - src
     const Eigen::Vector4d srcs = (a1 * wsn + a2 * wsm) / p.dt;
     if (bdf2) w = 2.0 * wn - wm, ws = 2.0 * wsn - wsm;  // predictor: linear extrapolation
-    const Eigen::Matrix4d Ms = a0 / p.dt * Eigen::Matrix4d::Identity() - Ass;
     double rf0 = 0, rs0 = 0, rf = 0, drop = 0;
     StepControl damping{1.0, 0.25, 1.0, 1.0, 1e-6};  // the pseudo-CFL's, per real step
     Loads L;
@@ -98,6 +96,7 @@ MarchResult time_march(Euler& E, const StructureModel& S, const std::vector<Bloc
       // structure: eq. (8) with the new loads, solved for w_s (rank 0 owns it)
       L = loads(wf, ws);
       const Eigen::Vector4d Rs = S.residual(ws, L.CL, L.CM, ubar) - a0 / p.dt * ws - srcs;
+      const Eigen::Matrix4d Ms = a0 / p.dt * Eigen::Matrix4d::Identity() - S.A_ss_structural(ubar, ws);  // Newton on eq. (8)
       ws += Ms.partialPivLu().solve(Rs);
       std::vector<double> b(ws.data(), ws.data() + 4);
       comm.broadcast(b);

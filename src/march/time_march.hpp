@@ -7,7 +7,8 @@
 //   1. the grid follows the structure (eq. 9-10: positions and speeds from w_s);
 //   2. fluid: (a0/dt + 1/dtau_i - A_ff) dw_f = R*_f, exact A_ff (Newton-Krylov), BILU(0) of the
 //      modified-order matrix preconditioning (the steady solver's system, implicit.hpp);
-//   3. structure: the loads of the new w_f, then (a0/dt - A_ss) dw_s = R*_s (eq. 8 is linear in w_s).
+//   3. structure: the loads of the new w_f, then (a0/dt - A_ss(w_s)) dw_s = R*_s, a Newton step on eq. (8)
+//      (exact in one step when eq. 8 is linear; the cubic pitch spring of structure.k_alpha3 is not).
 // The coupling is thus converged by the inner iterations (strongly coupled, partitioned). Grid
 // motion is rigid, so cell areas do not change and the geometric conservation law holds exactly.
 #include <Eigen/Dense>

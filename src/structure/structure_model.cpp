@@ -30,10 +30,18 @@ Eigen::Matrix4d StructureModel::dstiffness_dubar(double ubar) const {
 
 Eigen::Vector4d StructureModel::residual(const Eigen::Vector4d& ws, double CL, double CM, double ubar) const {
   Eigen::Vector4d f(0.0, 2.0 * CL / (p_.mu_s * M_PI), 0.0, 4.0 * CM / (p_.mu_s * M_PI));
-  return mass().lu().solve(f - stiffness(ubar) * ws);
+  const Eigen::Matrix4d K = stiffness(ubar);
+  if (p_.k_alpha3 != 0) f[3] -= K(3, 2) * p_.k_alpha3 * std::pow(ws[kAlpha], 3);  // the cubic spring moment
+  return mass().lu().solve(f - K * ws);
 }
 
 Eigen::Matrix4d StructureModel::A_ss_structural(double ubar) const { return -mass().lu().solve(stiffness(ubar)); }
+
+Eigen::Matrix4d StructureModel::A_ss_structural(double ubar, const Eigen::Vector4d& ws) const {
+  Eigen::Matrix4d K = stiffness(ubar);
+  K(3, 2) *= 1.0 + 3.0 * p_.k_alpha3 * ws[kAlpha] * ws[kAlpha];  // d/d alpha (alpha + k alpha^3)
+  return -mass().lu().solve(K);
+}
 
 Eigen::Matrix4d StructureModel::A_mu(double ubar) const { return -mass().lu().solve(dstiffness_dubar(ubar)); }
 

@@ -11,6 +11,7 @@ struct StructureParams {
   double omega_r = 0.343; // plunge / pitch natural frequency ratio
   double x_ea = 0.4;      // elastic axis, chords from the leading edge
   double y_ea = 0.0;
+  double k_alpha3 = 0.0;  // cubic pitch stiffness: spring moment K_alpha (alpha + k_alpha3 alpha^3), alpha in rad
 };
 
 template <class V>
@@ -22,6 +23,8 @@ void visit_keys(StructureParams& p, V& v) {  // [structure]
   v.real("omega_r", p.omega_r, "plunge / pitch natural frequency ratio", positive("the frequency ratio must be positive"));
   v.real("x_ea", p.x_ea, "elastic axis, chords from the leading edge", open(-10, 10));
   v.real("y_ea", p.y_ea, "elastic axis height, chords", open(-10, 10));
+  v.real("k_alpha3", p.k_alpha3, "cubic pitch stiffness: moment K_alpha (alpha + k_alpha3 alpha^3), alpha in radians; > 0 hardening",
+         open(-1e9, 1e9, "must be a finite number"));
 }
 
 void check(const StructureParams& p);  // the ranges, and r_alpha^2 > x_alpha^2
