@@ -73,8 +73,8 @@ std::vector<ComplexEigenpair> eigenpairs_near(const Eigen::SparseMatrix<double>&
                                               const Eigen::VectorXcd& start, int krylov, int restarts, double tol,
                                               int* passes) {
   const Eigen::Index n = A.rows();
-  const int m = int(std::min<Eigen::Index>(krylov, n - 1));
-  nev = std::min(nev, m - 2);
+  const int m = int(std::min<Eigen::Index>(krylov, n));  // m = n: the whole space (exact in one pass)
+  nev = std::min(nev, m);
   const Complex sigma = op.sigma();
   const Eigen::SparseMatrix<Complex> Ac = A.cast<Complex>();
   std::vector<ComplexEigenpair> out;
@@ -92,7 +92,7 @@ std::vector<ComplexEigenpair> eigenpairs_near(const Eigen::SparseMatrix<double>&
   // Krylov-Schur (Stewart 2001): OP V_m = V_m H_m + v_{m+1} b^T with OP = (A - sigma I)^-1. Each pass
   // extends the space to m vectors, brings H_m to Schur form Q T Q^H with the largest |theta| first,
   // and keeps the leading `keep` Schur vectors: V_keep = V_m Q_keep, H = [T_keep; b^T Q_keep].
-  const int keep = std::min(m - 2, std::max(nev + 2, m / 2));
+  const int keep = std::max(1, std::min(m - 1, std::max(nev + 2, m / 2)));
   Eigen::MatrixXcd V(n, m + 1), H = Eigen::MatrixXcd::Zero(m + 1, m);
   V.col(0) = v0.normalized();
   int p = 0;  // vectors kept from the last pass

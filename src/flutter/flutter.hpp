@@ -7,6 +7,8 @@
 //   sweep.hpp     the flutter boundary over a Mach list (continuation, step control, check_lowest)
 //   response.hpp  time-marching responses, the bracket search on Ubar, the boundary check
 //   vg.hpp        damping diagrams: the aeroelastic modes followed along Ubar
+//   criticality.hpp  the first Lyapunov coefficient: super- or subcritical, limit-cycle amplitudes
+#include "src/flutter/criticality.hpp"
 #include "src/flutter/model.hpp"
 #include "src/flutter/point.hpp"
 #include "src/flutter/response.hpp"

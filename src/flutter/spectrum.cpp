@@ -25,6 +25,19 @@ std::vector<Eigenvalue> share(const Comm& comm, std::vector<double> flat) {
 
 }  // namespace
 
+Eigen::SparseMatrix<double> coupled_jacobian(CoupledModel& m, double ubar) {
+  const int n = 4 * m.cells() + 4;
+  const std::vector<Triplet> t = m.problem->triplets(ubar, true);
+  Eigen::SparseMatrix<double> A;
+  if (!m.comm().root()) return A;
+  std::vector<Eigen::Triplet<double>> et;
+  et.reserve(t.size());
+  for (const Triplet& e : t) et.emplace_back(e.row, e.col, e.value);
+  A.resize(n, n);
+  A.setFromTriplets(et.begin(), et.end());  // duplicates summed
+  return A;
+}
+
 std::vector<Eigenvalue> eigen_near(CoupledModel& m, double ubar, double shift, int nev) {
   const int n = 4 * m.cells() + 4;
   const std::vector<Triplet> t = m.problem->triplets(ubar, true);

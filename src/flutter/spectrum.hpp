@@ -6,11 +6,17 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Sparse>
+
 #include "src/flutter/model.hpp"
 
 namespace hopf {
 
 using Eigenvalue = std::pair<double, double>;  // (real, imaginary part)
+
+// The exact coupled A(ubar) in global layout (4 per cell by global cell id, then the structure) on
+// rank 0; empty elsewhere. Collective.
+Eigen::SparseMatrix<double> coupled_jacobian(CoupledModel& m, double ubar);
 
 // The eigenvalues nearest i shift, one of each conjugate pair (imaginary part >= 0), on every rank.
 // Throws hopf::Error when Arnoldi does not converge. Collective.

@@ -11,6 +11,7 @@
 
 #include "blocks/error.hpp"
 #include "src/flutter/arnoldi.hpp"
+#include "src/flutter/spectrum.hpp"
 #include "src/structure/structure_model.hpp"
 
 namespace hopf {
@@ -23,20 +24,6 @@ struct Eigenpair {
   Complex lambda;
   Eigen::VectorXcd v;  // unit 2-norm, global layout (4 per cell, then the structure)
 };
-
-// The exact coupled A(ubar) in global layout on rank 0 (empty elsewhere). Collective.
-SparseA assemble(CoupledModel& m, double ubar) {
-  const int n = 4 * m.cells() + 4;
-  const std::vector<Triplet> t = m.problem->triplets(ubar, true);
-  SparseA A;
-  if (!m.comm().root()) return A;
-  std::vector<Eigen::Triplet<double>> et;
-  et.reserve(t.size());
-  for (const Triplet& e : t) et.emplace_back(e.row, e.col, e.value);
-  A.resize(n, n);
-  A.setFromTriplets(et.begin(), et.end());  // duplicates summed
-  return A;
-}
 
 // The eigenpairs of A nearest op's shift (rank 0), from the start vector when given.
 std::vector<Eigenpair> pairs_near(const SparseA& A, const ShiftInvert& op, int nev, const Eigen::VectorXcd& start, int krylov) {
@@ -189,7 +176,7 @@ VgDiagram damping_diagram(CoupledModel& m, const std::vector<double>& ubar, int 
   std::vector<Complex> before;   // rank 0: each mode's eigenvalue one Ubar earlier (for the prediction)
   std::vector<ModeSolver> solvers(static_cast<size_t>(modes));
   for (size_t j = 0; j < ubar.size(); ++j) {
-    const SparseA A = assemble(m, ubar[j]);
+    const SparseA A = coupled_jacobian(m, ubar[j]);
     std::vector<double> flat;  // per mode: re, im, overlap, pitch fraction
     std::string err;
     if (m.comm().root()) {
