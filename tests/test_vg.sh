@@ -43,6 +43,21 @@ done
 run sweep "$case" --level coarse --mach 0.5 --vg 0.9:1.1:5 --out "$work/sweep" && ok || bad "sweep --vg failed"
 [ "$(wc -l <"$work/sweep/vg_M0.5000.csv")" -eq 11 ] && ok || bad "sweep --vg: vg_M0.5000.csv should hold 5 Ubar x 2 modes"
 
+# the first Lyapunov coefficient: the cubic pitch spring's share of l1 does not depend on the difference
+# step (the aerodynamic part does: docs/validation.md s10)
+for k in 0 20; do for h in 0.01 0.001; do
+  sed "s/^mu_s = 10.0 .*/mu_s = 10.0\nk_alpha3 = $k/; s/^residual_drop = 8.0 .*/residual_drop = 8.0\nlyapunov_step = $h/" "$case" >"$work/k$k.h$h.toml"
+  run point "$work/k$k.h$h.toml" --level coarse --out "$work/l1_${k}_${h}" --overwrite || bad "hopf point k_alpha3 $k step $h failed"
+  cp "$work/l1_${k}_${h}/summary.json" "$work/l1.k$k.h$h.json"
+done; done
+py "
+import json, sys
+l = {(k, h): json.load(open('$work/l1.k%s.h%s.json' % (k, h)))['lyapunov_l1'] for k in ('0', '20') for h in ('0.01', '0.001')}
+d1, d2 = l[('20', '0.01')] - l[('0', '0.01')], l[('20', '0.001')] - l[('0', '0.001')]
+print('  cubic spring share of l1: %.6e (step 1e-2), %.6e (step 1e-3)' % (d1, d2))
+if not (d1 < 0 and abs(d1 - d2) < 1e-3 * abs(d1)): sys.exit('the cubic share depends on the step')
+" && ok || bad "l1: cubic spring share"
+
 for args in "--ubar 1.5:1.5:3" "--ubar 1.5:1.8" "--ubar -1:2:3" "--ubar 1:2:1" "--ubar 1:nan:4" "--ubar 1.5:1.8:4 --modes 0"; do
   "$mpiexec" -n 1 "$hopf" vg "$case" --level vcoarse $args --out "$work/bad" >"$work/bad.log" 2>&1
   rc=$?

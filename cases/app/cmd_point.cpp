@@ -23,6 +23,8 @@ int run_point(const Options& o, const Comm& comm) {
   const HopfPoint pt = solve_point(m);
   const HopfState& st = pt.state;
   const HopfResult& r = pt.newton;
+  Criticality cr;
+  if (r.converged) cr = criticality(m, st.mu, st.omega);
   const double wall_s = seconds_since(t0);
   const nlohmann::json figures = run_figures(comm, wall_s);
   const std::vector<double> g1 = m.gather(st.P1), g2 = m.gather(st.P2);  // the mode, global order
@@ -50,11 +52,21 @@ int run_point(const Options& o, const Comm& comm) {
               {"power_eigenvalue", {pt.power.re, pt.power.im}}, {"structural_mode", ps},
               {"steady_wall_s", m.steady.wall_s}, {"hopf_wall_s", r.wall_s}, {"power_wall_s", pt.power_wall_s},
               {"problem_wall_s", m.problem_wall_s}, {"hopf_total_wall_s", m.problem_wall_s + pt.power_wall_s + r.wall_s},
-              {"hopf_attempts", r.attempts}, {"wall_s", wall_s}, {"machine", figures}});
+              {"hopf_attempts", r.attempts}, {"lyapunov_l1", cr.lyapunov.l1}, {"criticality", cr.lyapunov.criticality},
+              {"dreal_dubar", cr.lyapunov.dlambda_dubar.real()}, {"dimag_dubar", cr.lyapunov.dlambda_dubar.imag()},
+              {"lco_pitch_amplitude_coefficient", cr.pitch_amplitude_coefficient},
+              {"lco_plunge_amplitude_coefficient", cr.plunge_amplitude_coefficient}, {"lyapunov_wall_s", cr.wall_s},
+              {"lyapunov_step", c.hopf.lyapunov_step},
+              {"wall_s", wall_s}, {"machine", figures}});
   std::printf("hopf point: %s after %d Newton steps (|R_A| %.3e -> %.3e), Ubar = %.8f, omega = %.8f "
               "(omega/omega_alpha = %.5f); steady %.1f s, Hopf %.1f s\n  wrote %s/summary.json, newton.csv, mode.h5, mode.xdmf\n",
               r.reason.c_str(), r.iterations, r.residual_initial, r.residual_final, st.mu, st.omega,
               pt.omega_over_omega_alpha(), m.steady.wall_s, r.wall_s, o.out.c_str());
+  if (r.converged)
+    std::printf("  first Lyapunov coefficient l1 = %.6e: %s; d Re(lambda) / d Ubar = %.6e; limit cycle: pitch amplitude "
+                "%.4g deg x sqrt(|Ubar - Ubar*|) (%.1f s)\n",
+                cr.lyapunov.l1, cr.lyapunov.criticality.c_str(), cr.lyapunov.dlambda_dubar.real(),
+                cr.pitch_amplitude_coefficient * 180 / M_PI, cr.wall_s);
   return r.converged ? 0 : 1;
 }
 

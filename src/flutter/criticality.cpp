@@ -20,8 +20,9 @@ class AirfoilNonlinearity : public HopfNonlinearity {
     y.tail(4) = m_.problem->structure().A_mu(ubar_).cast<std::complex<double>>() * x.tail(4);
     return y;
   }
-  // The state's own scale: steps of 1e-3 in the conserved variables (free stream density 1) and radians.
-  double step() const override { return 1e-3; }
+  // hopf.lyapunov_step along directions of unit max-norm: the conserved variables (free-stream density 1)
+  // and the structure (radians, chords) alike.
+  double step() const override { return m_.params.hopf.lyapunov_step; }
   std::vector<Eigen::VectorXd> residual_along(const Eigen::VectorXd& v, const std::vector<double>& t) override {
     Euler& E = *m_.euler;
     const int nc = m_.cells();

@@ -32,6 +32,7 @@ struct HopfParams {
   double power_tolerance = 1e-5;  // relative residual of each inverse power solve
   bool omit_upper = false;        // Fig. 3 experiment: drop + omega I from the left-hand side
   bool omit_lower = false;        // ... drop - omega I
+  double lyapunov_step = 1e-3;    // difference step of l1's second and third derivatives (state units, radians)
 };
 
 template <class V>
@@ -52,6 +53,9 @@ void visit_keys(HopfParams& p, V& v) {  // [hopf]
   v.real("power_tolerance", p.power_tolerance, "relative residual of each inverse power solve", open(0, 1), kNoFingerprint);
   v.boolean("omit_upper", p.omit_upper, "Fig. 3 experiment: drop + omega I from the left-hand side");
   v.boolean("omit_lower", p.omit_lower, "Fig. 3 experiment: drop - omega I from the left-hand side");
+  v.real("lyapunov_step", p.lyapunov_step,
+         "difference step of the first Lyapunov coefficient's 2nd/3rd derivatives (state units, radians; docs/validation.md s10)",
+         half_open(0, 0.1), kNoFingerprint);
 }
 
 void check(const HopfParams& p);
