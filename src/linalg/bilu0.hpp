@@ -12,6 +12,12 @@
 
 namespace hopf {
 
+// Thrown by the factorisation when a pivot block is singular: the local row where it happened.
+struct SingularPivot : std::runtime_error {
+  explicit SingularPivot(int r) : std::runtime_error("BILU0: singular pivot block at local row " + std::to_string(r)), row(r) {}
+  int row;
+};
+
 template <int B>
 class BILU0 {
  public:
@@ -51,7 +57,7 @@ class BILU0 {
       const Block d = val_[diag_[i]];
       Eigen::FullPivLU<Block> lu(d);
       if (!lu.isInvertible())
-        throw std::runtime_error("BILU0: singular pivot block at local row " + std::to_string(i));
+        throw SingularPivot(i);
       val_[diag_[i]] = lu.inverse();
     }
   }

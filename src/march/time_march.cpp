@@ -83,10 +83,13 @@ MarchResult time_march(Euler& E, const StructureModel& S, const std::vector<Bloc
       for (double& d : D) d = a0 / p.dt + 1.0 / d;
       const KrylovResult kr = sys.solve(E, wf, D, r, dw);
       res.linear_iterations += kr.iterations;
+      const bool singular = kr.reason.rfind("breakdown: BILU(0)", 0) == 0;  // retried at a smaller pseudo-CFL
       E.scatter(Eigen::VectorXd(w + dw).data(), R);
-      if (!physical(E, R)) {
+      if (singular || !physical(E, R)) {
         if (!damping.reject(damping.scale)) {
-          res.reason = "no admissible inner update at real step " + std::to_string(step);
+          res.reason = "no admissible inner update at real step " + std::to_string(step) + ", t = " +
+                       std::to_string(step * p.dt) + " (|R*| " + std::to_string(rf) + "): " +
+                       (singular ? kr.reason.substr(11) : "state not physical at " + first_bad_cell(E, R, true));
           break;
         }
         continue;

@@ -3,6 +3,9 @@
 #include "src/linalg/bilu0.hpp"
 #include "src/linalg/operator.hpp"
 
+#include <cstdio>
+#include <memory>
+
 namespace hopf {
 
 ImplicitSystem::ImplicitSystem(const Euler& E, const SteadyParams& p)
@@ -30,7 +33,32 @@ KrylovResult ImplicitSystem::solve(const Euler& E, Field& w, const std::vector<d
   E.fill_halo(w);
   E.jacobian_modified(w, M_);
   negate_add_diagonal(M_, D);
-  BILU0<4> ilu(M_);
+  std::unique_ptr<BILU0<4>> ilu;
+  int bad_row = -1;
+  try {
+    ilu = std::make_unique<BILU0<4>>(M_);
+  } catch (const SingularPivot& e) {
+    bad_row = e.row;
+  }
+  if (E.comm().any(bad_row >= 0)) {  // every rank returns the same failure, naming the cell
+    std::vector<double> mine{1e300, 0, 0, 0, 0};
+    if (bad_row >= 0) {
+      const auto [blk, i, j] = E.cell_block_ij(bad_row);
+      mine = {double(E.cell_global()[bad_row]), double(E.comm().rank()), double(blk), double(i), double(j)};
+    }
+    const std::vector<double> all = E.comm().gather_all(mine);
+    size_t k = 0;
+    for (size_t m = 0; m < all.size(); m += 5)
+      if (all[m] < all[k]) k = m;
+    char where[160];
+    std::snprintf(where, sizeof where, "rank %d, block %d, cell (%d, %d)", int(all[k + 1]), int(all[k + 2]), int(all[k + 3]),
+                  int(all[k + 4]));
+    KrylovResult r;
+    r.reason = std::string("breakdown: BILU(0) pivot block singular at ") + where;
+    r.true_residual = 1;
+    x.setZero(b.size());
+    return r;
+  }
   if (newton_krylov_) {
     E.fill_halo(w);
     E.jacobian_exact(w, A_);
@@ -39,7 +67,7 @@ KrylovResult ImplicitSystem::solve(const Euler& E, Field& w, const std::vector<d
   MatrixOperator<4> op(newton_krylov_ ? A_ : M_, E.halo(), E.cell_slot(), E.make_field());
   auto prec = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) {
     z.resize(r.size());
-    ilu.apply(r.data(), z.data());
+    ilu->apply(r.data(), z.data());
   };
   x.setZero(b.size());
   return krylov_solve(op, prec, b, x, kp_, E.comm());

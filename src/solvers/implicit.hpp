@@ -15,7 +15,9 @@ namespace hopf {
 class ImplicitSystem {
  public:
   ImplicitSystem(const Euler& E, const SteadyParams& p);
-  // Assembles the matrices at w (and the grid E holds), then solves from x = 0. Collective.
+  // Assembles the matrices at w (and the grid E holds), then solves from x = 0. A singular BILU(0) pivot
+  // block on any rank gives x = 0 and reason "breakdown: BILU(0) pivot block singular at rank R, block B,
+  // cell (i, j)" on every rank (the caller retries at a smaller time step). Collective.
   KrylovResult solve(const Euler& E, Field& w, const std::vector<double>& D, const Eigen::VectorXd& b,
                      Eigen::VectorXd& x);
   void set_tolerance(double rtol) { kp_.rtol = rtol; }

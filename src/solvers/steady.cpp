@@ -156,16 +156,18 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
     E.gather(w, wv.data());
     wv += x;
     E.scatter(wv.data(), wnew);
-    const bool admissible = physical(E, wnew);
+    const bool singular = kr.reason.rfind("breakdown: BILU(0)", 0) == 0;
+    const bool admissible = !singular && physical(E, wnew);
     double rnew = admissible ? residual_norm(E, wnew, R, extended) : NAN;
     if (!std::isfinite(rnew)) {
       // say why, for the progress line of the step that is finally taken
       const std::string krylov = kr.reason.rfind("breakdown", 0) == 0 ? "Krylov " + kr.reason + "; " : "";
-      retry_reason = krylov + (admissible ? "residual not finite at " + first_bad_cell(E, R, false)
-                                          : "update not admissible at " + first_bad_cell(E, wnew, true));
+      retry_reason = singular ? kr.reason.substr(11)
+                              : krylov + (admissible ? "residual not finite at " + first_bad_cell(E, R, false)
+                                                     : "update not admissible at " + first_bad_cell(E, wnew, true));
       ++retries;
       if (!damping.reject(cfl)) {  // the next try would be below CFL 0.01: give up
-        std::string where = first_bad_cell(E, R, false);  // the residual first: it is where a NaN starts
+        std::string where = singular ? kr.reason.substr(11) : first_bad_cell(E, R, false);  // the residual first: a NaN starts there
         if (where.empty()) where = first_bad_cell(E, wnew, true);
         res.reason = "no admissible step even at CFL 0.01 (step " + std::to_string(step) + ", |R| " +
                      std::to_string(rnorm) + "): " + where;
