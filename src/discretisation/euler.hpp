@@ -24,6 +24,7 @@ struct FlowConfig {
   // the quarter chord, with the Prandtl-Glauert factor of Usab & Murman (1983). Off by default.
   bool farfield_vortex = false;
   double vortex_x = 0.25, vortex_y = 0.0;
+  double contact_band = 0.0;  // Osher's contact path blended over |q*| < band a (0: switched; osher.hpp)
 };
 
 // A test hook for fault handling: from the call-th residual on, a NaN in rank `rank`'s first cell, or

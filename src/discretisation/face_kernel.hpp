@@ -56,7 +56,7 @@ Cons<T> Euler::face_flux(const Face& f, const std::array<Cons<T>, 4>& w) const {
   // slip wall: the state beyond it is the mirror of the interior face state
   if (f.type == kWallGhostLeft) L = wall_mirror(R, f.nx, f.ny, f.wn);
   if (f.type == kWallGhostRight) R = wall_mirror(L, f.nx, f.ny, f.wn);
-  Cons<T> F = osher_flux(L, R, f.nx, f.ny, f.wn, cfg_.gamma);
+  Cons<T> F = osher_flux(L, R, f.nx, f.ny, f.wn, cfg_.gamma, cfg_.contact_band);
   for (auto& x : F) x *= f.S;
   return F;
 }

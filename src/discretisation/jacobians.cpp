@@ -128,7 +128,7 @@ void Euler::jacobian_modified(const Field& w, BlockMatrix<4>& A) const {
       if (f.kind[1] == kFar) qL = farfield_state(qR, face_inf_[f.bface], nx, ny, wn, g);
       else qR = farfield_state(qL, face_inf_[f.bface], nx, ny, wn, g);
     }
-    const Cons<D8> F = osher_flux(qL, qR, f.nx, f.ny, f.wn, g);
+    const Cons<D8> F = osher_flux(qL, qR, f.nx, f.ny, f.wn, g, cfg_.contact_band);
     BlockMatrix<4>::Block DL, DR;
     for (int a = 0; a < 4; ++a)
       for (int c = 0; c < 4; ++c) DL(a, c) = F[a].d[c] * f.S, DR(a, c) = F[a].d[4 + c] * f.S;

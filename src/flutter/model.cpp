@@ -15,6 +15,7 @@ FlowConfig flow_config(const FlowParams& flow, const SteadyParams& scheme) {
   f.inf = freestream(flow.mach, flow.alpha_deg * M_PI / 180.0, flow.gamma);
   f.muscl.kappa = scheme.muscl_kappa;
   f.muscl.limiter_k = scheme.limiter_k;
+  f.contact_band = scheme.contact_band;
   f.farfield_vortex = flow.farfield_vortex;
   return f;
 }

@@ -25,9 +25,13 @@ void add(std::array<T, 4>& f, const std::array<T, 4>& a, const std::array<T, 4>&
 }  // namespace osher_detail
 
 // Flux through a face per unit length (multiply by the face length): mass, x-momentum,
-// y-momentum, energy. L is on the side n points away from.
+// y-momentum, energy. L is on the side n points away from. contact_band > 0: the contact path's
+// upwinding on the sign of q* is blended over |q*| < contact_band (aL + aR) / 2 by a C1 cubic step
+// instead of switched (an experiment: the switch makes the flux C1 but not C2 where q* = 0 at rest;
+// docs/validation.md s10); 0, the default, is the switch.
 template <class T>
-Cons<T> osher_flux(const Prim<T>& L, const Prim<T>& R, double nx, double ny, double wn, double g) {
+Cons<T> osher_flux(const Prim<T>& L, const Prim<T>& R, double nx, double ny, double wn, double g,
+                   double contact_band = 0.0) {
   using namespace osher_detail;
   using std::pow;
   using std::sqrt;
@@ -61,7 +65,13 @@ Cons<T> osher_flux(const Prim<T>& L, const Prim<T>& R, double nx, double ny, dou
     else add(f, f13, fs);
   }
   // path 2, eigenvalue q* (contact)
-  if (qs < 0.0) add(f, f23, f13);
+  if (contact_band > 0.0) {
+    const T x = qs / (0.5 * contact_band * (aL + aR));  // weight of the path: 1 for q* < -band, 0 above +band
+    const T w = x >= 1.0 ? T(0.0) : x <= -1.0 ? T(1.0) : 0.5 - 0.75 * x + 0.25 * x * x * x;
+    for (int k = 0; k < 4; ++k) f[k] += w * (f23[k] - f13[k]);
+  } else if (qs < 0.0) {
+    add(f, f23, f13);
+  }
   // path 3, eigenvalue q + a
   const T l3a = qs + a23, l3b = qR + aR;
   if (l3a <= 0.0 && l3b <= 0.0) add(f, fR, f23);

@@ -15,6 +15,7 @@ struct SteadyParams {
   int max_linear_iterations = 200;
   double muscl_kappa = 1.0 / 3.0; // 1/3 (third-order upwind-biased, the default: README) or 0 (Fromm)
   double limiter_k = 5.0;         // Van Albada eps = (limiter_k h)^3 q_ref^2 per face; 0: fixed eps 1e-6
+  double contact_band = 0.0;      // Osher's contact path blended over |q*| < band a; 0: switched (experiment)
   int first_order_steps = 0;      // steps with first-order fluxes before MUSCL is switched on
   bool newton_krylov = true;      // Krylov on the exact Jacobian, Abar only in the preconditioner
   bool polish = false;            // once converged, go on while a step still halves |R| (to round-off),
@@ -33,6 +34,9 @@ void visit_keys(SteadyParams& p, V& v) {  // [solver]
   v.integer("max_linear_iterations", p.max_linear_iterations, "Krylov iterations per solve at most", at_least(1));
   v.real("muscl_kappa", p.muscl_kappa, "MUSCL kappa: 1/3 third-order upwind-biased, 0 Fromm", closed(-1, 1));
   v.real("limiter_k", p.limiter_k, "Van Albada eps = (limiter_k h)^3 q_ref^2 per face; 0: fixed eps 1e-6", closed(0, 100));
+  v.real("contact_band", p.contact_band,
+         "experiment: Osher's contact path blended over |q*| < band a instead of switched; 0: switched (docs/validation.md s10)",
+         closed(0, 0.5));
   v.integer("first_order_steps", p.first_order_steps, "steps with first-order fluxes before MUSCL", at_least(0, "must not be negative"));
   v.boolean("newton_krylov", p.newton_krylov, "Krylov on the exact Jacobian, the modified-order one preconditioning");
 }
