@@ -76,6 +76,45 @@ TEST(Osher, ConservativeAntisymmetryAndUpwinding) {
   for (int k = 0; k < 4; ++k) EXPECT_NEAR(F[k], P[k], 1e-13);
 }
 
+TEST(Osher, ContactBandBlendsOnlyNearZeroContactSpeed) {
+  // solver.contact_band: consistent and conservative for any band; equal to the switched flux where
+  // |q*| is above the band; C2 through q* = 0 (the second difference of the flux in the normal velocity
+  // is smooth there, while the switched flux's jumps)
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-1.5, 1.5), Pd(0.3, 2.0);
+  int outside = 0;
+  for (int n = 0; n < 200; ++n) {
+    const Prim<double> L{Pd(rng), U(rng), U(rng), Pd(rng)}, R{Pd(rng), U(rng), U(rng), Pd(rng)};
+    const double ang = U(rng) * 2, nx = std::cos(ang), ny = std::sin(ang), wn = 0.3 * U(rng);
+    const Cons<double> F = osher_flux(L, R, nx, ny, wn, g, 0.05), G = osher_flux(R, L, -nx, -ny, -wn, g, 0.05);
+    const Cons<double> S = osher_flux(L, R, nx, ny, wn, g), Q = osher_flux(L, L, nx, ny, wn, g, 0.05);
+    const Cons<double> P = physical_flux(L, nx, ny, wn, g);
+    bool same = true;
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_NEAR(F[k], -G[k], 1e-12 * (1 + std::abs(F[k])));
+      EXPECT_NEAR(Q[k], P[k], 1e-12 * (1 + std::abs(P[k])));
+      same = same && std::abs(F[k] - S[k]) <= 1e-13 * (1 + std::abs(S[k]));
+    }
+    outside += same;
+  }
+  EXPECT_GT(outside, 150);  // most random pairs have |q*| above 5% of the sound speed
+  // along a perturbation v that gives the face a normal velocity and a density and shear jump at once
+  // (a contact at rest, as at the symmetric wake cut): the switched mass flux has a v |v| term
+  auto flux_at = [&](double v, double band) {
+    return osher_flux(Prim<double>{1.0 + v, 0.5 + v, v, 1.0}, Prim<double>{1.0 - v, 0.5 - v, v, 1.0}, 0.0, 1.0, 0.0, g, band)[0];
+  };
+  const double h = 1e-4;
+  auto d3 = [&](double band) {
+    return (flux_at(2 * h, band) - 2 * flux_at(h, band) + 2 * flux_at(-h, band) - flux_at(-2 * h, band)) / (2 * h * h * h);
+  };
+  auto d3_big = [&](double band) {
+    const double H = 1e-3;
+    return (flux_at(2 * H, band) - 2 * flux_at(H, band) + 2 * flux_at(-H, band) - flux_at(-2 * H, band)) / (2 * H * H * H);
+  };
+  EXPECT_NEAR(d3(0.05), d3_big(0.05), 1e-3 * (1 + std::abs(d3_big(0.05))));  // smooth: the same at both steps
+  EXPECT_GT(std::abs(d3(0.0)), 5 * std::abs(d3_big(0.0)));                    // switched: grows like 1 / h
+}
+
 TEST(Osher, DualDerivativesMatchFiniteDifferences) {
   const Prim<double> L{1.0, 0.6, 0.1, 0.9}, R{0.9, 0.4, -0.1, 0.8};
   const double nx = 0.6, ny = 0.8, wn = 0.05, h = 1e-6;
