@@ -47,7 +47,7 @@ run sweep "$case" --level coarse --mach 0.5 --vg 0.9:1.1:5 --out "$work/sweep" &
 # step (the aerodynamic part does: docs/validation.md s10)
 for k in 0 20; do for h in 0.01 0.001; do
   sed "s/^mu_s = 10.0 .*/mu_s = 10.0\nk_alpha3 = $k/; s/^residual_drop = 8.0 .*/residual_drop = 8.0\nlyapunov_step = $h/" "$case" >"$work/k$k.h$h.toml"
-  run point "$work/k$k.h$h.toml" --level coarse --out "$work/l1_${k}_${h}" --overwrite || bad "hopf point k_alpha3 $k step $h failed"
+  run point "$work/k$k.h$h.toml" --level coarse --lyapunov --out "$work/l1_${k}_${h}" --overwrite || bad "hopf point k_alpha3 $k step $h failed"
   cp "$work/l1_${k}_${h}/summary.json" "$work/l1.k$k.h$h.json"
 done; done
 py "

@@ -24,7 +24,8 @@ int run_point(const Options& o, const Comm& comm) {
   const HopfState& st = pt.state;
   const HopfResult& r = pt.newton;
   Criticality cr;
-  if (r.converged) cr = criticality(m, st.mu, st.omega);
+  const bool lyapunov = o.lyapunov && r.converged;
+  if (lyapunov) cr = criticality(m, st.mu, st.omega);
   const double wall_s = seconds_since(t0);
   const nlohmann::json figures = run_figures(comm, wall_s);
   const std::vector<double> g1 = m.gather(st.P1), g2 = m.gather(st.P2);  // the mode, global order
@@ -41,7 +42,12 @@ int run_point(const Options& o, const Comm& comm) {
   write_cell_fields(o.out, "mode", m.grid(), {{"real", {g1.begin(), g1.begin() + nf}}, {"imag", {g2.begin(), g2.begin() + nf}}});
   nlohmann::json ps = nlohmann::json::array();
   for (size_t k = 0; k < 4; ++k) ps.push_back({g1[nf + k], g2[nf + k]});
-  write_json((dir / "summary.json").string(),
+  const nlohmann::json criticality_json = {{"lyapunov_l1", cr.lyapunov.l1}, {"criticality", cr.lyapunov.criticality},
+                                           {"dreal_dubar", cr.lyapunov.dlambda_dubar.real()}, {"dimag_dubar", cr.lyapunov.dlambda_dubar.imag()},
+                                           {"lco_pitch_amplitude_coefficient", cr.pitch_amplitude_coefficient},
+                                           {"lco_plunge_amplitude_coefficient", cr.plunge_amplitude_coefficient},
+                                           {"lyapunov_step", c.hopf.lyapunov_step}, {"lyapunov_wall_s", cr.wall_s}};
+  nlohmann::json summary =
              {{"command", "point"}, {"case", c.path}, {"mach", c.flow.mach}, {"level", c.level}, {"cells", m.cells()},
               {"ranks", comm.size()}, {"ubar", st.mu}, {"omega", st.omega},
               {"omega_over_omega_alpha", pt.omega_over_omega_alpha()},
@@ -52,17 +58,14 @@ int run_point(const Options& o, const Comm& comm) {
               {"power_eigenvalue", {pt.power.re, pt.power.im}}, {"structural_mode", ps},
               {"steady_wall_s", m.steady.wall_s}, {"hopf_wall_s", r.wall_s}, {"power_wall_s", pt.power_wall_s},
               {"problem_wall_s", m.problem_wall_s}, {"hopf_total_wall_s", m.problem_wall_s + pt.power_wall_s + r.wall_s},
-              {"hopf_attempts", r.attempts}, {"lyapunov_l1", cr.lyapunov.l1}, {"criticality", cr.lyapunov.criticality},
-              {"dreal_dubar", cr.lyapunov.dlambda_dubar.real()}, {"dimag_dubar", cr.lyapunov.dlambda_dubar.imag()},
-              {"lco_pitch_amplitude_coefficient", cr.pitch_amplitude_coefficient},
-              {"lco_plunge_amplitude_coefficient", cr.plunge_amplitude_coefficient}, {"lyapunov_wall_s", cr.wall_s},
-              {"lyapunov_step", c.hopf.lyapunov_step},
-              {"wall_s", wall_s}, {"machine", figures}});
+              {"hopf_attempts", r.attempts}, {"wall_s", wall_s}, {"machine", figures}};
+  if (lyapunov) summary.update(criticality_json);  // --lyapunov
+  write_json((dir / "summary.json").string(), summary);
   std::printf("hopf point: %s after %d Newton steps (|R_A| %.3e -> %.3e), Ubar = %.8f, omega = %.8f "
               "(omega/omega_alpha = %.5f); steady %.1f s, Hopf %.1f s\n  wrote %s/summary.json, newton.csv, mode.h5, mode.xdmf\n",
               r.reason.c_str(), r.iterations, r.residual_initial, r.residual_final, st.mu, st.omega,
               pt.omega_over_omega_alpha(), m.steady.wall_s, r.wall_s, o.out.c_str());
-  if (r.converged)
+  if (lyapunov)
     std::printf("  first Lyapunov coefficient l1 = %.6e: %s; d Re(lambda) / d Ubar = %.6e; limit cycle: pitch amplitude "
                 "%.4g deg x sqrt(|Ubar - Ubar*|) (%.1f s)\n",
                 cr.lyapunov.l1, cr.lyapunov.criticality.c_str(), cr.lyapunov.dlambda_dubar.real(),

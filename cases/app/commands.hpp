@@ -19,7 +19,7 @@ struct Options {
   std::optional<std::string> bracket, check, check_mach, ubar_range, vg;
   std::optional<int> modes;
   std::optional<double> margin;
-  bool restart = false, overwrite = false;
+  bool restart = false, overwrite = false, lyapunov = false;
 };
 
 // Reads the case file and applies the command-line overrides, each checked as its case-file key is

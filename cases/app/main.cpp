@@ -133,6 +133,8 @@ int main(int argc, char** argv) {
   for (const char* n : {"steady", "point", "march", "spectrum", "vg", "export"})
     sub[n]->add_option("--mach", o.mach, "free-stream Mach number (default: the case file's)");
   sub["steady"]->add_option("--alpha", o.alpha_deg, "incidence in degrees (default: the case file's)");
+  sub["point"]->add_flag("--lyapunov", o.lyapunov,
+                         "also the first Lyapunov coefficient (criticality, limit-cycle amplitude): a direct solve, experimental");
   sub["sweep"]->add_option("--mach", o.mach_list, "Mach list: 0.5:0.95:0.05 or 0.8,0.81,0.82");
   sub["sweep"]->add_option("--vg", o.vg, "LO:HI:N: after the sweep, a damping diagram at each point over LO..HI times its Ubar");
   sub["sweep"]->add_option("--modes", o.modes, "with --vg: modes to follow (default 2)");
