@@ -40,13 +40,9 @@ Eigen::SparseMatrix<double> coupled_jacobian(CoupledModel& m, double ubar) {
 
 std::vector<Eigenvalue> eigen_near(CoupledModel& m, double ubar, double shift, int nev) {
   const int n = 4 * m.cells() + 4;
-  const std::vector<Triplet> t = m.problem->triplets(ubar, true);
+  const Eigen::SparseMatrix<double> A = coupled_jacobian(m, ubar);
   std::vector<double> flat;
   if (m.comm().root()) {
-    std::vector<Eigen::Triplet<double>> et;
-    for (const Triplet& e : t) et.emplace_back(e.row, e.col, e.value);
-    Eigen::SparseMatrix<double> A(n, n);
-    A.setFromTriplets(et.begin(), et.end());
     Spectra::SparseGenComplexShiftSolve<double> op(A);
     nev = std::min(nev, n - 3);
     Spectra::GenEigsComplexShiftSolver<Spectra::SparseGenComplexShiftSolve<double>> eigs(op, nev, std::min(n - 1, 2 * nev + 20),
