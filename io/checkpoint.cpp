@@ -26,6 +26,12 @@ herr_t silent(hid_t, void*) { return 0; }
 
 const char* const kFormat = "hopf sweep checkpoint 2";
 
+// A point's first Lyapunov coefficient and what comes with it (dataset "lyapunov", sweep.lyapunov).
+std::vector<double> lyapunov_numbers(const SweepPoint& p) {
+  return {p.lyapunov_l1, p.lyapunov_step_sensitivity, p.dreal_dubar, p.lco_pitch_amplitude_coefficient,
+          p.lco_plunge_amplitude_coefficient, p.lyapunov_wall_s};
+}
+
 // FNV-1a over a point's numbers: a flipped byte in the state or the eigenvector is found on reading
 // even where HDF5's own structure is intact.
 std::string checksum(const SweepPoint& p) {
@@ -37,6 +43,10 @@ std::string checksum(const SweepPoint& p) {
   const double head[3] = {p.mach, p.ubar, p.omega};
   add(head, 3);
   for (const std::vector<double>* v : {&p.P1, &p.P2, &p.state}) add(v->data(), v->size());
+  if (p.has_lyapunov) {
+    const std::vector<double> l = lyapunov_numbers(p);
+    add(l.data(), l.size());
+  }
   char out[17];
   std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
   return out;
@@ -78,6 +88,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
         h5::write(g, "P2", p.P2, {hsize_t(p.P2.size())});
         h5::write(g, "state", p.state, {hsize_t(p.state.size())});
       }
+      if (p.has_lyapunov) h5::write(g, "lyapunov", lyapunov_numbers(p), {6});
       if (!p.residual_history.empty()) h5::write(g, "residual_history", p.residual_history, {hsize_t(p.residual_history.size())});
       if (n + 1 == c.points.size()) maybe_die(count);
     }
@@ -131,6 +142,14 @@ Checkpoint read_checkpoint(const std::string& path) {
       p.state = h5::read(g, "state", path);
     }
     if (H5Lexists(g, "residual_history", H5P_DEFAULT) > 0) p.residual_history = h5::read(g, "residual_history", path);
+    if (H5Lexists(g, "lyapunov", H5P_DEFAULT) > 0) {
+      const std::vector<double> l = h5::read(g, "lyapunov", path);
+      if (l.size() != 6) throw Error("checkpoint '" + path + "': point " + std::to_string(k) + ": 'lyapunov' holds " +
+                                     std::to_string(l.size()) + " numbers, not 6 (corrupt)");
+      p.has_lyapunov = true;
+      p.lyapunov_l1 = l[0], p.lyapunov_step_sensitivity = l[1], p.dreal_dubar = l[2];
+      p.lco_pitch_amplitude_coefficient = l[3], p.lco_plunge_amplitude_coefficient = l[4], p.lyapunov_wall_s = l[5];
+    }
     if (h5::read_attr_string(g, "checksum", path) != checksum(p))
       throw Error("checkpoint '" + path + "': point " + std::to_string(k) + " (M = " + std::to_string(p.mach) +
                   ") fails its checksum (corrupt)");

@@ -12,12 +12,23 @@ namespace hopf {
 void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsorted, const SweepInfo& info) {
   namespace fs = std::filesystem;
   const std::vector<SweepPoint> pts = by_mach(unsorted);  // the step control finishes inserted points late
+  bool with_l1 = false;  // sweep.lyapunov: the criticality columns, keys and plot panel
+  for (const SweepPoint& p : pts) with_l1 = with_l1 || p.has_lyapunov;
   write_file_atomic((fs::path(dir) / "boundary.csv").string(), [&](std::ostream& f) {
     f.precision(15);
-    f << "mach,ubar,omega,omega_over_omega_alpha,flutter_speed_index,newton_iterations,converged,seconds\n";
-    for (const SweepPoint& p : pts)
+    f << "mach,ubar,omega,omega_over_omega_alpha,flutter_speed_index,newton_iterations,converged,seconds";
+    if (with_l1) f << ",lyapunov_l1,criticality,dreal_dubar,lco_pitch_amplitude_coefficient,lco_plunge_amplitude_coefficient";
+    f << "\n";
+    for (const SweepPoint& p : pts) {
       f << p.mach << "," << p.ubar << "," << p.omega << "," << p.omega * p.ubar / 2 << "," << p.ubar / std::sqrt(info.mu_s)
-        << "," << p.newton_iterations << "," << (p.converged ? 1 : 0) << "," << p.wall_s << "\n";
+        << "," << p.newton_iterations << "," << (p.converged ? 1 : 0) << "," << p.wall_s;
+      if (with_l1 && p.has_lyapunov)
+        f << "," << p.lyapunov_l1 << "," << p.criticality() << "," << p.dreal_dubar << "," << p.lco_pitch_amplitude_coefficient
+          << "," << p.lco_plunge_amplitude_coefficient;
+      else if (with_l1)
+        f << ",nan,,nan,nan,nan";
+      f << "\n";
+    }
   });
   Series u{"Ubar (Hopf)", {}, {}, "linespoints"}, w{"omega / omega_alpha", {}, {}, "linespoints"},
       fail{"failed", {}, {}, "points"};
@@ -31,14 +42,35 @@ void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsor
   }
   std::vector<Series> top{u};
   if (!fail.x.empty()) top.push_back(fail);
-  plot_png((fs::path(dir) / "boundary.png").string(),
-           std::vector<PlotSpec>{{"Flutter boundary: " + info.title, "Mach", "Ubar", top},
-                                 {"Flutter frequency", "Mach", "omega / omega_alpha", {w}}});
+  std::vector<PlotSpec> panels{{"Flutter boundary: " + info.title, "Mach", "Ubar", top},
+                               {"Flutter frequency", "Mach", "omega / omega_alpha", {w}}};
+  if (with_l1) {  // l1 by criticality; the undetermined ones (step-sensitive) apart
+    Series sup{"supercritical (l1 < 0)", {}, {}, "points pt 7 ps 1.5"}, sub{"subcritical (l1 > 0)", {}, {}, "points pt 5 ps 1.5"},
+        und{"undetermined (l1 depends on the step)", {}, {}, "points pt 6 ps 1.5"};
+    for (const SweepPoint& p : pts) {
+      if (!p.has_lyapunov) continue;
+      const std::string c = p.criticality();
+      Series& s = c == "supercritical" ? sup : c == "subcritical" ? sub : und;
+      s.x.push_back(p.mach), s.y.push_back(p.lyapunov_l1);
+    }
+    std::vector<Series> l1;
+    for (Series* s : {&sup, &sub, &und})
+      if (!s->x.empty()) l1.push_back(*s);
+    panels.push_back({"First Lyapunov coefficient at the flutter point", "Mach", "l1", l1});
+  }
+  plot_png((fs::path(dir) / "boundary.png").string(), panels);
   nlohmann::json list = nlohmann::json::array();
-  for (const SweepPoint& p : pts)
-    list.push_back({{"mach", p.mach}, {"ubar", p.ubar}, {"omega", p.omega}, {"converged", p.converged},
-                    {"newton_iterations", p.newton_iterations}, {"inserted", p.inserted}, {"reason", p.reason},
-                    {"steady_wall_s", p.steady_wall_s}, {"hopf_wall_s", p.hopf_wall_s}, {"wall_s", p.wall_s}});
+  for (const SweepPoint& p : pts) {
+    nlohmann::json j = {{"mach", p.mach}, {"ubar", p.ubar}, {"omega", p.omega}, {"converged", p.converged},
+                        {"newton_iterations", p.newton_iterations}, {"inserted", p.inserted}, {"reason", p.reason},
+                        {"steady_wall_s", p.steady_wall_s}, {"hopf_wall_s", p.hopf_wall_s}, {"wall_s", p.wall_s}};
+    if (p.has_lyapunov)
+      j.update({{"lyapunov_l1", p.lyapunov_l1}, {"criticality", p.criticality()}, {"dreal_dubar", p.dreal_dubar},
+                {"lco_pitch_amplitude_coefficient", p.lco_pitch_amplitude_coefficient},
+                {"lco_plunge_amplitude_coefficient", p.lco_plunge_amplitude_coefficient},
+                {"lyapunov_step_sensitivity", p.lyapunov_step_sensitivity}, {"lyapunov_wall_s", p.lyapunov_wall_s}});
+    list.push_back(j);
+  }
   write_json((fs::path(dir) / "summary.json").string(),
              {{"command", "sweep"}, {"case", info.case_path}, {"level", info.level}, {"mu_s", info.mu_s},
               {"ranks", info.ranks}, {"points", list}, {"wall_s", info.wall_s}});

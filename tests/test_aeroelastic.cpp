@@ -9,6 +9,7 @@
 #include <random>
 
 #include "blocks/cmesh.hpp"
+#include "src/flutter/criticality.hpp"
 #include "src/flutter/model.hpp"
 #include "src/hopf/hopf_solver.hpp"
 #include "src/solvers/steady.hpp"
@@ -26,9 +27,10 @@ struct Coupled {
   AeroelasticProblem* pb = nullptr;
 };
 
-Coupled make(const Comm& comm, Products products = Products::exact) {
+Coupled make(const Comm& comm, Products products = Products::exact, double contact_band = 0.0) {
   ModelParams p;  // light case, Table 1
   p.flow.mach = 0.5;
+  p.solver.contact_band = contact_band;
   p.hopf.products = products;
   Coupled s;
   s.m = build_model(p, make_layout(coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), 8), comm), comm);
@@ -123,6 +125,45 @@ TEST(Aeroelastic, AssembledExactProductsEqualTheDualNumberOnes) {
     b.pb->apply_A(1.6, x, yb);
     EXPECT_LT(std::sqrt(comm.sum((ya - yb).squaredNorm()) / comm.sum(ya.squaredNorm())), 1e-13);
   }
+}
+
+// l1's second and third directional derivatives of the coupled residual (fourth-order differences of
+// R, src/flutter/lyapunov.hpp) against central differences of the exact first derivative, the dual-number
+// product A(w0 + e v) v, along a fluid direction (the fluid rows; the contact path blended, so that R
+// has the derivatives: docs/validation.md s10).
+TEST(Aeroelastic, SecondAndThirdDerivativesMatchDifferencesOfExactProducts) {
+  const Comm comm;
+  Coupled s = make(comm, Products::exact, 0.05);
+  Euler& E = *s.E;
+  const VectorXd x = direction(s, true, false);  // this rank's cells, max-norm about 0.01
+  const std::vector<double> g = s.m.gather(x);
+  const VectorXd v = comm.root() ? VectorXd(Eigen::Map<const VectorXd>(g.data(), Eigen::Index(g.size()))) : VectorXd();
+  const auto F = airfoil_nonlinearity(s.m, 1.6);
+  const DirectionalDerivatives D = directional_derivatives(*F, v, 1e-3);
+  // A(w0 + t v) v at t = -e, 0, e (exact), gathered
+  Field dv = E.make_field(), w = E.make_field(), Av = E.make_field();
+  E.scatter(x.data(), dv);
+  exchange_halo(E.halo(), dv);
+  const double e = 0.01;  // e |v| about 1e-4: the differences of A v err by about 1e-5
+  std::vector<VectorXd> jv;
+  for (double t : {-e, 0.0, e}) {
+    for (size_t k = 0; k < w.slots() * 4; ++k) w.data()[k] = s.w0->data()[k] + t * dv.data()[k];
+    E.fill_halo(w);
+    E.fill_halo(dv);
+    E.jvp(w, dv, Av);
+    VectorXd local = VectorXd::Zero(s.pb->a_size());
+    E.gather(Av, local.data());
+    const std::vector<double> all = s.m.gather(local);
+    if (comm.root()) jv.push_back(Eigen::Map<const VectorXd>(all.data(), Eigen::Index(all.size())));
+  }
+  if (!comm.root()) return;
+  const Eigen::Index nf = v.size() - 4;
+  const VectorXd d2 = (jv[2] - jv[0]) / (2 * e), d3 = (jv[2] - 2 * jv[1] + jv[0]) / (e * e);
+  EXPECT_GT(d2.head(nf).norm(), 1e-3 * jv[1].head(nf).norm());  // the residual is not linear along v
+  EXPECT_LT((D.d2 - d2).head(nf).norm(), 1e-4 * d2.head(nf).norm());
+  EXPECT_LT((D.d3 - d3).head(nf).norm(), 1e-4 * d3.head(nf).norm());
+  std::printf("  D2: %.3e relative, D3: %.3e relative\n", (D.d2 - d2).head(nf).norm() / d2.head(nf).norm(),
+              (D.d3 - d3).head(nf).norm() / d3.head(nf).norm());
 }
 
 TEST(Aeroelastic, HopfPointMatchesTheSpectrumAndThePaper) {

@@ -39,6 +39,9 @@ assert st["converged"] and st["state"].shape == (st["cells"], 4) and abs(st["CL"
 m = hopf.mesh("$case", level="vcoarse")
 assert sum((b["x"].shape[0] - 1) * (b["x"].shape[1] - 1) for b in m["blocks"]) == m["cells"]
 p = hopf.point("$case", level="vcoarse")
+q = hopf.point("$case", level="vcoarse", lyapunov=True)
+assert q["ubar"] == p["ubar"] and "lyapunov_l1" not in p, q
+assert q["criticality"] in ("supercritical", "subcritical", "undetermined") and np.isfinite(q["lyapunov_l1"]), q
 v = hopf.vg("$case", ubar=list(np.linspace(0.9, 1.1, 12) * p["ubar"]), level="vcoarse")
 assert v["eigenvalues"].shape == (2, 12) and v["damping"].shape == (2, 12), v["eigenvalues"].shape
 on = [c for c in v["crossings"] if c["destabilising"]]

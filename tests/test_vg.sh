@@ -56,7 +56,30 @@ l = {(k, h): json.load(open('$work/l1.k%s.h%s.json' % (k, h)))['lyapunov_l1'] fo
 d1, d2 = l[('20', '0.01')] - l[('0', '0.01')], l[('20', '0.001')] - l[('0', '0.001')]
 print('  cubic spring share of l1: %.6e (step 1e-2), %.6e (step 1e-3)' % (d1, d2))
 if not (d1 < 0 and abs(d1 - d2) < 1e-3 * abs(d1)): sys.exit('the cubic share depends on the step')
+c = json.load(open('$work/l1.k0.h0.001.json'))
+print('  switched contact path: l1 %.4e, %.4e at 3 steps: %s' % (c['lyapunov_l1'], c['lyapunov_l1_triple_step'], c['criticality']))
+if c['criticality'] != 'undetermined': sys.exit('the step-dependent l1 of the switched flux is not flagged')
 " && ok || bad "l1: cubic spring share"
+
+# sweep --lyapunov (contact path blended, so that l1 exists): the criticality columns, keys and panel,
+# the first point's l1 equal to hopf point's; a restart without --lyapunov is refused
+sed "s/^mu_s = 10.0 .*/mu_s = 10.0\nk_alpha3 = 20/; s/^max_steps = 300/max_steps = 300\ncontact_band = 0.05/" "$case" >"$work/band.toml"
+run point "$work/band.toml" --level coarse --lyapunov --out "$work/band_point" || bad "hopf point --lyapunov (band) failed"
+run sweep "$work/band.toml" --level coarse --mach 0.5,0.55 --lyapunov --out "$work/l1sweep" || bad "sweep --lyapunov failed"
+py "
+import csv, json, sys
+p = json.load(open('$work/band_point/summary.json'))
+rows = list(csv.DictReader(open('$work/l1sweep/boundary.csv')))
+pts = json.load(open('$work/l1sweep/summary.json'))['points']
+print('  sweep l1: ' + ', '.join('M %s %s %s' % (r['mach'], r['lyapunov_l1'], r['criticality']) for r in rows) + '; point l1 %.10e' % p['lyapunov_l1'])
+if len(rows) != 2 or any(r['criticality'] != 'supercritical' for r in rows): sys.exit('expected two supercritical points')
+if abs(float(rows[0]['lyapunov_l1']) / p['lyapunov_l1'] - 1) > 1e-6: sys.exit('the sweep l1 differs from hopf point')
+if abs(float(rows[0]['lco_pitch_amplitude_coefficient']) / p['lco_pitch_amplitude_coefficient'] - 1) > 1e-6: sys.exit('amplitude')
+if not all('lyapunov_l1' in q and q['criticality'] == 'supercritical' and q['dreal_dubar'] > 0 for q in pts): sys.exit('summary keys')
+" && ok || bad "sweep --lyapunov: boundary.csv and summary.json"
+"$mpiexec" -n 1 "$hopf" sweep "$work/band.toml" --level coarse --mach 0.5,0.55,0.6 --restart --out "$work/l1sweep" >"$work/re.log" 2>&1
+rc=$?
+[ $rc -eq 2 ] && grep -q "sweep.lyapunov there is 'true', here 'false'" "$work/re.log" && ok || bad "restart without --lyapunov: exit $rc, $(tail -2 "$work/re.log")"
 
 for args in "--ubar 1.5:1.5:3" "--ubar 1.5:1.8" "--ubar -1:2:3" "--ubar 1:2:1" "--ubar 1:nan:4" "--ubar 1.5:1.8:4 --modes 0"; do
   "$mpiexec" -n 1 "$hopf" vg "$case" --level vcoarse $args --out "$work/bad" >"$work/bad.log" 2>&1

@@ -46,7 +46,8 @@ int run_point(const Options& o, const Comm& comm) {
                                            {"dreal_dubar", cr.lyapunov.dlambda_dubar.real()}, {"dimag_dubar", cr.lyapunov.dlambda_dubar.imag()},
                                            {"lco_pitch_amplitude_coefficient", cr.pitch_amplitude_coefficient},
                                            {"lco_plunge_amplitude_coefficient", cr.plunge_amplitude_coefficient},
-                                           {"lyapunov_step", c.hopf.lyapunov_step}, {"lyapunov_wall_s", cr.wall_s}};
+                                           {"lyapunov_step", c.hopf.lyapunov_step}, {"lyapunov_l1_triple_step", cr.lyapunov.l1_check},
+                                           {"lyapunov_step_sensitivity", cr.lyapunov.step_sensitivity}, {"lyapunov_wall_s", cr.wall_s}};
   nlohmann::json summary =
              {{"command", "point"}, {"case", c.path}, {"mach", c.flow.mach}, {"level", c.level}, {"cells", m.cells()},
               {"ranks", comm.size()}, {"ubar", st.mu}, {"omega", st.omega},
@@ -66,9 +67,10 @@ int run_point(const Options& o, const Comm& comm) {
               r.reason.c_str(), r.iterations, r.residual_initial, r.residual_final, st.mu, st.omega,
               pt.omega_over_omega_alpha(), m.steady.wall_s, r.wall_s, o.out.c_str());
   if (lyapunov)
-    std::printf("  first Lyapunov coefficient l1 = %.6e: %s; d Re(lambda) / d Ubar = %.6e; limit cycle: pitch amplitude "
-                "%.4g deg x sqrt(|Ubar - Ubar*|) (%.1f s)\n",
-                cr.lyapunov.l1, cr.lyapunov.criticality.c_str(), cr.lyapunov.dlambda_dubar.real(),
+    std::printf("  first Lyapunov coefficient l1 = %.6e (%.6e at 3 x the step: %.2g%%): %s; d Re(lambda) / d Ubar = %.6e; "
+                "limit cycle: pitch amplitude %.4g deg x sqrt(|Ubar - Ubar*|) (%.1f s)\n",
+                cr.lyapunov.l1, cr.lyapunov.l1_check, 100 * cr.lyapunov.step_sensitivity, cr.lyapunov.criticality.c_str(),
+                cr.lyapunov.dlambda_dubar.real(),
                 cr.pitch_amplitude_coefficient * 180 / M_PI, cr.wall_s);
   return r.converged ? 0 : 1;
 }

@@ -27,6 +27,7 @@ Case load_case(const Options& o) {
   apply_overrides(c, Overrides{o.level, o.mach_list, o.mach, o.alpha_deg, o.dt, o.cycles}, "command line: ", "--");
   const std::string where = "command line: ";
   if (o.vg) parse_range(*o.vg, "command line: --vg");  // before any work
+  if (o.lyapunov && o.command == "sweep") c.sweep.lyapunov = true;
   if (o.ubar_range) parse_range(*o.ubar_range, "command line: --ubar");
   if (o.ubar) check_value("--ubar", *o.ubar, positive("must be a positive number"), where);
   if (o.shift) check_value("--shift", *o.shift, positive("must be a positive number"), where);
@@ -135,6 +136,7 @@ int main(int argc, char** argv) {
   sub["steady"]->add_option("--alpha", o.alpha_deg, "incidence in degrees (default: the case file's)");
   sub["point"]->add_flag("--lyapunov", o.lyapunov,
                          "also the first Lyapunov coefficient (criticality, limit-cycle amplitude): a direct solve, experimental");
+  sub["sweep"]->add_flag("--lyapunov", o.lyapunov, "also l1 at every point (sweep.lyapunov: criticality, limit-cycle amplitudes)");
   sub["sweep"]->add_option("--mach", o.mach_list, "Mach list: 0.5:0.95:0.05 or 0.8,0.81,0.82");
   sub["sweep"]->add_option("--vg", o.vg, "LO:HI:N: after the sweep, a damping diagram at each point over LO..HI times its Ubar");
   sub["sweep"]->add_option("--modes", o.modes, "with --vg: modes to follow (default 2)");

@@ -55,6 +55,10 @@ class AirfoilNonlinearity : public HopfNonlinearity {
 
 }  // namespace
 
+std::unique_ptr<HopfNonlinearity> airfoil_nonlinearity(CoupledModel& m, double ubar) {
+  return std::make_unique<AirfoilNonlinearity>(m, ubar);
+}
+
 Criticality criticality(CoupledModel& m, double ubar, double omega) {
   const auto t0 = std::chrono::steady_clock::now();
   AirfoilNonlinearity s(m, ubar);

@@ -20,14 +20,14 @@ using Eigen::VectorXd;
 struct Along {
   VectorXd d2, d3;
 };
-Along along(HopfNonlinearity& s, const VectorXd& v, bool third) {
+Along along(HopfNonlinearity& s, const VectorXd& v, bool third, double h) {
   const Comm& comm = s.comm();
   std::vector<double> scale{comm.root() ? v.lpNorm<Eigen::Infinity>() : 0.0};
   comm.broadcast(scale);
   Along r;
   if (comm.root()) r.d2 = r.d3 = VectorXd::Zero(v.size());
   if (scale[0] == 0) return r;
-  const double h = s.step(), c = scale[0];
+  const double c = scale[0];
   std::vector<double> t = {h, -h, 2 * h, -2 * h, 0.0};
   if (third) t.insert(t.end(), {3 * h, -3 * h});
   const std::vector<VectorXd> F = s.residual_along(comm.root() ? VectorXd(v / c) : VectorXd(), t);
@@ -39,7 +39,7 @@ Along along(HopfNonlinearity& s, const VectorXd& v, bool third) {
 
 // B(x, y) for real x, y: [D2(x' + y') - D2(x' - y')] / 4 |x| |y| with x', y' scaled to unit max-norm
 // (the polarisation of the symmetric form, its two directions of one size). Collective.
-VectorXd B_real(HopfNonlinearity& s, const VectorXd& x, const VectorXd& y) {
+VectorXd B_real(HopfNonlinearity& s, const VectorXd& x, const VectorXd& y, double h) {
   const Comm& comm = s.comm();
   std::vector<double> n{0.0, 0.0};
   if (comm.root()) n = {x.lpNorm<Eigen::Infinity>(), y.lpNorm<Eigen::Infinity>()};
@@ -47,17 +47,17 @@ VectorXd B_real(HopfNonlinearity& s, const VectorXd& x, const VectorXd& y) {
   if (n[0] == 0 || n[1] == 0) return comm.root() ? VectorXd::Zero(x.size()) : VectorXd();
   VectorXd sum, diff;
   if (comm.root()) sum = x / n[0] + y / n[1], diff = x / n[0] - y / n[1];
-  const Along p = along(s, sum, false), m = along(s, diff, false);
+  const Along p = along(s, sum, false, h), m = along(s, diff, false, h);
   if (!comm.root()) return VectorXd();
   return (p.d2 - m.d2) / 4 * (n[0] * n[1]);
 }
 
 // B(x, y) for complex x, y by bilinearity. Collective.
-VectorXcd B_complex(HopfNonlinearity& s, const VectorXcd& x, const VectorXcd& y) {
+VectorXcd B_complex(HopfNonlinearity& s, const VectorXcd& x, const VectorXcd& y, double h) {
   const bool root = s.comm().root();
   const VectorXd xr = root ? VectorXd(x.real()) : VectorXd(), xi = root ? VectorXd(x.imag()) : VectorXd();
   const VectorXd yr = root ? VectorXd(y.real()) : VectorXd(), yi = root ? VectorXd(y.imag()) : VectorXd();
-  const VectorXd rr = B_real(s, xr, yr), ii = B_real(s, xi, yi), ri = B_real(s, xr, yi), ir = B_real(s, xi, yr);
+  const VectorXd rr = B_real(s, xr, yr, h), ii = B_real(s, xi, yi, h), ri = B_real(s, xr, yi, h), ir = B_real(s, xi, yr, h);
   if (!root) return VectorXcd();
   VectorXcd out(rr.size());
   out.real() = rr - ii;
@@ -65,7 +65,39 @@ VectorXcd B_complex(HopfNonlinearity& s, const VectorXcd& x, const VectorXcd& y)
   return out;
 }
 
+// B(q, qbar), B(q, q) and C(q, q, qbar) at the difference step h from the directions a, b, a + b,
+// a - b (q = a + i b), on rank 0. Collective.
+struct Forms {
+  VectorXd Bqqbar;
+  VectorXcd Bqq, Cqqq;
+};
+Forms forms(HopfNonlinearity& s, const VectorXcd& q, double h) {
+  const bool root = s.comm().root();
+  const VectorXd a = root ? VectorXd(q.real()) : VectorXd(), b = root ? VectorXd(q.imag()) : VectorXd();
+  VectorXd apb, amb;
+  if (root) apb = a + b, amb = a - b;
+  const Along Da = along(s, a, true, h), Db = along(s, b, true, h), Dp = along(s, apb, true, h), Dm = along(s, amb, true, h);
+  Forms f;
+  if (!root) return f;
+  f.Bqqbar = Da.d2 + Db.d2;
+  f.Bqq = VectorXcd(a.size()), f.Cqqq = VectorXcd(a.size());
+  f.Bqq.real() = Da.d2 - Db.d2, f.Bqq.imag() = (Dp.d2 - Dm.d2) / 2;  // 2 B(a, b)
+  const VectorXd Cabb = (Dp.d3 + Dm.d3 - 2 * Da.d3) / 6, Caab = (Dp.d3 - Dm.d3 - 2 * Db.d3) / 6;
+  f.Cqqq.real() = Da.d3 + Cabb, f.Cqqq.imag() = Caab + Db.d3;
+  return f;
+}
+
 }  // namespace
+
+DirectionalDerivatives directional_derivatives(HopfNonlinearity& s, const Eigen::VectorXd& v, double h) {
+  const Along a = along(s, v, true, h);
+  return {a.d2, a.d3};
+}
+
+std::string criticality_of(double l1, double step_sensitivity) {
+  if (!(step_sensitivity <= kLyapunovStepTolerance) || !std::isfinite(l1)) return "undetermined";
+  return l1 < 0 ? "supercritical" : "subcritical";
+}
 
 Lyapunov first_lyapunov(HopfNonlinearity& s, double omega_guess) {
   const Comm& comm = s.comm();
@@ -93,37 +125,34 @@ Lyapunov first_lyapunov(HopfNonlinearity& s, double omega_guess) {
     }
   }
   if (comm.any(!err.empty())) throw Error(root ? err : "first Lyapunov coefficient failed on rank 0");
-  // B(q, qbar), B(q, q), C(q, q, qbar) from the directions a, b, a + b, a - b (q = a + i b)
-  const VectorXd a = root ? VectorXd(q.real()) : VectorXd(), b = root ? VectorXd(q.imag()) : VectorXd();
-  VectorXd apb, amb;
-  if (root) apb = a + b, amb = a - b;
-  const Along Da = along(s, a, true), Db = along(s, b, true), Dp = along(s, apb, true), Dm = along(s, amb, true);
-  VectorXcd Bqq, y_c, z;
-  VectorXd Bqqbar, y;
+  // l1 at the step h and at 3 h (the check): the forms at both steps, then the solves with A and with
+  // 2 i omega I - A for both (one factorisation held at a time), then the outer B's
+  const double steps[2] = {s.step(), 3 * s.step()};
+  Forms f[2] = {forms(s, q, steps[0]), forms(s, q, steps[1])};
+  VectorXcd y[2], z[2];
   if (root) {
-    Bqqbar = Da.d2 + Db.d2;
-    const VectorXd Bab = (Dp.d2 - Dm.d2) / 4;
-    Bqq = VectorXcd(a.size());
-    Bqq.real() = Da.d2 - Db.d2, Bqq.imag() = 2 * Bab;
-    const VectorXd Cabb = (Dp.d3 + Dm.d3 - 2 * Da.d3) / 6, Caab = (Dp.d3 - Dm.d3 - 2 * Db.d3) / 6;
-    VectorXcd Cqqq(a.size());
-    Cqqq.real() = Da.d3 + Cabb, Cqqq.imag() = Caab + Db.d3;
-    L.term_c = p.dot(Cqqq);                                            // <p, C(q, q, qbar)>
-    y = ShiftInvert(A, 0.0, s.border()).solve(Bqqbar.cast<Complex>()).real();  // A^-1 B(q, qbar)
-    z = -ShiftInvert(A, Complex(0, 2 * lambda.imag()), s.border()).solve(Bqq);  // (2 i omega I - A)^-1 B(q, q)
+    const ShiftInvert A0(A, 0.0, s.border());
+    for (int k = 0; k < 2; ++k) y[k] = A0.solve(f[k].Bqqbar.cast<Complex>()).real().cast<Complex>();  // A^-1 B(q, qbar)
+  }
+  if (root) {
+    const ShiftInvert A2(A, Complex(0, 2 * lambda.imag()), s.border());
+    for (int k = 0; k < 2; ++k) z[k] = -A2.solve(f[k].Bqq);  // (2 i omega I - A)^-1 B(q, q)
   }
   const VectorXcd qbar = root ? VectorXcd(q.conjugate()) : VectorXcd();
-  const VectorXcd B1 = B_complex(s, q, root ? VectorXcd(y.cast<Complex>()) : VectorXcd());  // B(q, A^-1 B(q, qbar))
-  const VectorXcd B2 = B_complex(s, qbar, z);                                                // B(qbar, (2 i omega - A)^-1 B(q, q))
-  std::vector<double> out(11, 0.0);
+  Complex term[2][3];  // <p, C(q,q,qbar)>, -2 <p, B(q, A^-1 B(q,qbar))>, <p, B(qbar, (2 i omega - A)^-1 B(q,q))>
+  for (int k = 0; k < 2; ++k) {
+    const VectorXcd B1 = B_complex(s, q, y[k], steps[k]), B2 = B_complex(s, qbar, z[k], steps[k]);
+    if (root) term[k][0] = p.dot(f[k].Cqqq), term[k][1] = -2.0 * p.dot(B1), term[k][2] = p.dot(B2);
+  }
+  std::vector<double> out(12, 0.0);
   if (root) {
-    L.term_b0 = -2.0 * p.dot(B1);
-    L.term_b2 = p.dot(B2);
+    L.term_c = term[0][0], L.term_b0 = term[0][1], L.term_b2 = term[0][2];
     const double omega = lambda.imag();
-    L.l1 = (L.term_c + L.term_b0 + L.term_b2).real() / (2 * omega);
+    L.l1 = (term[0][0] + term[0][1] + term[0][2]).real() / (2 * omega);
+    L.l1_check = (term[1][0] + term[1][1] + term[1][2]).real() / (2 * omega);
     L.dlambda_dubar = p.dot(s.dA_dubar(q));  // <p, (dA/dUbar) q>
     out = {omega, lambda.real(), L.l1, L.dlambda_dubar.real(), L.dlambda_dubar.imag(), L.residual_q, L.residual_p,
-           L.term_c.real(), L.term_c.imag(), L.term_b0.real(), L.term_b2.real()};
+           L.term_c.real(), L.term_c.imag(), L.term_b0.real(), L.term_b2.real(), L.l1_check};
     const double k = std::sqrt(std::abs(L.dlambda_dubar.real() / (omega * L.l1)));
     L.amplitude_coefficient = 2 * k * q.cwiseAbs();
   }
@@ -132,7 +161,10 @@ Lyapunov first_lyapunov(HopfNonlinearity& s, double omega_guess) {
   L.residual_q = out[5], L.residual_p = out[6];
   L.term_c = {out[7], out[8]};
   if (!root) L.term_b0 = out[9], L.term_b2 = out[10];
-  L.criticality = L.l1 < 0 ? "supercritical" : "subcritical";
+  L.l1_check = out[11];
+  L.step = s.step();
+  L.step_sensitivity = std::abs(L.l1_check - L.l1) / std::abs(L.l1);
+  L.criticality = criticality_of(L.l1, L.step_sensitivity);
   return L;
 }
 

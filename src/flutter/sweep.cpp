@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "blocks/error.hpp"
+#include "src/flutter/criticality.hpp"
 #include "src/flutter/spectrum.hpp"
 #include "src/flutter/start.hpp"
 
@@ -38,7 +39,29 @@ void keep_lowest_crossing(CoupledModel& m, double mach, HopfState& st, HopfResul
   }
 }
 
+// sweep.lyapunov: l1 at the converged point pt; a failure is kept in the point's reason, the point stays.
+void add_criticality(CoupledModel& m, SweepPoint& pt) {
+  try {
+    const Criticality c = criticality(m, pt.ubar, pt.omega);
+    pt.has_lyapunov = true;
+    pt.lyapunov_l1 = c.lyapunov.l1, pt.lyapunov_step_sensitivity = c.lyapunov.step_sensitivity;
+    pt.dreal_dubar = c.lyapunov.dlambda_dubar.real(), pt.lyapunov_wall_s = c.wall_s;
+    pt.lco_pitch_amplitude_coefficient = c.pitch_amplitude_coefficient;
+    pt.lco_plunge_amplitude_coefficient = c.plunge_amplitude_coefficient;
+    if (m.comm().root())
+      std::printf("sweep M = %.4f: l1 = %+.6e (%s; %.1f%% from the step to 3 steps), pitch amplitude %.4g deg x "
+                  "sqrt(Ubar - Ubar*) (%.1f s)\n", pt.mach, pt.lyapunov_l1, pt.criticality().c_str(),
+                  100 * pt.lyapunov_step_sensitivity, pt.lco_pitch_amplitude_coefficient * 180 / M_PI, c.wall_s);
+  } catch (const Error& e) {
+    pt.reason += "; first Lyapunov coefficient failed: " + std::string(e.what());
+  }
+}
+
 }  // namespace
+
+std::string SweepPoint::criticality() const {
+  return has_lyapunov ? criticality_of(lyapunov_l1, lyapunov_step_sensitivity) : "";
+}
 
 SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* good, const SweepParams& sweep,
                        std::shared_ptr<const Layout> layout, const Comm& comm) {
@@ -80,6 +103,7 @@ SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* g
       pt.P1 = m.gather(st.P1), pt.P2 = m.gather(st.P2);
       pt.state = m.gather_w0();
     }
+    if (pt.converged && sweep.lyapunov) add_criticality(m, pt);
   } catch (const Error& e) {
     pt.converged = false;
     pt.reason = e.what();

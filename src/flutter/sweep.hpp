@@ -23,6 +23,12 @@ struct SweepPoint {
   std::string reason;
   std::vector<double> P1, P2, state;    // global layout (rank 0); empty for a failed point
   std::vector<double> residual_history;  // |R_A| per Newton step
+  // sweep.lyapunov: the point's criticality (src/flutter/criticality.hpp); has_lyapunov false otherwise
+  // or where l1 failed (the reason says why)
+  bool has_lyapunov = false;
+  double lyapunov_l1 = 0, lyapunov_step_sensitivity = 0, dreal_dubar = 0, lyapunov_wall_s = 0;
+  double lco_pitch_amplitude_coefficient = 0, lco_plunge_amplitude_coefficient = 0;  // rad, chords per sqrt(Ubar - Ubar*)
+  std::string criticality() const;  // "supercritical", "subcritical", "undetermined" or "" (no l1)
 };
 
 // One Mach number: steady state and Hopf point, from the last good point when there is one (else

@@ -92,7 +92,16 @@ py::dict steady(const std::string& path, std::optional<std::string> level, std::
                   py::arg("CM") = L.CM, py::arg("state") = array(state, state.size() / 4, 4));
 }
 
-py::dict point(const std::string& path, std::optional<std::string> level, std::optional<double> mach, bool progress) {
+// A point's first Lyapunov coefficient and what comes with it (the keys of hopf point --lyapunov).
+py::dict criticality_dict(double l1, double sensitivity, const std::string& criticality, double dreal, double pitch,
+                          double plunge) {
+  return py::dict(py::arg("lyapunov_l1") = l1, py::arg("lyapunov_step_sensitivity") = sensitivity,
+                  py::arg("criticality") = criticality, py::arg("dreal_dubar") = dreal,
+                  py::arg("lco_pitch_amplitude_coefficient") = pitch, py::arg("lco_plunge_amplitude_coefficient") = plunge);
+}
+
+py::dict point(const std::string& path, std::optional<std::string> level, std::optional<double> mach, bool progress,
+               bool lyapunov) {
   const Case c = load(path, level, mach);
   const Comm comm;
   CoupledModel m = model_of(c, comm, progress);
@@ -103,7 +112,13 @@ py::dict point(const std::string& path, std::optional<std::string> level, std::o
   const size_t nf = size_t(4) * m.cells();
   std::vector<double> mode;  // (h, hdot, alpha, alphadot) x (real, imaginary)
   for (size_t k = 0; k < 4; ++k) mode.insert(mode.end(), {P1[nf + k], P2[nf + k]});
-  return py::dict(py::arg("mach") = c.flow.mach, py::arg("level") = c.level, py::arg("cells") = m.cells(),
+  py::dict l1;
+  if (lyapunov && p.converged()) {
+    const Criticality cr = criticality(m, p.state.mu, p.state.omega);
+    l1 = criticality_dict(cr.lyapunov.l1, cr.lyapunov.step_sensitivity, cr.lyapunov.criticality, cr.lyapunov.dlambda_dubar.real(),
+                          cr.pitch_amplitude_coefficient, cr.plunge_amplitude_coefficient);
+  }
+  py::dict out(py::arg("mach") = c.flow.mach, py::arg("level") = c.level, py::arg("cells") = m.cells(),
                   py::arg("ubar") = p.state.mu, py::arg("omega") = p.state.omega,
                   py::arg("omega_over_omega_alpha") = p.omega_over_omega_alpha(),
                   py::arg("flutter_speed_index") = p.state.mu / std::sqrt(c.structure.mu_s),
@@ -112,6 +127,8 @@ py::dict point(const std::string& path, std::optional<std::string> level, std::o
                   py::arg("structural_mode") = array(mode, 4, 2), py::arg("mode_real") = array(P1, P1.size() / 4, 4),
                   py::arg("mode_imag") = array(P2, P2.size() / 4, 4), py::arg("steady_wall_s") = m.steady.wall_s,
                   py::arg("hopf_wall_s") = p.newton.wall_s);
+  for (auto item : l1) out[item.first] = item.second;
+  return out;
 }
 
 py::dict spectrum_of(const std::string& path, double ubar, std::optional<std::string> level, std::optional<double> mach,
@@ -158,12 +175,13 @@ py::dict vg(const std::string& path, py::object ubar, std::optional<std::string>
                   py::arg("min_overlap") = d.min_overlap);
 }
 
-py::dict sweep(const std::string& path, std::optional<std::string> level, py::object mach) {
+py::dict sweep(const std::string& path, std::optional<std::string> level, py::object mach, bool lyapunov) {
   Overrides o;
   o.level = level;
   if (py::isinstance<py::str>(mach)) o.mach_list = mach.cast<std::string>();
   Case c = load(path, o);
   if (!mach.is_none() && !o.mach_list) c.sweep.mach = mach.cast<std::vector<double>>(), check_mach_list(c.sweep.mach);
+  c.sweep.lyapunov = c.sweep.lyapunov || lyapunov;
   const Comm comm;
   const std::vector<SweepPoint> pts = by_mach(run_sweep(model_params(c), c.sweep, make_layout(case_grid(c), comm, c.partition), comm));
   std::vector<double> M, U, W;
@@ -171,9 +189,14 @@ py::dict sweep(const std::string& path, std::optional<std::string> level, py::ob
   std::vector<bool> converged;
   for (const SweepPoint& p : pts) {
     M.push_back(p.mach), U.push_back(p.ubar), W.push_back(p.omega), converged.push_back(p.converged);
-    list.append(py::dict(py::arg("mach") = p.mach, py::arg("ubar") = p.ubar, py::arg("omega") = p.omega,
-                         py::arg("converged") = p.converged, py::arg("inserted") = p.inserted, py::arg("reason") = p.reason,
-                         py::arg("newton_iterations") = p.newton_iterations, py::arg("wall_s") = p.wall_s));
+    py::dict d(py::arg("mach") = p.mach, py::arg("ubar") = p.ubar, py::arg("omega") = p.omega,
+               py::arg("converged") = p.converged, py::arg("inserted") = p.inserted, py::arg("reason") = p.reason,
+               py::arg("newton_iterations") = p.newton_iterations, py::arg("wall_s") = p.wall_s);
+    if (p.has_lyapunov)
+      for (auto item : criticality_dict(p.lyapunov_l1, p.lyapunov_step_sensitivity, p.criticality(), p.dreal_dubar,
+                                        p.lco_pitch_amplitude_coefficient, p.lco_plunge_amplitude_coefficient))
+        d[item.first] = item.second;
+    list.append(d);
   }
   return py::dict(py::arg("level") = c.level, py::arg("mu_s") = c.structure.mu_s, py::arg("mach") = array(M),
                   py::arg("ubar") = array(U), py::arg("omega") = array(W),
@@ -228,7 +251,7 @@ PYBIND11_MODULE(hopf, mod) {
   mod.def("steady", &steady, "the steady Euler flow: loads and the state (cells x 4)", py::arg("case"),
           py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("alpha") = py::none(), py::arg("progress") = false);
   mod.def("point", &point, "the Hopf (flutter) point at one Mach number", py::arg("case"), py::arg("level") = py::none(),
-          py::arg("mach") = py::none(), py::arg("progress") = false);
+          py::arg("mach") = py::none(), py::arg("progress") = false, py::arg("lyapunov") = false);
   mod.def("spectrum", &spectrum_of, "eigenvalues of the coupled Jacobian at Ubar, largest real part first", py::arg("case"),
           py::arg("ubar"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("count") = 10,
           py::arg("shift") = py::none());
@@ -236,7 +259,7 @@ PYBIND11_MODULE(hopf, mod) {
           py::arg("case"), py::arg("ubar"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("modes") = 2,
           py::arg("progress") = false);
   mod.def("sweep", &sweep, "the flutter boundary over a Mach list (a list or '0.5:0.95:0.05'; default the case's)",
-          py::arg("case"), py::arg("level") = py::none(), py::arg("mach") = py::none());
+          py::arg("case"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("lyapunov") = false);
   mod.def("march", &march, "a coupled time-marching response at Ubar: growth rate, frequency, histories", py::arg("case"),
           py::arg("ubar"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("cycles") = py::none(),
           py::arg("dt") = py::none(), py::arg("progress") = false);
