@@ -5,7 +5,9 @@
 #  - at three Ubar values (g -0.27, -0.07, +0.16) the damping and frequency equal the time-marching
 #    matrix-pencil fit of `hopf march` (dt 0.0625) within 3% and 0.5%;
 #  - the modes keep their identity (eigenvector overlap between neighbouring Ubar values above 0.99);
-#  - sweep --vg writes one diagram per point; bad --ubar / --modes values end with exit 2.
+#  - sweep --vg writes one diagram per point; bad --ubar / --modes values end with exit 2;
+#  - l1: the cubic spring's share does not depend on the step, the switched flux's l1 is flagged, sweep
+#    --lyapunov reports it per point, and a hardening spring's limit cycle has the predicted amplitude.
 set -u
 hopf=$1; root=$2; mpiexec=${MPIEXEC:-mpiexec}
 source "$(dirname "$0")/harness.sh"
@@ -77,6 +79,24 @@ if abs(float(rows[0]['lyapunov_l1']) / p['lyapunov_l1'] - 1) > 1e-6: sys.exit('t
 if abs(float(rows[0]['lco_pitch_amplitude_coefficient']) / p['lco_pitch_amplitude_coefficient'] - 1) > 1e-6: sys.exit('amplitude')
 if not all('lyapunov_l1' in q and q['criticality'] == 'supercritical' and q['dreal_dubar'] > 0 for q in pts): sys.exit('summary keys')
 " && ok || bad "sweep --lyapunov: boundary.csv and summary.json"
+# the supercritical limit cycle (k_alpha3 = 80) by marching at 1.02 Ubar* against the first-order
+# prediction A^2 = (pitch coefficient)^2 (Ubar - Ubar*) (docs/validation.md s10: -4.1% at 40 cycles)
+sed "s/^k_alpha3 = 20/k_alpha3 = 80/" "$work/band.toml" >"$work/k80.toml"
+run point "$work/k80.toml" --level coarse --lyapunov --out "$work/k80_point" || bad "hopf point --lyapunov (k_alpha3 80) failed"
+read -r u0 start < <(py "
+import json, math
+p = json.load(open('$work/k80_point/summary.json'))
+print('%.10f %.6f' % (1.02 * p['ubar'], math.degrees(p['lco_pitch_amplitude_coefficient']) * math.sqrt(0.02 * p['ubar']) / 0.75))")
+printf '\n[march]\npitch_deg = %s\n' "$start" >>"$work/k80.toml"
+run march "$work/k80.toml" --level coarse --ubar "$u0" --cycles 20 --out "$work/k80_march" || bad "hopf march k_alpha3 80 failed"
+py "
+import json, math, sys
+p = json.load(open('$work/k80_point/summary.json')); m = json.load(open('$work/k80_march/summary.json'))
+pred = math.degrees(p['lco_pitch_amplitude_coefficient']) ** 2
+got = m['pitch_amplitude_deg'] ** 2 / (0.02 * p['ubar'])
+print('  k_alpha3 80 at 1.02 Ubar*: %s cycle of %.4f deg, A^2 / (Ubar - Ubar*) %.2f deg^2, predicted %.2f (%+.1f%%)' % (m['settling'], m['pitch_amplitude_deg'], got, pred, 100 * (got / pred - 1)))
+if p['criticality'] != 'supercritical' or m['settling'] != 'settled' or abs(got / pred - 1) > 0.15: sys.exit('limit cycle vs l1')
+" && ok || bad "the limit cycle's amplitude against l1"
 "$mpiexec" -n 1 "$hopf" sweep "$work/band.toml" --level coarse --mach 0.5,0.55,0.6 --restart --out "$work/l1sweep" >"$work/re.log" 2>&1
 rc=$?
 [ $rc -eq 2 ] && grep -q "sweep.lyapunov there is 'true', here 'false'" "$work/re.log" && ok || bad "restart without --lyapunov: exit $rc, $(tail -2 "$work/re.log")"
