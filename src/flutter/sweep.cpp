@@ -39,7 +39,9 @@ void keep_lowest_crossing(CoupledModel& m, double mach, HopfState& st, HopfResul
   }
 }
 
-// sweep.lyapunov: l1 at the converged point pt; a failure is kept in the point's reason, the point stays.
+// sweep.lyapunov: l1 at the converged point pt, with the model that solved it (also for an attempt the step
+// control then rejects: a model rebuilt from the point's state changes l1 by up to 4e-5 relative, through
+// the steady state's last digits). A failure is kept in the point's reason; the point stays.
 void add_criticality(CoupledModel& m, SweepPoint& pt) {
   try {
     const Criticality c = criticality(m, pt.ubar, pt.omega);
