@@ -25,4 +25,24 @@ std::vector<Block> case_grid(const Case& c) {
   }
 }
 
+std::vector<std::vector<Block>> sequence_grids(const Case& c) {
+  const std::vector<Block> fine = fine_grid(c);
+  const int stride = level_stride(c.level);
+  std::vector<std::vector<Block>> out{case_grid(c)};
+  for (int k = 2;; k *= 2) {
+    std::vector<Block> g;
+    try {
+      g = coarsen(fine, k * stride);
+    } catch (const Error& e) {
+      if (out.size() == 1) throw Error("hopf.sequenced: no grid with half the cells of level '" + c.level + "': " + e.what());
+      break;
+    }
+    int cells = 0;
+    for (const Block& b : g) cells += b.cells();
+    if (out.size() > 1 && cells < 1024) break;
+    out.insert(out.begin(), std::move(g));
+  }
+  return out;
+}
+
 }  // namespace hopf

@@ -9,5 +9,9 @@ namespace hopf {
 
 std::vector<Block> fine_grid(const Case& c);
 std::vector<Block> case_grid(const Case& c);  // at c.level
+// Grid sequencing (hopf.sequenced): case_grid and the grids of every second, fourth, ... point of it,
+// coarsest first: one coarser grid at least (an error naming the level where the counts do not allow
+// it), more while the coarser one keeps 1024 cells or more.
+std::vector<std::vector<Block>> sequence_grids(const Case& c);
 
 }  // namespace hopf

@@ -171,4 +171,18 @@ if [ -n "${MPIEXEC:-}" ]; then
   imb=$(sed -n 's/.*"imbalance": \([0-9.e+-]*\).*/\1/p' "$work/np2/summary.json")
   awk -v x="$imb" 'BEGIN { exit !(x != "" && x <= 0.05) }' && ok || bad "2-rank imbalance '$imb' above 5%"
 fi
+# grid sequencing (hopf.sequenced): the coarse point started from the very coarse one is the same point
+sed "s/^residual_drop = 8.0 .*/residual_drop = 8.0\nsequenced = true/" "$root/cases/naca0012_light.toml" >"$work/seq.toml"
+"$hopf" point "$root/cases/naca0012_light.toml" --level coarse --out "$work/plain" >"$work/log" 2>&1 || bad "point failed"
+"$hopf" point "$work/seq.toml" --level coarse --out "$work/seq" >"$work/log" 2>&1 || bad "sequenced point failed"
+python3 -c "
+import json, sys
+a = json.load(open('$work/plain/summary.json')); b = json.load(open('$work/seq/summary.json'))
+du, dw = abs(b['ubar'] / a['ubar'] - 1), abs(b['omega'] / a['omega'] - 1)
+print('  sequenced start: Ubar %.12f vs %.12f (%.1e), omega %.1e; power %.2f s vs %.2f s' % (b['ubar'], a['ubar'], du, dw, b['power_wall_s'], a['power_wall_s']))
+if not (b['sequenced'] and b['power_wall_s'] == 0 and du < 1e-10 and dw < 1e-10 and b['converged']): sys.exit(1)
+" && ok || bad "sequenced point differs from the inverse-power one"
+sed "s/^points_normal = 65 .*/points_normal = 25/" "$work/seq.toml" >"$work/seq25.toml"  # 3 cells at vcoarse: no halving
+expect_error "sequenced without a coarser grid" "hopf.sequenced: no grid with half the cells" "$hopf" point "$work/seq25.toml" --level vcoarse --out "$work/seqbad"
+[ ! -e "$work/seqbad" ] && ok || bad "a refused sequenced point created its output folder"
 finish

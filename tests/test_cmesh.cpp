@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "blocks/cmesh.hpp"
+#include "blocks/prolong.hpp"
 #include "blocks/error.hpp"
 
 using namespace hopf;
@@ -112,4 +113,43 @@ TEST(CMesh, XfineHasTwiceThePointsEachWayAndNoFoldedCells) {
       }
   std::printf("xfine: every 2nd point within %.3f local cell sizes of fine's\n", worst);
   EXPECT_LT(worst, 0.5);
+}
+
+// Grid sequencing's prolongation (blocks/prolong.hpp): constants kept, data linear in the block's cell
+// index reproduced away from the block edges, the coarse cell's average kept, mismatched grids refused.
+TEST(Prolong, KeepsConstantsAndLinearDataAndRefusesOtherGrids) {
+  const std::vector<Block> fine = coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), 4);
+  const std::vector<Block> coarse = coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), 8);
+  size_t nc = 0;
+  for (const Block& b : coarse) nc += size_t(b.cells());
+  std::vector<double> c(2 * nc), lin;
+  for (size_t k = 0; k < nc; ++k) c[2 * k] = 1.5, c[2 * k + 1] = -0.25;
+  const std::vector<double> f = prolong_cells(coarse, fine, c, 2);
+  ASSERT_EQ(f.size(), 4 * 2 * nc);
+  for (size_t k = 0; k < f.size() / 2; ++k) {
+    EXPECT_NEAR(f[2 * k], 1.5, 1e-15);
+    EXPECT_NEAR(f[2 * k + 1], -0.25, 1e-15);
+  }
+  for (const Block& b : coarse)  // v = 3 + 2 i - 5 j per block (coarse cell index, centre at i + 1/2)
+    for (int j = 0; j < b.ncj(); ++j)
+      for (int i = 0; i < b.nci(); ++i) lin.push_back(3 + 2 * (i + 0.5) - 5 * (j + 0.5));
+  const std::vector<double> g = prolong_cells(coarse, fine, lin, 1);
+  size_t f0 = 0, c0 = 0;
+  for (size_t b = 0; b < fine.size(); ++b) {
+    const int ni = fine[b].nci(), nj = fine[b].ncj();
+    for (int J = 1; J < nj - 1; ++J)
+      for (int I = 1; I < ni - 1; ++I)  // fine centre (I + 1/2) / 2 in coarse index units
+        EXPECT_NEAR(g[f0 + size_t(J) * ni + I], 3 + 2 * (I + 0.5) / 2 - 5 * (J + 0.5) / 2, 1e-12) << b << " " << I << " " << J;
+    for (int j = 0; j < coarse[b].ncj(); ++j)  // each coarse cell's four children average to it inside
+      for (int i = 1; i < coarse[b].nci() - 1; ++i) {
+        if (j == 0 || j == coarse[b].ncj() - 1) continue;
+        double s = 0;
+        for (int dj = 0; dj < 2; ++dj)
+          for (int di = 0; di < 2; ++di) s += g[f0 + size_t(2 * j + dj) * ni + 2 * i + di];
+        EXPECT_NEAR(s / 4, lin[c0 + size_t(j) * coarse[b].nci() + i], 1e-12);
+      }
+    f0 += size_t(fine[b].cells()), c0 += size_t(coarse[b].cells());
+  }
+  EXPECT_THROW(prolong_cells(fine, coarse, std::vector<double>(4 * 2 * nc), 2), Error);  // the wrong way round
+  EXPECT_THROW(prolong_cells(coarse, fine, std::vector<double>(nc), 2), Error);           // too few numbers
 }

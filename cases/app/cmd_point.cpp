@@ -18,9 +18,20 @@ int run_point(const Options& o, const Comm& comm) {
   const auto t0 = std::chrono::steady_clock::now();
   const Case c = load_case(o);
   if (comm.root()) std::cout << c.echo() << std::flush;
+  // the grids before the output folder is touched (hopf.sequenced: the one with half the cells each way too)
+  std::vector<std::shared_ptr<const Layout>> levels;
+  if (c.hopf.sequenced)
+    for (const std::vector<Block>& g : sequence_grids(c)) levels.push_back(make_layout(g, comm, c.partition));
+  else
+    levels.push_back(make_layout(case_grid(c), comm, c.partition));
   prepare_output(o, comm);
-  CoupledModel m = build_model(model_params(c), make_layout(case_grid(c), comm, c.partition), comm, true);
-  const HopfPoint pt = solve_point(m);
+  SequencedPoint seq;  // hopf.sequenced: the points on the coarser grids first
+  if (c.hopf.sequenced)
+    seq = solve_point_sequenced(model_params(c), levels, comm, true);
+  else
+    seq.model = build_model(model_params(c), levels.back(), comm, true);
+  CoupledModel& m = seq.model;
+  const HopfPoint pt = c.hopf.sequenced ? seq.point : solve_point(m);
   const HopfState& st = pt.state;
   const HopfResult& r = pt.newton;
   Criticality cr;
@@ -58,9 +69,11 @@ int run_point(const Options& o, const Comm& comm) {
               {"linear_iterations_total", r.linear_iterations}, {"lhs", name(c.hopf.lhs)}, {"products", name(c.hopf.products)},
               {"power_eigenvalue", {pt.power.re, pt.power.im}}, {"structural_mode", ps},
               {"steady_wall_s", m.steady.wall_s}, {"hopf_wall_s", r.wall_s}, {"power_wall_s", pt.power_wall_s},
-              {"problem_wall_s", m.problem_wall_s}, {"hopf_total_wall_s", m.problem_wall_s + pt.power_wall_s + r.wall_s},
+              {"problem_wall_s", m.problem_wall_s}, {"hopf_total_wall_s", m.problem_wall_s + pt.power_wall_s + r.wall_s + seq.coarse_wall_s},
               {"hopf_attempts", r.attempts}, {"wall_s", wall_s}, {"machine", figures}};
   if (lyapunov) summary.update(criticality_json);  // --lyapunov
+  if (c.hopf.sequenced)  // the coarser grid's model and point are in hopf_total_wall_s
+    summary.update({{"sequenced", seq.sequenced}, {"sequence_ubar", seq.ubar}, {"coarse_wall_s", seq.coarse_wall_s}});
   write_json((dir / "summary.json").string(), summary);
   std::printf("hopf point: %s after %d Newton steps (|R_A| %.3e -> %.3e), Ubar = %.8f, omega = %.8f "
               "(omega/omega_alpha = %.5f); steady %.1f s, Hopf %.1f s\n  wrote %s/summary.json, newton.csv, mode.h5, mode.xdmf\n",

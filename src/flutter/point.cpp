@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "blocks/prolong.hpp"
 #include "src/flutter/start.hpp"
 
 namespace hopf {
@@ -27,6 +28,59 @@ HopfPoint solve_point(CoupledModel& m, bool progress) {
     if (say) print_hopf_step(h);
   });
   return p;
+}
+
+namespace {
+
+// A global-order vector (4 per cell, then `tail` structural numbers) from coarse to fine, on rank 0.
+std::vector<double> prolong_global(const Layout& coarse, const Layout& fine, const std::vector<double>& g, size_t tail) {
+  const size_t nc = size_t(4) * coarse.cells();
+  std::vector<double> out = prolong_cells(coarse.blocks(), fine.blocks(), {g.begin(), g.begin() + nc}, 4);
+  out.insert(out.end(), g.begin() + nc, g.begin() + nc + tail);
+  return out;
+}
+
+}  // namespace
+
+SequencedPoint solve_point_sequenced(const ModelParams& p, const std::vector<std::shared_ptr<const Layout>>& levels,
+                                     const Comm& comm, bool progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool say = progress && comm.root();
+  SequencedPoint s;
+  std::vector<double> w0, P1, P2;  // the last converged level's, prolonged to the next (rank 0)
+  for (size_t l = 0; l < levels.size(); ++l) {
+    const bool last = l + 1 == levels.size();
+    if (say) std::printf("grid sequencing: level %zu of %zu, %d cells%s\n", l + 1, levels.size(), levels[l]->cells(),
+                         s.sequenced ? " (from the prolonged point)" : "");
+    CoupledModel m = build_model(p, levels[l], comm, progress, s.sequenced ? &w0 : nullptr);
+    HopfPoint pt;
+    if (s.sequenced) {
+      pt.state.P1 = m.scatter(P1), pt.state.P2 = m.scatter(P2);
+      pt.state.mu = s.ubar.back(), pt.state.omega = s.point.state.omega;
+      pt.newton = solve_hopf(*m.problem, pt.state, p.hopf, [&](const HopfStep& h) {
+        if (say) print_hopf_step(h);
+      });
+    } else {
+      pt = solve_point(m, progress);
+    }
+    s.ubar.push_back(pt.state.mu);
+    if (last) {
+      s.model = std::move(m), s.point = std::move(pt);
+      break;
+    }
+    s.sequenced = pt.converged();
+    if (s.sequenced) {
+      const std::vector<double> g0 = m.gather_w0(), g1 = m.gather(pt.state.P1), g2 = m.gather(pt.state.P2);
+      if (comm.root())
+        w0 = prolong_global(*levels[l], *levels[l + 1], g0, 0), P1 = prolong_global(*levels[l], *levels[l + 1], g1, 4),
+        P2 = prolong_global(*levels[l], *levels[l + 1], g2, 4);
+    } else if (say) {
+      std::printf("grid sequencing: level %zu did not converge (%s); the next starts afresh\n", l + 1, pt.newton.reason.c_str());
+    }
+    s.point = std::move(pt);  // its omega starts the next level
+    s.coarse_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  return s;
 }
 
 }  // namespace hopf

@@ -20,4 +20,20 @@ void print_hopf_step(const HopfStep& h);
 // progress: the start's and each Newton step's line on rank 0. Collective.
 HopfPoint solve_point(CoupledModel& m, bool progress = true);
 
+// Grid sequencing (hopf.sequenced): levels[0] is the coarsest grid, each next one has twice the cells
+// each way (the one before is every second point of it), the last is the grid wanted. The Hopf point is
+// solved on levels[0] with its own start and inverse power; on each finer level the steady solve starts
+// from the prolonged steady state (blocks/prolong.hpp) and Newton from the prolonged mode, Ubar and
+// omega: no inverse power there. Where a level's point does not converge, the next starts as solve_point
+// does. Collective.
+struct SequencedPoint {
+  CoupledModel model;          // on the last level
+  HopfPoint point;             // on the last level
+  std::vector<double> ubar;    // per level, coarsest first
+  double coarse_wall_s = 0;    // the coarser levels' models and points
+  bool sequenced = false;      // the last level started from the one before
+};
+SequencedPoint solve_point_sequenced(const ModelParams& p, const std::vector<std::shared_ptr<const Layout>>& levels,
+                                     const Comm& comm, bool progress = true);
+
 }  // namespace hopf

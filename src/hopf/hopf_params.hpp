@@ -33,6 +33,7 @@ struct HopfParams {
   bool omit_upper = false;        // Fig. 3 experiment: drop + omega I from the left-hand side
   bool omit_lower = false;        // ... drop - omega I
   double lyapunov_step = 1e-3;    // difference step of l1's second and third derivatives (state units, radians)
+  bool sequenced = false;         // hopf point: start from the points of coarser grids (solve_point_sequenced)
 };
 
 template <class V>
@@ -56,6 +57,7 @@ void visit_keys(HopfParams& p, V& v) {  // [hopf]
   v.real("lyapunov_step", p.lyapunov_step,
          "difference step of the first Lyapunov coefficient's 2nd/3rd derivatives (state units, radians; docs/validation.md s10)",
          half_open(0, 0.1), kNoFingerprint);
+  v.boolean("sequenced", p.sequenced, "point: start from the Hopf points of coarser grids (grid sequencing: no inverse power here)", kNoFingerprint);
 }
 
 void check(const HopfParams& p);
