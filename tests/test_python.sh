@@ -40,6 +40,10 @@ m = hopf.mesh("$case", level="vcoarse")
 assert sum((b["x"].shape[0] - 1) * (b["x"].shape[1] - 1) for b in m["blocks"]) == m["cells"]
 p = hopf.point("$case", level="vcoarse")
 q = hopf.point("$case", level="vcoarse", lyapunov=True)
+open("$work/seq.toml", "w").write(open("$case").read().replace("[hopf]", "[hopf]\nsequenced = true", 1))
+sq = hopf.point("$work/seq.toml", level="coarse")
+pc = hopf.point("$case", level="coarse")
+assert sq["converged"] and abs(sq["ubar"] / pc["ubar"] - 1) < 1e-10, (sq["ubar"], pc["ubar"])
 assert q["ubar"] == p["ubar"] and "lyapunov_l1" not in p, q
 assert q["criticality"] in ("supercritical", "subcritical", "undetermined") and np.isfinite(q["lyapunov_l1"]), q
 v = hopf.vg("$case", ubar=list(np.linspace(0.9, 1.1, 12) * p["ubar"]), level="vcoarse")

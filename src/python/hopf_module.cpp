@@ -104,8 +104,17 @@ py::dict point(const std::string& path, std::optional<std::string> level, std::o
                bool lyapunov) {
   const Case c = load(path, level, mach);
   const Comm comm;
-  CoupledModel m = model_of(c, comm, progress);
-  const HopfPoint p = solve_point(m, progress);
+  SequencedPoint seq;  // hopf.sequenced: from the points of coarser grids, as hopf point
+  if (c.hopf.sequenced) {
+    std::vector<std::shared_ptr<const Layout>> levels;
+    for (const std::vector<Block>& g : sequence_grids(c)) levels.push_back(make_layout(g, comm, c.partition));
+    seq = solve_point_sequenced(model_params(c), levels, comm, progress);
+  } else {
+    seq.model = model_of(c, comm, progress);
+    seq.point = solve_point(seq.model, progress);
+  }
+  CoupledModel& m = seq.model;
+  const HopfPoint& p = seq.point;
   const std::vector<double> P1 = everywhere(comm, m.gather(p.state.P1)), P2 = everywhere(comm, m.gather(p.state.P2));
   std::vector<double> history;
   for (const HopfStep& h : p.newton.history) history.push_back(h.residual);
