@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "blocks/error.hpp"
+#include "src/flutter/lyapunov.hpp"
 
 namespace hopf {
 
@@ -65,15 +66,20 @@ void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsor
                         {"newton_iterations", p.newton_iterations}, {"inserted", p.inserted}, {"reason", p.reason},
                         {"steady_wall_s", p.steady_wall_s}, {"hopf_wall_s", p.hopf_wall_s}, {"wall_s", p.wall_s}};
     if (p.has_lyapunov)
-      j.update({{"lyapunov_l1", p.lyapunov_l1}, {"criticality", p.criticality()}, {"dreal_dubar", p.dreal_dubar},
-                {"lco_pitch_amplitude_coefficient", p.lco_pitch_amplitude_coefficient},
-                {"lco_plunge_amplitude_coefficient", p.lco_plunge_amplitude_coefficient},
-                {"lyapunov_step_sensitivity", p.lyapunov_step_sensitivity}, {"lyapunov_wall_s", p.lyapunov_wall_s}});
+      j.update(criticality_json(p.lyapunov_l1, p.lyapunov_step_sensitivity, p.dreal_dubar, p.lco_pitch_amplitude_coefficient,
+                                p.lco_plunge_amplitude_coefficient, p.lyapunov_wall_s));
     list.push_back(j);
   }
   write_json((fs::path(dir) / "summary.json").string(),
              {{"command", "sweep"}, {"case", info.case_path}, {"level", info.level}, {"mu_s", info.mu_s},
               {"ranks", info.ranks}, {"points", list}, {"wall_s", info.wall_s}});
+}
+
+nlohmann::json criticality_json(double l1, double step_sensitivity, double dreal_dubar, double pitch_coefficient,
+                                double plunge_coefficient, double wall_s) {
+  return {{"lyapunov_l1", l1}, {"criticality", criticality_of(l1, step_sensitivity)}, {"dreal_dubar", dreal_dubar},
+          {"lco_pitch_amplitude_coefficient", pitch_coefficient}, {"lco_plunge_amplitude_coefficient", plunge_coefficient},
+          {"lyapunov_step_sensitivity", step_sensitivity}, {"lyapunov_wall_s", wall_s}};
 }
 
 nlohmann::json write_vg(const std::string& base, const VgDiagram& d, const std::string& title) {

@@ -23,6 +23,12 @@ struct SweepInfo {
 };
 void write_boundary(const std::string& dir, const std::vector<SweepPoint>& points, const SweepInfo& info);
 
+// The first Lyapunov coefficient's summary keys (hopf point --lyapunov, each sweep point with
+// sweep.lyapunov): lyapunov_l1, criticality, dreal_dubar, lco_pitch/plunge_amplitude_coefficient,
+// lyapunov_step_sensitivity, lyapunov_wall_s.
+nlohmann::json criticality_json(double l1, double step_sensitivity, double dreal_dubar, double pitch_coefficient,
+                                double plunge_coefficient, double wall_s);
+
 // The converged points of a hopf sweep boundary.csv (columns by name); throws naming the file and line.
 std::vector<BoundaryPoint> read_boundary(const std::string& path);
 

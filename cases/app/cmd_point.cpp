@@ -9,6 +9,7 @@
 #include "cases/app/commands.hpp"
 #include "io/grid_setup.hpp"
 #include "io/output.hpp"
+#include "io/results.hpp"
 #include "io/solution.hpp"
 #include "src/flutter/flutter.hpp"
 
@@ -53,12 +54,10 @@ int run_point(const Options& o, const Comm& comm) {
   write_cell_fields(o.out, "mode", m.grid(), {{"real", {g1.begin(), g1.begin() + nf}}, {"imag", {g2.begin(), g2.begin() + nf}}});
   nlohmann::json ps = nlohmann::json::array();
   for (size_t k = 0; k < 4; ++k) ps.push_back({g1[nf + k], g2[nf + k]});
-  const nlohmann::json criticality_json = {{"lyapunov_l1", cr.lyapunov.l1}, {"criticality", cr.lyapunov.criticality},
-                                           {"dreal_dubar", cr.lyapunov.dlambda_dubar.real()}, {"dimag_dubar", cr.lyapunov.dlambda_dubar.imag()},
-                                           {"lco_pitch_amplitude_coefficient", cr.pitch_amplitude_coefficient},
-                                           {"lco_plunge_amplitude_coefficient", cr.plunge_amplitude_coefficient},
-                                           {"lyapunov_step", c.hopf.lyapunov_step}, {"lyapunov_l1_triple_step", cr.lyapunov.l1_check},
-                                           {"lyapunov_step_sensitivity", cr.lyapunov.step_sensitivity}, {"lyapunov_wall_s", cr.wall_s}};
+  nlohmann::json l1_keys = criticality_json(cr.lyapunov.l1, cr.lyapunov.step_sensitivity, cr.lyapunov.dlambda_dubar.real(),
+                                            cr.pitch_amplitude_coefficient, cr.plunge_amplitude_coefficient, cr.wall_s);
+  l1_keys.update({{"dimag_dubar", cr.lyapunov.dlambda_dubar.imag()}, {"lyapunov_step", c.hopf.lyapunov_step},
+                  {"lyapunov_l1_triple_step", cr.lyapunov.l1_check}});
   nlohmann::json summary =
              {{"command", "point"}, {"case", c.path}, {"mach", c.flow.mach}, {"level", c.level}, {"cells", m.cells()},
               {"ranks", comm.size()}, {"ubar", st.mu}, {"omega", st.omega},
@@ -71,7 +70,7 @@ int run_point(const Options& o, const Comm& comm) {
               {"steady_wall_s", m.steady.wall_s}, {"hopf_wall_s", r.wall_s}, {"power_wall_s", pt.power_wall_s},
               {"problem_wall_s", m.problem_wall_s}, {"hopf_total_wall_s", m.problem_wall_s + pt.power_wall_s + r.wall_s + seq.coarse_wall_s},
               {"hopf_attempts", r.attempts}, {"wall_s", wall_s}, {"machine", figures}};
-  if (lyapunov) summary.update(criticality_json);  // --lyapunov
+  if (lyapunov) summary.update(l1_keys);  // --lyapunov
   if (c.hopf.sequenced)  // the coarser grid's model and point are in hopf_total_wall_s
     summary.update({{"sequenced", seq.sequenced}, {"sequence_ubar", seq.ubar}, {"coarse_wall_s", seq.coarse_wall_s}});
   write_json((dir / "summary.json").string(), summary);
