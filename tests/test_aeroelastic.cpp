@@ -12,6 +12,7 @@
 #include "src/flutter/criticality.hpp"
 #include "src/flutter/model.hpp"
 #include "src/hopf/hopf_solver.hpp"
+#include "src/discretisation/loads.hpp"
 #include "src/solvers/steady.hpp"
 
 using namespace hopf;
@@ -27,15 +28,30 @@ struct Coupled {
   AeroelasticProblem* pb = nullptr;
 };
 
-Coupled make(const Comm& comm, Products products = Products::exact, double contact_band = 0.0) {
+ModelParams light(double alpha_deg = 0.0) {
   ModelParams p;  // light case, Table 1
   p.flow.mach = 0.5;
-  p.solver.contact_band = contact_band;
-  p.hopf.products = products;
+  p.flow.alpha_deg = alpha_deg;
+  p.hopf.ubar_start = 1.6;  // where a deflected equilibrium is solved
+  return p;
+}
+
+std::shared_ptr<const Layout> vcoarse(const Comm& comm) {
+  return make_layout(coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), 8), comm);
+}
+
+Coupled wrap(CoupledModel m) {
   Coupled s;
-  s.m = build_model(p, make_layout(coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), 8), comm), comm);
+  s.m = std::move(m);
   s.E = s.m.euler.get(), s.w0 = s.m.w0.get(), s.pb = s.m.problem.get();
   return s;
+}
+
+Coupled make(const Comm& comm, Products products = Products::exact, double contact_band = 0.0) {
+  ModelParams p = light();
+  p.solver.contact_band = contact_band;
+  p.hopf.products = products;
+  return wrap(build_model(p, vcoarse(comm), comm));
 }
 
 // y = A x against (R(w0 + h x) - R(w0 - h x)) / 2h of the coupled residual, fluid and structure rows
@@ -54,12 +70,12 @@ void check_direction(Coupled& s, const VectorXd& x, double ubar, double tol_f, d
   s.E->scatter(x.data(), dx);
   exchange_halo(s.E->halo(), dx);
   for (size_t k = 0; k < wp.slots() * 4; ++k) wp.data()[k] += h * dx.data()[k], wm.data()[k] -= h * dx.data()[k];
-  const Eigen::Vector4d ws = h * Eigen::Map<Eigen::Vector4d>(xs.data());
+  const Eigen::Vector4d ws = h * Eigen::Map<Eigen::Vector4d>(xs.data()), ws0 = pb.equilibrium_structure();
   Eigen::Vector4d rsp, rsm;
   VectorXd rp(nf), rm(nf);
-  pb.coupled_residual(wp, ws, ubar, R, rsp);
+  pb.coupled_residual(wp, ws0 + ws, ubar, R, rsp);
   s.E->gather(R, rp.data());
-  pb.coupled_residual(wm, -ws, ubar, R, rsm);
+  pb.coupled_residual(wm, ws0 - ws, ubar, R, rsm);
   s.E->gather(R, rm.data());
   const VectorXd fd = (rp - rm) / (2 * h);
   const double ef = std::sqrt(comm.sum((y.head(nf) - fd).squaredNorm()) / std::max(1e-300, comm.sum(fd.squaredNorm())));
@@ -103,6 +119,85 @@ TEST(Aeroelastic, JacobianBlocksMatchTheCoupledResidual) {
   if (comm.root()) {
     EXPECT_LT(((ap - am) / 2e-6 - amu).tail(4).norm(), 1e-7 * amu.tail(4).norm());
   }
+}
+
+// The same about a deflected equilibrium (1.5 deg incidence, a cubic pitch spring: the grid pitched and
+// raised, the loads about the displaced axis, the spring's tangent), and the static solve's own checks.
+TEST(Aeroelastic, JacobianBlocksAtADeflectedEquilibriumMatchTheCoupledResidual) {
+  const Comm comm;
+  ModelParams p = light(1.5);
+  p.structure.k_alpha3 = 20;
+  Coupled s = wrap(build_model(p, vcoarse(comm), comm));
+  ASSERT_FALSE(s.m.symmetric);
+  const Eigen::Vector4d ws0 = s.pb->equilibrium_structure();
+  EXPECT_GT(ws0[kAlpha], 0.01);  // nose up by the lift's moment about the axis behind the quarter chord
+  EXPECT_GT(ws0[kH], 0.05);      // raised by the lift
+  check_direction(s, direction(s, true, false), 1.6, 1e-6, 1e-6, "A_ff and A_sf, deflected");
+  check_direction(s, direction(s, false, true), 1.6, 1e-5, 1e-6, "A_fs and A_ss, deflected");
+  VectorXd x = direction(s, true, true), ap, am, amu;
+  s.pb->apply_A(1.6 + 1e-6, x, ap);
+  s.pb->apply_A(1.6 - 1e-6, x, am);
+  s.pb->apply_Amu(1.6, x, amu);
+  if (comm.root()) EXPECT_LT(((ap - am) / 2e-6 - amu).tail(4).norm(), 1e-7 * amu.tail(4).norm());
+}
+
+TEST(Statics, DeflectionSatisfiesTheStructureAndGrowsAsTheAerodynamicStiffnessSays) {
+  const Comm comm;
+  ModelParams p = light(1.0);
+  Coupled s = wrap(build_model(p, vcoarse(comm), comm));
+  ASSERT_TRUE(s.m.statics.converged);
+  const StaticResult a = s.m.statics;
+  // eq. (8) at rest with the loads of the converged flow, recomputed here; the flow itself converged
+  const Eigen::Vector4d ws = a.ws;
+  const Loads L = compute_loads(*s.E, *s.w0, M_PI / 180, p.structure.x_ea, p.structure.y_ea + ws[kH]);
+  const StructureModel S(p.structure);
+  const Eigen::Vector4d Rs = S.residual(ws, L.CL, L.CM, 1.6);
+  EXPECT_LT(Rs.norm(), 1e-12 * (std::abs(L.CL) + std::abs(L.CM)));
+  EXPECT_LT(a.structure_residual, 1e-12);
+  const double r2 = p.structure.r_alpha * p.structure.r_alpha, mu = p.structure.mu_s;
+  EXPECT_NEAR(ws[kAlpha], 2 * 1.6 * 1.6 * L.CM / (mu * M_PI * r2), 1e-13);
+  EXPECT_NEAR(ws[kH], 2 * L.CL * 1.6 * 1.6 / (mu * M_PI * 4 * p.structure.omega_r * p.structure.omega_r), 1e-13);
+  Field R = s.E->make_field();
+  EXPECT_LT(residual_norm(*s.E, *s.w0, R), 1e-9 * freestream_residual(*s.E));
+  // the growth with Ubar: d alpha0 / dUbar from eq. (8) with the aerodynamic stiffness dC_m/dalpha,
+  //   (2 r^2 / U^2 - 4 C_m,alpha / (mu pi)) d alpha / dU = 4 r^2 alpha / U^3,
+  // against central differences of the static solutions at Ubar -+ 0.01
+  const double d = 0.01;
+  const double predicted = 4 * r2 * ws[kAlpha] / std::pow(1.6, 3) / (2 * r2 / (1.6 * 1.6) - 4 * a.dcm_dalpha / (mu * M_PI));
+  const double up = solve_static(s.m, 1.6 + d).ws[kAlpha], down = solve_static(s.m, 1.6 - d).ws[kAlpha];
+  EXPECT_GT(up, ws[kAlpha]);
+  EXPECT_NEAR((up - down) / (2 * d), predicted, 2e-3 * predicted);
+  // the same flow as the rigid section at the incidence alpha_inf + alpha0 (the grid rotation is a change
+  // of frame: exact up to Van Albada's limiter on the velocity components, so that is made weak here)
+  ModelParams q = light(1.0);
+  q.solver.limiter_k = 100;
+  Coupled w = wrap(build_model(q, s.m.layout, comm));
+  ModelParams r = light(1.0 + w.m.ws0[kAlpha] * 180 / M_PI);
+  r.solver.limiter_k = 100;
+  r.hopf.system = HopfSystem::automatic;
+  Euler E(*s.m.layout, comm, flow_config(r.flow, r.solver));
+  Field f = E.make_field();
+  E.fill(f, E.config().inf);
+  SteadyParams sp = r.solver;
+  sp.residual_drop = 12;
+  ASSERT_TRUE(solve_steady(E, f, sp).converged);
+  const Loads rigid = compute_loads(E, f, r.flow.alpha_deg * M_PI / 180, p.structure.x_ea, p.structure.y_ea);
+  EXPECT_NEAR(w.m.statics.cl, rigid.CL, 1e-3 * rigid.CL);
+  EXPECT_NEAR(w.m.statics.cm, rigid.CM, 1e-3 * rigid.CM);
+  if (comm.root())
+    std::printf("static: alpha0 %.6f deg, d alpha0/dUbar %.8f (predicted %.8f); C_l %.8f vs rigid %.8f, C_m %.8f vs %.8f\n",
+                ws[kAlpha] * 180 / M_PI, (up - down) / (2 * d), predicted, w.m.statics.cl, rigid.CL, w.m.statics.cm, rigid.CM);
+}
+
+TEST(Statics, ZeroIncidenceOnASymmetricSectionStaysAtRest) {
+  const Comm comm;
+  Coupled s = make(comm);
+  ASSERT_TRUE(s.m.symmetric);
+  const StaticResult a = solve_static(s.m, 1.6);
+  EXPECT_LT(a.ws.norm(), 1e-12);
+  EXPECT_LT(std::abs(a.cl), 1e-10);
+  EXPECT_GT(a.dcm_dalpha, 0.5);  // the axis behind the aerodynamic centre: the moment grows nose-up
+  EXPECT_GT(a.divergence_ubar, 1.6);
 }
 
 TEST(Aeroelastic, MatrixFreeProductsAgreeWithExactOnes) {
@@ -217,3 +312,4 @@ TEST(Aeroelastic, HopfPointMatchesTheSpectrumAndThePaper) {
     EXPECT_NEAR(st.omega, s1.omega, 1e-8 * s1.omega);
   }
 }
+

@@ -94,7 +94,9 @@ int run_spectrum(const Options& o, const Comm& comm) {
   const int count = o.count.value_or(10);
   if (comm.root()) std::cout << c.echo() << std::flush;
   prepare_output(o, comm);
-  CoupledModel m = build_model(model_params(c), make_layout(case_grid(c), comm, c.partition), comm, false);
+  EquilibriumStart eq;  // at mean incidence: the static equilibrium at this Ubar
+  eq.ubar = *o.ubar;
+  CoupledModel m = build_model(model_params(c), make_layout(case_grid(c), comm, c.partition), comm, false, nullptr, eq);
   const double shift = o.shift ? *o.shift : (c.hopf.omega_start > 0 ? c.hopf.omega_start : 0.5);
   const Spectrum s = spectrum(m, *o.ubar, count, shift);
   if (!comm.root()) return 0;

@@ -41,6 +41,7 @@ int run_mesh(const Options& o, const Comm& comm);
 int run_steady(const Options& o, const Comm& comm);
 int run_point(const Options& o, const Comm& comm);
 int run_spectrum(const Options& o, const Comm& comm);
+int run_static(const Options& o, const Comm& comm);
 int run_export(const Options& o, const Comm& comm);
 int run_sweep(const Options& o, const Comm& comm);
 int run_march(const Options& o, const Comm& comm);

@@ -91,6 +91,7 @@ const Command kCommands[] = {
     {"sweep", "Flutter boundary over a Mach list, with continuation and checkpoints", nullptr},
     {"march", "Coupled time-marching response at a given Ubar (or a bisection on Ubar)", nullptr},
     {"spectrum", "Eigenvalues of the coupled Jacobian nearest the imaginary axis", nullptr},
+    {"static", "The static aeroelastic equilibrium at a given Ubar: deflections, loads, aerodynamic stiffness", nullptr},
     {"vg", "Damping and frequency of the aeroelastic modes along a list of Ubar values (V-g diagram)", nullptr},
     {"export", "Jacobians and the Hopf system as MatrixMarket files", nullptr},
 };
@@ -131,9 +132,11 @@ int main(int argc, char** argv) {
     s->add_option("--out", o.out, "output folder (default: out/<case>_<command>)");
     s->add_flag("--overwrite", o.overwrite, "replace the results of an earlier run in the output folder");
   }
-  for (const char* n : {"steady", "point", "march", "spectrum", "vg", "export"})
+  for (const char* n : {"steady", "point", "march", "spectrum", "vg", "export", "static"})
     sub[n]->add_option("--mach", o.mach, "free-stream Mach number (default: the case file's)");
-  sub["steady"]->add_option("--alpha", o.alpha_deg, "incidence in degrees (default: the case file's)");
+  for (const char* n : {"steady", "point", "march", "spectrum", "vg", "export", "static", "sweep"})
+    sub[n]->add_option("--alpha", o.alpha_deg, "mean incidence in degrees (default: the case file's flow.alpha_deg)");
+  sub["static"]->add_option("--ubar", o.ubar, "reduced velocity Ubar")->required();
   sub["point"]->add_flag("--lyapunov", o.lyapunov,
                          "also the first Lyapunov coefficient (criticality, limit-cycle amplitude): a direct solve, experimental");
   sub["sweep"]->add_flag("--lyapunov", o.lyapunov, "also l1 at every point (sweep.lyapunov: criticality, limit-cycle amplitudes)");
@@ -177,7 +180,7 @@ int main(int argc, char** argv) {
     if (o.command == c.name && c.issue) {
       if (comm.root())
         std::cerr << "hopf " << c.name << ": not built yet; it arrives with " << c.issue
-                  << ". Available now: hopf mesh, steady, point, sweep, march, spectrum, vg, export.\n";
+                  << ". Available now: hopf mesh, steady, static, point, sweep, march, spectrum, vg, export.\n";
       return 3;
     }
   try {
@@ -185,6 +188,7 @@ int main(int argc, char** argv) {
     if (o.command == "steady") return hopf::run_steady(o, comm);
     if (o.command == "point") return hopf::run_point(o, comm);
     if (o.command == "spectrum") return hopf::run_spectrum(o, comm);
+    if (o.command == "static") return hopf::run_static(o, comm);
     if (o.command == "export") return hopf::run_export(o, comm);
     if (o.command == "sweep") return hopf::run_sweep(o, comm);
     if (o.command == "march") return hopf::run_march(o, comm);

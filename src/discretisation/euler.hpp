@@ -51,6 +51,11 @@ class Euler {
     uint8_t type = kInterior;
     double nx = 0, ny = 0, S = 0, wn = 0, mx = 0, my = 0;  // unit normal (low -> high index), length, speed, midpoint
   };
+  // A face's unit normal and normal speed in the number type N of the face kernel's geometry.
+  template <class N>
+  struct FaceNormal {
+    N nx, ny, wn;
+  };
 
   Euler(const Layout& layout, const Comm& comm, FlowConfig cfg);
 
@@ -88,6 +93,10 @@ class Euler {
   BlockMatrix<4> pattern_modified() const;  // face neighbours only
   // Av = A v exactly (v's and w's halos filled by the caller).
   void jvp(const Field& w, const Field& v, Field& Av) const;
+  // dR/de at fixed w for a change of the grid's face normals and speeds at the rates rate[f] =
+  // (dnx/de, dny/de, dwn/de) per face (face lengths and cell volumes fixed: a rigid motion), exact (dual
+  // numbers through the face kernel). w's halo filled by the caller.
+  void geometry_jvp(const Field& w, const std::vector<std::array<double, 3>>& rate, Field& out) const;
   // Far-field states for a circulation C_l (only with FlowConfig::farfield_vortex).
   void set_farfield_circulation(double CL);
   // Local pseudo-time steps dt_i = cfl vol_i / sum_faces (|q| + a) S.
@@ -111,16 +120,25 @@ class Euler {
   // two cells beside the face (its whole stencil). T = double or Dual<8> (seeds of w0 then w1).
   template <class T>
   T wall_pressure(const WallFace& wf, const Cons<T>& w0, const Cons<T>& w1) const;
+  // The wall pressure of wf at the state w (its two cells) and its rate along a grid motion (rate as in
+  // geometry_jvp), exact.
+  std::pair<double, double> wall_pressure_rate(const WallFace& wf, const Field& w,
+                                               const std::vector<std::array<double, 3>>& rate) const;
 
  private:
   template <class T>
   void residual_as(const Field& w, Field& R) const;
   template <class T>
   Cons<T> face_flux(const Face& f, const std::array<Cons<T>, 4>& w) const;
-  template <class T>
-  Prim<T> position_state(const Face& f, int pos, const Cons<T>& w) const;
-  template <class T>
-  void wall_ghosts(const Face& f, std::array<Prim<T>, 4>& q) const;
+  template <class T, class N>
+  Cons<T> face_flux_at(const Face& f, const std::array<Cons<T>, 4>& w, const FaceNormal<N>& n, const FaceNormal<N>& b) const;
+  template <class T, class N>
+  T wall_pressure_at(const WallFace& wf, const Cons<T>& w0, const Cons<T>& w1, const FaceNormal<N>& n,
+                     const FaceNormal<N>& b) const;
+  template <class T, class N>
+  Prim<T> position_state(const Face& f, int pos, const Cons<T>& w, const FaceNormal<N>& b) const;
+  template <class T, class N>
+  void wall_ghosts(const Face& f, std::array<Prim<T>, 4>& q, const FaceNormal<N>& b) const;
   void build_faces();
 
   const Layout& layout_;

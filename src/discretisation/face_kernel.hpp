@@ -12,12 +12,12 @@
 
 namespace hopf {
 
-template <class T>
-Prim<T> Euler::position_state(const Face& f, int pos, const Cons<T>& w) const {
+// b: the normal and speed of the face's boundary face f.bface (the ghost positions' geometry).
+template <class T, class N>
+Prim<T> Euler::position_state(const Face& f, int pos, const Cons<T>& w, const FaceNormal<N>& b) const {
   const Prim<T> q = to_prim(w, cfg_.gamma);
   if (f.kind[pos] == kCell) return q;
-  const Face& b = faces_[f.bface];
-  const double nx = f.bsign * b.nx, ny = f.bsign * b.ny, wn = f.bsign * b.wn;  // out of the domain
+  const N nx = f.bsign * b.nx, ny = f.bsign * b.ny, wn = f.bsign * b.wn;  // out of the domain
   if (f.kind[pos] == kWall) return wall_mirror(q, nx, ny, wn);
   return farfield_state(q, face_inf_[f.bface], nx, ny, wn, cfg_.gamma);
 }
@@ -28,16 +28,15 @@ Prim<T> Euler::position_state(const Face& f, int pos, const Cons<T>& w) const {
 // of those would give them zero slope at the wall, and the limiter would then reconstruct the wall
 // face and the face next to it first order (the wall pressure = the wall cell's pressure).
 // The second ghost layer only enters the discarded outer state of the wall face and stays the mirror.
-template <class T>
-void Euler::wall_ghosts(const Face& f, std::array<Prim<T>, 4>& q) const {
+template <class T, class N>
+void Euler::wall_ghosts(const Face& f, std::array<Prim<T>, 4>& q, const FaceNormal<N>& bf) const {
   int g = -1, a = -1, b = -1;
   if (f.kind[1] == kWall) g = 1, a = 2, b = 3;
   else if (f.kind[0] == kWall) g = 0, a = 1, b = 2;
   else if (f.kind[2] == kWall) g = 2, a = 1, b = 0;
   else if (f.kind[3] == kWall) g = 3, a = 2, b = 1;
   if (g < 0) return;
-  const Face& bf = faces_[f.bface];
-  const double nx = f.bsign * bf.nx, ny = f.bsign * bf.ny;
+  const N nx = f.bsign * bf.nx, ny = f.bsign * bf.ny;
   const T du = q[a][1] - q[b][1], dv = q[a][2] - q[b][2], dn = du * nx + dv * ny;
   q[g][0] += q[a][0] - q[b][0];
   q[g][1] += du - dn * nx;
@@ -45,20 +44,28 @@ void Euler::wall_ghosts(const Face& f, std::array<Prim<T>, 4>& q) const {
   q[g][3] += q[a][3] - q[b][3];
 }
 
-// Flux times face length through face f, from the conserved states at its four stencil positions.
-template <class T>
-Cons<T> Euler::face_flux(const Face& f, const std::array<Cons<T>, 4>& w) const {
+// Flux times face length through face f, from the conserved states at its four stencil positions, with
+// the face's normal and speed n and those of its boundary face b (N = double: the grid's own).
+template <class T, class N>
+Cons<T> Euler::face_flux_at(const Face& f, const std::array<Cons<T>, 4>& w, const FaceNormal<N>& n,
+                            const FaceNormal<N>& b) const {
   std::array<Prim<T>, 4> q;
-  for (int p = 0; p < 4; ++p) q[p] = position_state(f, p, w[p]);
-  wall_ghosts(f, q);
+  for (int p = 0; p < 4; ++p) q[p] = position_state(f, p, w[p], b);
+  wall_ghosts(f, q, b);
   Prim<T> L, R;
   muscl_face(q[0], q[1], q[2], q[3], cfg_.muscl, limiter_eps(cfg_.muscl, cfg_.inf, f.S), L, R);
   // slip wall: the state beyond it is the mirror of the interior face state
-  if (f.type == kWallGhostLeft) L = wall_mirror(R, f.nx, f.ny, f.wn);
-  if (f.type == kWallGhostRight) R = wall_mirror(L, f.nx, f.ny, f.wn);
-  Cons<T> F = osher_flux(L, R, f.nx, f.ny, f.wn, cfg_.gamma, cfg_.contact_band);
+  if (f.type == kWallGhostLeft) L = wall_mirror(R, n.nx, n.ny, n.wn);
+  if (f.type == kWallGhostRight) R = wall_mirror(L, n.nx, n.ny, n.wn);
+  Cons<T> F = osher_flux(L, R, n.nx, n.ny, n.wn, cfg_.gamma, cfg_.contact_band);
   for (auto& x : F) x *= f.S;
   return F;
+}
+
+template <class T>
+Cons<T> Euler::face_flux(const Face& f, const std::array<Cons<T>, 4>& w) const {
+  const Face& b = f.bface >= 0 ? faces_[f.bface] : f;
+  return face_flux_at(f, w, FaceNormal<double>{f.nx, f.ny, f.wn}, FaceNormal<double>{b.nx, b.ny, b.wn});
 }
 
 template <class T>
@@ -67,6 +74,15 @@ T Euler::wall_pressure(const WallFace& wf, const Cons<T>& w0, const Cons<T>& w1)
   // stencil along the wall normal, either side: cell 1, cell 0 | cell 0, cell 1 (the wall side mirrored)
   const Cons<T> F = face_flux(f, std::array<Cons<T>, 4>{w1, w0, w0, w1});
   return (F[1] * f.nx + F[2] * f.ny) / f.S;
+}
+
+// The same with the face geometry n, b of face_flux_at (the normal's number type N).
+template <class T, class N>
+T Euler::wall_pressure_at(const WallFace& wf, const Cons<T>& w0, const Cons<T>& w1, const FaceNormal<N>& n,
+                          const FaceNormal<N>& b) const {
+  const Face& f = faces_[wf.face];
+  const Cons<T> F = face_flux_at(f, std::array<Cons<T>, 4>{w1, w0, w0, w1}, n, b);
+  return (F[1] * n.nx + F[2] * n.ny) / f.S;
 }
 
 }  // namespace hopf

@@ -106,12 +106,14 @@ void Euler::jacobian_modified(const Field& w, BlockMatrix<4>& A) const {
     const Face& f = faces_[n];
     if (f.left < 0 && f.right < 0) continue;
     std::array<Prim<double>, 4> q;
+    const Face& bf = f.bface >= 0 ? faces_[f.bface] : f;
+    const FaceNormal<double> bn{bf.nx, bf.ny, bf.wn};
     for (int p = 0; p < 4; ++p) {
       Cons<double> c;
       for (int v = 0; v < 4; ++v) c[v] = W[f.slot[p] * 4 + v];
-      q[p] = position_state(f, p, c);
+      q[p] = position_state(f, p, c, bn);
     }
-    wall_ghosts(f, q);
+    wall_ghosts(f, q, bn);
     Prim<double> L, R;
     muscl_face(q[0], q[1], q[2], q[3], cfg_.muscl, limiter_eps(cfg_.muscl, cfg_.inf, f.S), L, R);
     // seed the conserved face states: derivatives w.r.t. U_L (0..3) and U_R (4..7)
@@ -139,6 +141,51 @@ void Euler::jacobian_modified(const Field& w, BlockMatrix<4>& A) const {
     else fbn.n = 2, fbn.slot[0] = f.slot[1], fbn.D[0] = DL, fbn.slot[1] = f.slot[2], fbn.D[1] = DR;
   }
   assemble(A, fb, cell_faces_, volume_);
+}
+
+namespace {
+
+// A face's normal and speed as dual numbers carrying their rates.
+template <class Face>
+Euler::FaceNormal<Dual<1>> moving_normal(const Face& f, const std::array<double, 3>& r) {
+  Euler::FaceNormal<Dual<1>> g{Dual<1>(f.nx), Dual<1>(f.ny), Dual<1>(f.wn)};
+  g.nx.d[0] = r[0], g.ny.d[0] = r[1], g.wn.d[0] = r[2];
+  return g;
+}
+
+}  // namespace
+
+std::pair<double, double> Euler::wall_pressure_rate(const WallFace& wf, const Field& w,
+                                                    const std::vector<std::array<double, 3>>& rate) const {
+  using D1 = Dual<1>;
+  const Face& f = faces_[wf.face];
+  const size_t bn = f.bface >= 0 ? size_t(f.bface) : size_t(wf.face);
+  Cons<D1> a, b;
+  for (int v = 0; v < 4; ++v) a[v] = D1(w.data()[cell_slot_[wf.cell0] * 4 + v]), b[v] = D1(w.data()[cell_slot_[wf.cell1] * 4 + v]);
+  const D1 p = wall_pressure_at(wf, a, b, moving_normal(f, rate[wf.face]), moving_normal(faces_[bn], rate[bn]));
+  return {p.v, p.d[0]};
+}
+
+void Euler::geometry_jvp(const Field& w, const std::vector<std::array<double, 3>>& rate, Field& out) const {
+  std::fill(out.data(), out.data() + out.slots() * 4, 0.0);
+  using D1 = Dual<1>;
+  auto normal = [&](size_t n) { return moving_normal(faces_[n], rate[n]); };
+  const double* W = w.data();
+  std::vector<Cons<double>> dF(faces_.size());
+  for (size_t n = 0; n < faces_.size(); ++n) {
+    const Face& f = faces_[n];
+    if (f.left < 0 && f.right < 0) continue;
+    std::array<Cons<D1>, 4> st;
+    for (int p = 0; p < 4; ++p)
+      for (int c = 0; c < 4; ++c) st[p][c] = D1(W[f.slot[p] * 4 + c]);
+    const Cons<D1> F = face_flux_at(f, st, normal(n), normal(f.bface >= 0 ? size_t(f.bface) : n));
+    for (int c = 0; c < 4; ++c) dF[n][c] = F[c].d[0];
+  }
+  for (size_t c = 0; c < cell_faces_.size(); ++c) {
+    const auto& cf = cell_faces_[c];
+    double* r = out.data() + cell_slot_[c] * 4;
+    for (int k = 0; k < 4; ++k) r[k] = ((dF[cf[0]][k] - dF[cf[1]][k]) + (dF[cf[2]][k] - dF[cf[3]][k])) / volume_[c];
+  }
 }
 
 void Euler::jvp(const Field& w, const Field& v, Field& Av) const {

@@ -9,11 +9,11 @@
 namespace hopf {
 
 AeroelasticProblem::AeroelasticProblem(Euler& E, const StructureModel& S, const Field& w0, double alpha_inf,
-                                       Products products)
-    : E_(E), S_(S), w0_(w0), alpha_inf_(alpha_inf), products_(products), reference_(E.layout().blocks()),
+                                       Products products, const Eigen::Vector4d& ws0)
+    : E_(E), S_(S), w0_(w0), alpha_inf_(alpha_inf), ws0_(ws0), products_(products), reference_(E.layout().blocks()),
       Abar_(E.pattern_modified()), buf_(E.make_field()) {
   const int nf = fluid_size();
-  E_.set_grid(GridState::at_rest(reference_));
+  set_structure(ws0_);
   E_.fill_halo(w0_);
   E_.jacobian_modified(w0_, Abar_);
   // A_ff, exact: w0 does not change during a Hopf solve, so it is assembled once here and every product
@@ -23,37 +23,39 @@ AeroelasticProblem::AeroelasticProblem(Euler& E, const StructureModel& S, const 
     E_.fill_halo(w0_);
     E_.jacobian_exact(w0_, Aff_);
   }
-  // A_fs: R_f(w_f0) with the grid moved by +-eps along each structural unknown (eq. 9-10)
+  // A_fs: dR_f/dw_s at fixed w_f, exact: the face normals' and speeds' rates along each structural
+  // unknown of the rigid motion (eq. 9-10) through the dual-number face kernel
   Field R = E_.make_field();
-  VectorXd rp(nf), rm(nf);
-  const double eps = 1e-6;
   Afs_.assign(4, VectorXd::Zero(nf));
+  E_.fill_halo(w0_);
   for (int k = 0; k < 4; ++k) {
-    Eigen::Vector4d ws = Eigen::Vector4d::Zero();
-    ws[k] = eps;
-    set_structure(ws);
-    E_.fill_halo(w0_);
-    E_.residual(w0_, R);
-    E_.gather(R, rp.data());
-    set_structure(-ws);
-    E_.fill_halo(w0_);
-    E_.residual(w0_, R);
-    E_.gather(R, rm.data());
-    Afs_[k] = (rp - rm) / (2 * eps);
+    E_.geometry_jvp(w0_, motion_rates(k), R);
+    E_.gather(R, Afs_[k].data());
   }
-  // the loads' dependence on the grid position at fixed w_f
+  // the loads' dependence on the grid position at fixed w_f, exact: the wall pressures' rates (the
+  // mirrored wall state sees the normal turn) and the forces' directions and moment arms
+  const StructureParams& sp = S_.params();
+  const double pinf = E_.config().inf[3], ax = sp.x_ea, ay = sp.y_ea + ws0_[kH];
+  std::vector<double> dl(8, 0.0);
   for (int k = 0; k < 4; ++k) {
-    Eigen::Vector4d ws = Eigen::Vector4d::Zero();
-    ws[k] = eps;
-    const auto [lp, mp] = loads(w0_, ws);
-    const auto [lm, mm] = loads(w0_, -ws);
-    dCl_ds_[k] = (lp - lm) / (2 * eps), dCm_ds_[k] = (mp - mm) / (2 * eps);
+    const std::vector<std::array<double, 3>> rate = motion_rates(k);
+    for (const Euler::WallFace& wf : E_.wall_faces()) {
+      const Euler::Face& f = E_.faces()[wf.face];
+      const auto [pw, dpw] = E_.wall_pressure_rate(wf, w0_, rate);
+      const double dp = pw - pinf, sS = wf.sign * f.S;
+      const double fx = -dp * sS * f.nx, fy = -dp * sS * f.ny;
+      const double dfx = -(dpw * f.nx + dp * rate[wf.face][0]) * sS, dfy = -(dpw * f.ny + dp * rate[wf.face][1]) * sS;
+      const double rx = f.mx - ax, ry = f.my - ay;                             // the moment arm m - a
+      const double drx = k == kAlpha ? ry : 0.0, dry = k == kAlpha ? -rx : 0.0;  // its rate, J (m - a)
+      dl[k] += (-dfx * std::sin(alpha_inf_) + dfy * std::cos(alpha_inf_)) / 0.5;
+      dl[4 + k] += -(drx * fy + rx * dfy - dry * fx - ry * dfx) / 0.5;
+    }
   }
-  set_structure(Eigen::Vector4d::Zero());
+  E_.comm().sum(dl);
+  for (int k = 0; k < 4; ++k) dCl_ds_[k] = dl[k], dCm_ds_[k] = dl[4 + k];
+  set_structure(ws0_);
   // A_sf: exact derivatives of C_l, C_m with respect to the two cells beside each wall face
   dCl_ = VectorXd::Zero(nf), dCm_ = VectorXd::Zero(nf);
-  const double pinf = E_.config().inf[3];
-  const StructureParams& sp = S_.params();
   for (const Euler::WallFace& wf : E_.wall_faces()) {
     const Euler::Face& f = E_.faces()[wf.face];
     Cons<Dual<8>> a, b;
@@ -64,7 +66,7 @@ AeroelasticProblem::AeroelasticProblem(Euler& E, const StructureModel& S, const 
     const Dual<8> dp = E_.wall_pressure(wf, a, b) - pinf;
     const Dual<8> fx = -dp * (wf.sign * f.nx * f.S), fy = -dp * (wf.sign * f.ny * f.S);
     const Dual<8> cl = (-fx * std::sin(alpha_inf_) + fy * std::cos(alpha_inf_)) / 0.5;
-    const Dual<8> cm = -((f.mx - sp.x_ea) * fy - (f.my - sp.y_ea) * fx) / 0.5;
+    const Dual<8> cm = -((f.mx - sp.x_ea) * fy - (f.my - sp.y_ea - ws0_[kH]) * fx) / 0.5;
     for (int v = 0; v < 4; ++v) {
       dCl_[4 * wf.cell0 + v] += cl.d[v], dCl_[4 * wf.cell1 + v] += cl.d[4 + v];
       dCm_[4 * wf.cell0 + v] += cm.d[v], dCm_[4 * wf.cell1 + v] += cm.d[4 + v];
@@ -73,6 +75,28 @@ AeroelasticProblem::AeroelasticProblem(Euler& E, const StructureModel& S, const 
   const Eigen::Vector4d rl = S_.dR_dCL(), rm4 = S_.dR_dCM();
   Asf_.resize(4);
   for (int k = 0; k < 4; ++k) Asf_[k] = rl[k] * dCl_ + rm4[k] * dCm_;
+}
+
+// The rates of each face's normal and normal speed along structural unknown k at ws0 (the grid there):
+// with J(x, y) = (y, -x), a pitch rate turns normals and moves midpoints m as J n and J (m - a), a = the
+// displaced axis (x_ea, y_ea + h); the speed wn = v.n with v = alphadot J (m - a) + (0, hdot) (eq. 10).
+std::vector<std::array<double, 3>> AeroelasticProblem::motion_rates(int k) const {
+  const StructureParams& p = S_.params();
+  const double ax = p.x_ea, ay = p.y_ea + ws0_[kH], hd = ws0_[kHdot], ad = ws0_[kAlphadot];
+  std::vector<std::array<double, 3>> r(E_.faces().size(), {0.0, 0.0, 0.0});
+  for (size_t n = 0; n < r.size(); ++n) {
+    const Euler::Face& f = E_.faces()[n];
+    const double rx = f.my - ay, ry = -(f.mx - ax);  // J (m - a)
+    const double vx = ad * rx, vy = ad * ry + hd;    // the face's velocity
+    if (k == kHdot) r[n] = {0.0, 0.0, f.ny};
+    if (k == kAlphadot) r[n] = {0.0, 0.0, rx * f.nx + ry * f.ny};
+    if (k == kAlpha) {  // n' = J n, m' = J (m - a), v' = alphadot J m' = alphadot (ry, -rx)
+      const double dnx = f.ny, dny = -f.nx;
+      r[n] = {dnx, dny, ad * ry * f.nx - ad * rx * f.ny + vx * dnx + vy * dny};
+    }
+    // k == kH: a translation moves nothing the residual sees (a - m and v unchanged)
+  }
+  return r;
 }
 
 void AeroelasticProblem::set_structure(const Eigen::Vector4d& ws) {
@@ -87,7 +111,7 @@ std::pair<double, double> AeroelasticProblem::loads(const Field& wf, const Eigen
 }
 
 Eigen::MatrixXd AeroelasticProblem::A_ss(double ubar) const {
-  Eigen::Matrix4d A = S_.A_ss_structural(ubar);
+  Eigen::Matrix4d A = S_.A_ss_structural(ubar, ws0_);
   A += S_.dR_dCL() * dCl_ds_.transpose() + S_.dR_dCM() * dCm_ds_.transpose();
   return A;
 }
@@ -148,7 +172,7 @@ void AeroelasticProblem::apply_A(double ubar, const VectorXd& x, VectorXd& y) {
 
 void AeroelasticProblem::apply_Amu(double ubar, const VectorXd& x, VectorXd& y) {
   y = VectorXd::Zero(x.size());  // Ubar appears in the structural equations only (eq. 22)
-  if (E_.comm().root()) y.tail(4) = S_.A_mu(ubar) * x.tail(4);
+  if (E_.comm().root()) y.tail(4) = S_.A_mu(ubar, ws0_) * x.tail(4);
 }
 
 void AeroelasticProblem::coupled_residual(Field& wf, const Eigen::Vector4d& ws, double ubar, Field& Rf,
@@ -158,7 +182,7 @@ void AeroelasticProblem::coupled_residual(Field& wf, const Eigen::Vector4d& ws, 
   E_.residual(wf, Rf);
   const Loads L = compute_loads(E_, wf, alpha_inf_, S_.params().x_ea, S_.params().y_ea + ws[kH]);
   Rs = S_.residual(ws, L.CL, L.CM, ubar);
-  set_structure(Eigen::Vector4d::Zero());
+  set_structure(ws0_);
 }
 
 std::vector<Triplet> AeroelasticProblem::triplets(double ubar, bool exact) {

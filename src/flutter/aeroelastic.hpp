@@ -1,9 +1,12 @@
 #pragma once
 // The coupled Euler / pitch-plunge system dw/dt = R(w, Ubar), w = [w_f, w_s] (eq. 11-13), linearised
-// about the symmetric equilibrium (w_f0, w_s = 0) for the Hopf solver (eq. 21, 22, 28):
+// about an equilibrium (w_f0, w_s0) for the Hopf solver (eq. 21, 22, 28): the symmetric one of the paper
+// (w_s0 = 0, the grid at rest) or a statically deflected one (w_s0 = [h0, 0, alpha0, 0], the grid moved
+// by eq. 9, the loads about the displaced elastic axis):
 //   A_ff: exact (Dual<1> products, or central differences eq. 23); Abar_ff: modified order;
-//   A_fs: central differences of R_f over the 4 structural unknowns with the grid moved by eq. (9)-(10)
-//         and w_f fixed (4 dense columns);
+//   A_fs: dR_f/dw_s at fixed w_f (4 dense columns): exact, the rigid motion's rates of the face normals
+//         and speeds (eq. 9-10) through the dual-number face kernel (the paper: central differences, whose
+//         round-off, about 1e-7 relative, changes with every rebuild and stalled the general system);
 //   A_sf: exact, from the wall pressures' dependence on the two wall-adjacent cells;
 //   A_ss: -M^-1 K(Ubar) of eq. (8) plus the loads' dependence on the grid position at fixed w_f
 //         (central differences); A_mu = -M^-1 dK/dUbar (eq. 22).
@@ -24,9 +27,10 @@ struct Triplet {
 
 class AeroelasticProblem : public HopfProblem {
  public:
-  // w0: the converged steady state on the grid at rest; alpha_inf the free-stream direction.
+  // w0: the converged steady state on the grid of ws0 (at rest for ws0 = 0); alpha_inf the free-stream
+  // direction (radians). Leaves E's grid at ws0, where every product below expects it.
   AeroelasticProblem(Euler& E, const StructureModel& S, const Field& w0, double alpha_inf,
-                     Products products = Products::exact);
+                     Products products = Products::exact, const Eigen::Vector4d& ws0 = Eigen::Vector4d::Zero());
 
   const Comm& comm() const override { return E_.comm(); }
   int fluid_size() const override { return 4 * E_.local_cells(); }
@@ -41,7 +45,8 @@ class AeroelasticProblem : public HopfProblem {
   void apply_Abar_ff(const double* xf, double* yf) const override;  // halo exchanged here
 
   // The coupled residual R(w_f, w_s, Ubar) (for tests and time marching): R_f on the moved grid,
-  // R_s of eq. (8) with the loads about the displaced elastic axis. Leaves the grid at rest.
+  // R_s of eq. (8) with the loads about the displaced elastic axis (w_s absolute, not about ws0). Leaves
+  // the grid at ws0.
   void coupled_residual(Field& wf, const Eigen::Vector4d& ws, double ubar, Field& Rf, Eigen::Vector4d& Rs);
   // C_l, C_m of w_f on the grid of w_s (alpha_inf as given).
   std::pair<double, double> loads(const Field& wf, const Eigen::Vector4d& ws);
@@ -56,16 +61,23 @@ class AeroelasticProblem : public HopfProblem {
   const StructureModel& structure() const { return S_; }
   Euler& euler() { return E_; }
   const Field& equilibrium() const { return w0_; }
+  const Eigen::Vector4d& equilibrium_structure() const { return ws0_; }
+  double alpha_inf() const { return alpha_inf_; }
   // dC_l / dw_f and dC_m / dw_f on this rank's cells (exact)
   const VectorXd& dCL_dwf() const { return dCl_; }
   const VectorXd& dCM_dwf() const { return dCm_; }
+  // dC_l / dw_s and dC_m / dw_s at fixed w_f (the grid moved; central differences)
+  const Eigen::Vector4d& dCL_dws() const { return dCl_ds_; }
+  const Eigen::Vector4d& dCM_dws() const { return dCm_ds_; }
 
  private:
   void set_structure(const Eigen::Vector4d& ws);  // moves E_'s grid
+  std::vector<std::array<double, 3>> motion_rates(int k) const;  // for Euler::geometry_jvp
   Euler& E_;
   StructureModel S_;
   Field w0_;
   double alpha_inf_;
+  Eigen::Vector4d ws0_;
   Products products_;
   std::vector<Block> reference_;
   BlockMatrix<4> Abar_, Aff_;  // Aff_: the exact A_ff at w0 (products "exact")

@@ -60,6 +60,7 @@ std::unique_ptr<HopfNonlinearity> airfoil_nonlinearity(CoupledModel& m, double u
 }
 
 Criticality criticality(CoupledModel& m, double ubar, double omega) {
+  require_symmetric(m, "the first Lyapunov coefficient");
   const auto t0 = std::chrono::steady_clock::now();
   AirfoilNonlinearity s(m, ubar);
   Criticality c;

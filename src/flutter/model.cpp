@@ -6,6 +6,9 @@
 
 #include "blocks/error.hpp"
 #include "src/discretisation/global_state.hpp"
+#include "src/discretisation/loads.hpp"
+#include "src/flutter/linear_theory.hpp"
+#include "src/structure/grid_motion.hpp"
 
 namespace hopf {
 
@@ -34,14 +37,14 @@ std::shared_ptr<const Layout> make_layout(const std::vector<Block>& grid, const 
 }
 
 CoupledModel build_model(const ModelParams& p, std::shared_ptr<const Layout> layout, const Comm& comm, bool progress,
-                         const std::vector<double>* initial_state) {
-  if (p.flow.alpha_deg != 0.0)
-    throw Error("flow.alpha_deg = " + std::to_string(p.flow.alpha_deg) +
-                ": the Hopf solve is for the symmetric problem (alpha = 0; paper section III)");
+                         const std::vector<double>* initial_state, const EquilibriumStart& eq) {
   CoupledModel m;
   m.params = p;
   m.layout = std::move(layout);
   m.euler = std::make_unique<Euler>(*m.layout, comm, flow_config(p.flow, p.solver));
+  m.ws0 = eq.ws;
+  m.ws0[kHdot] = m.ws0[kAlphadot] = 0.0;
+  if (m.ws0 != Eigen::Vector4d::Zero()) m.euler->set_grid(moved_grid(m.layout->blocks(), m.ws0, p.structure.x_ea, p.structure.y_ea));
   m.w0 = std::make_unique<Field>(m.euler->make_field());
   m.euler->fill(*m.w0, m.euler->config().inf);
   SteadyParams sp = p.solver;
@@ -64,10 +67,38 @@ CoupledModel build_model(const ModelParams& p, std::shared_ptr<const Layout> lay
   if (!initial_state || !m.steady.converged) m.steady = solve_steady(*m.euler, *m.w0, sp, monitor);
   if (!m.steady.converged)
     throw Error("steady state at M = " + std::to_string(p.flow.mach) + " did not converge: " + m.steady.reason);
+  const double alpha_inf = p.flow.alpha_deg * M_PI / 180.0;
   const auto tp = std::chrono::steady_clock::now();
-  m.problem = std::make_unique<AeroelasticProblem>(*m.euler, StructureModel(p.structure), *m.w0, 0.0, p.hopf.products);
+  m.problem = std::make_unique<AeroelasticProblem>(*m.euler, StructureModel(p.structure), *m.w0, alpha_inf, p.hopf.products, m.ws0);
   m.problem_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
+  m.symmetric = p.hopf.system == HopfSystem::automatic && p.flow.alpha_deg == 0.0 && m.ws0 == Eigen::Vector4d::Zero();
+  if (m.symmetric) {
+    const Loads L = compute_loads(*m.euler, *m.w0, alpha_inf, p.structure.x_ea, p.structure.y_ea);
+    m.symmetric = std::abs(L.CL) <= kSymmetricLoad && std::abs(L.CM) <= kSymmetricLoad;
+    if (!m.symmetric && progress && comm.root())
+      std::printf("the section carries C_l = %.3e, C_m = %.3e at rest: the equilibrium moves with Ubar (general Hopf system)\n",
+                  L.CL, L.CM);
+  }
+  if (!m.symmetric) m.statics = solve_static(m, eq.ubar > 0 ? eq.ubar : equilibrium_start_ubar(p), progress);
   return m;
+}
+
+double equilibrium_start_ubar(const ModelParams& p) {
+  if (p.hopf.ubar_start > 0) return p.hopf.ubar_start;
+  const LinearEstimate e = linear_flutter_estimate(StructureModel(p.structure), p.flow.mach);
+  if (!e.found) throw Error("no Ubar for the static equilibrium: linear theory finds no flutter point; give hopf.ubar_start");
+  return e.ubar;
+}
+
+void require_symmetric(const CoupledModel& m, const std::string& what) {
+  if (!m.symmetric)
+    throw Error(what + " at flow.alpha_deg = " + std::to_string(m.params.flow.alpha_deg) +
+                " (a deflected equilibrium) is not available yet; hopf static and hopf spectrum are");
+}
+
+void set_equilibrium_ubar(CoupledModel& m, double ubar, bool progress) {
+  if (m.symmetric || ubar == m.equilibrium_ubar) return;
+  m.statics = solve_static(m, ubar, progress);
 }
 
 std::vector<double> CoupledModel::gather(const VectorXd& v) const {

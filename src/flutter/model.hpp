@@ -8,6 +8,7 @@
 
 #include "blocks/layout.hpp"
 #include "src/flutter/aeroelastic.hpp"
+#include "src/flutter/statics.hpp"
 #include "src/hopf/hopf_params.hpp"
 #include "src/physics/flow_params.hpp"
 #include "src/solvers/steady.hpp"
@@ -37,6 +38,13 @@ struct CoupledModel {
   SteadyResult steady;
   std::unique_ptr<AeroelasticProblem> problem;
   double problem_wall_s = 0;             // building the coupled problem (A_fs, A_sf, exact A_ff)
+  // The equilibrium the problem is linearised about. symmetric: the paper's (w_s0 = 0 at every Ubar: zero
+  // incidence, a section whose loads at rest vanish). Otherwise the static one at equilibrium_ubar
+  // (solve_static), which moves with Ubar.
+  bool symmetric = true;
+  Eigen::Vector4d ws0 = Eigen::Vector4d::Zero();
+  double equilibrium_ubar = 0;           // 0 where symmetric
+  StaticResult statics;                  // the last static solve (not symmetric)
 
   const std::vector<Block>& grid() const { return layout->blocks(); }
   const Comm& comm() const { return euler->comm(); }
@@ -54,11 +62,34 @@ struct CoupledModel {
 std::shared_ptr<const Layout> make_layout(const std::vector<Block>& grid, const Comm& comm,
                                           const PartitionParams& partition = {});
 
+// Where a model's equilibrium starts: the Ubar of a deflected one (0: hopf.ubar_start, or linear
+// theory's estimate where that is 0) and the structure's first guess.
+struct EquilibriumStart {
+  double ubar = 0;
+  Eigen::Vector4d ws = Eigen::Vector4d::Zero();
+};
+
 // Solves the steady state (at least 12 orders and the binary128 polish: the Hopf system uses A at w0),
 // from initial_state (global layout on rank 0) when given and from the free stream otherwise or when
-// that fails, then builds the coupled problem. progress: a line per steady step on rank 0.
-// Throws hopf::Error for an incidence other than 0 or when the steady solve fails. Collective.
+// that fails, then builds the coupled problem. The model is symmetric where the incidence is 0, the
+// section at rest carries no load (|C_l|, |C_m| <= kSymmetricLoad) and hopf.system is "auto"; otherwise
+// the static equilibrium at eq.ubar is solved (solve_static) and the problem built about it.
+// progress: a line per steady step on rank 0. Throws hopf::Error when a solve fails. Collective.
 CoupledModel build_model(const ModelParams& p, std::shared_ptr<const Layout> layout, const Comm& comm,
-                         bool progress = false, const std::vector<double>* initial_state = nullptr);
+                         bool progress = false, const std::vector<double>* initial_state = nullptr,
+                         const EquilibriumStart& eq = {});
+
+// Loads at rest below which a section at zero incidence is taken as symmetric.
+constexpr double kSymmetricLoad = 1e-10;
+
+// The Ubar a deflected model's equilibrium is first solved at: hopf.ubar_start, else linear theory's.
+double equilibrium_start_ubar(const ModelParams& p);
+
+// Throws hopf::Error naming `what` where m is not symmetric (the commands not yet written for a
+// deflected equilibrium).
+void require_symmetric(const CoupledModel& m, const std::string& what);
+
+// Moves the model's equilibrium to Ubar (a symmetric model: nothing to do). Collective.
+void set_equilibrium_ubar(CoupledModel& m, double ubar, bool progress = false);
 
 }  // namespace hopf

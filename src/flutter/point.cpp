@@ -4,7 +4,9 @@
 #include <cstdio>
 #include <string>
 
+#include "blocks/error.hpp"
 #include "blocks/prolong.hpp"
+#include "src/flutter/equilibrium.hpp"
 #include "src/flutter/start.hpp"
 
 namespace hopf {
@@ -21,12 +23,21 @@ void print_hopf_step(const HopfStep& h) {
 HopfPoint solve_point(CoupledModel& m, bool progress) {
   HopfPoint p;
   const auto t0 = std::chrono::steady_clock::now();
-  p.state = hopf_start(m, &p.power, progress);
+  p.state = hopf_start(m, &p.power, progress);  // about the model's equilibrium (at the start's Ubar)
   p.power_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const bool say = progress && m.comm().root();
-  p.newton = solve_hopf(*m.problem, p.state, m.params.hopf, [&](const HopfStep& h) {
+  const HopfMonitor monitor = [&](const HopfStep& h) {
     if (say) print_hopf_step(h);
-  });
+  };
+  if (m.symmetric) {
+    p.newton = solve_hopf(*m.problem, p.state, m.params.hopf, monitor);
+  } else {  // the equilibrium moves with Ubar: the general system
+    if (say) std::printf("general Hopf system (the equilibrium's unknowns too): from Ubar = %.8g\n", p.state.mu);
+    MovingEquilibrium eq(m);
+    p.newton = solve_hopf_general(eq, p.state, m.params.hopf, monitor);
+    if (p.newton.converged) m.equilibrium_ubar = p.state.mu;
+    p.equilibrium_wall_s = eq.rebuild_wall_s();
+  }
   return p;
 }
 
@@ -49,6 +60,7 @@ SequencedPoint solve_point_sequenced(const ModelParams& p, const std::vector<std
   SequencedPoint s;
   std::vector<double> w0, P1, P2;  // the last converged level's, prolonged to the next (rank 0)
   for (size_t l = 0; l < levels.size(); ++l) {
+    if (p.flow.alpha_deg != 0) throw Error("hopf.sequenced at flow.alpha_deg = " + std::to_string(p.flow.alpha_deg) + ": not available yet");
     const bool last = l + 1 == levels.size();
     if (say) std::printf("grid sequencing: level %zu of %zu, %d cells%s\n", l + 1, levels.size(), levels[l]->cells(),
                          s.sequenced ? " (from the prolonged point)" : "");

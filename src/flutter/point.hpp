@@ -10,6 +10,7 @@ struct HopfPoint {
   HopfResult newton;    // convergence, history
   PowerResult power;    // the inverse power start
   double power_wall_s = 0;
+  double equilibrium_wall_s = 0;  // the general system: rebuilding the linearisation about each iterate
   bool converged() const { return newton.converged; }
   double omega_over_omega_alpha() const { return state.omega * state.mu / 2.0; }
 };

@@ -17,6 +17,7 @@ int steps_per_cycle(const MarchParams& march, double omega) {
 
 Response respond(CoupledModel& m, const MarchParams& mp, double ubar, int per_cycle, int cycles, bool progress,
                  const Field* w0) {
+  require_symmetric(m, "time marching");
   const bool say = progress && m.comm().root();
   const int steps = per_cycle * cycles;
   Field wf = w0 ? *w0 : *m.w0;

@@ -74,6 +74,7 @@ SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* g
   pt.mach = mach;
   try {
     CoupledModel m = build_model(p, layout, comm, false, good ? &good->state : nullptr);
+    require_symmetric(m, "the sweep");
     pt.steady_wall_s = m.steady.wall_s;
     const auto th = std::chrono::steady_clock::now();  // the Hopf point's cost: from here, and the problem's set-up
     HopfState st;

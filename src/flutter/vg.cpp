@@ -167,6 +167,7 @@ std::vector<VgCrossing> find_crossings(const std::vector<VgMode>& modes) {
 }
 
 VgDiagram damping_diagram(CoupledModel& m, const std::vector<double>& ubar, int modes, bool progress) {
+  require_symmetric(m, "the damping diagram");
   const auto t0 = std::chrono::steady_clock::now();
   if (ubar.size() < 2) throw Error("damping diagram: at least two Ubar values are needed");
   if (modes < 1) throw Error("damping diagram: at least one mode is needed");

@@ -21,7 +21,9 @@ BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const V
       nb_(2 * pb.border_size() + (opt.with_parameters ? 2 : 0)) {
   const Comm& comm = pb.comm();
   const double wu = opt.omit_upper ? 0.0 : omega, wl = opt.omit_lower ? 0.0 : omega;
-  if (opt.with_parameters) {
+  if (opt.with_parameters && opt.mu_column1) {
+    AmuP1_ = *opt.mu_column1, AmuP2_ = *opt.mu_column2;
+  } else if (opt.with_parameters) {
     pb.apply_Amu(mu, P1_, AmuP1_);
     pb.apply_Amu(mu, P2_, AmuP2_);
   }

@@ -25,6 +25,10 @@ struct BorderedOptions {
   bool exact_A = false;         // operator with the exact A (Newton's eq. 20) instead of Abar (27)
   bool omit_upper = false;      // drop + w I (the paper's Fig. 3 experiment)
   bool omit_lower = false;      // drop - w I
+  // The mu columns in place of A_mu P1, A_mu P2 (A layout; the general system's total derivative
+  // A_mu P + B(P, dw0/dmu)); null: A_mu P from the problem.
+  const VectorXd* mu_column1 = nullptr;
+  const VectorXd* mu_column2 = nullptr;
 };
 
 class BorderedSystem {

@@ -17,6 +17,13 @@ enum class Products { exact, dual, fd };
 inline constexpr const char* kProductsNames[] = {"exact", "dual", "fd"};
 inline const char* name(Products p) { return kProductsNames[int(p)]; }
 
+// Which Hopf system: automatic: the paper's reduced one (eq. 19) where the equilibrium does not move
+// with Ubar (zero incidence, a section at rest without load), the general one (the equilibrium's
+// unknowns too) otherwise; general: the general one always.
+enum class HopfSystem { automatic, general };
+inline constexpr const char* kHopfSystemNames[] = {"auto", "general"};
+inline const char* name(HopfSystem s) { return kHopfSystemNames[int(s)]; }
+
 struct HopfParams {
   double ubar_start = 0.0;        // starting Ubar; 0: from linear quasi-steady theory
   double omega_start = 0.0;       // starting omega (U t / c time); 0: from linear quasi-steady theory
@@ -34,6 +41,7 @@ struct HopfParams {
   bool omit_lower = false;        // ... drop - omega I
   double lyapunov_step = 1e-3;    // difference step of l1's second and third derivatives (state units, radians)
   bool sequenced = false;         // hopf point: start from the points of coarser grids (solve_point_sequenced)
+  HopfSystem system = HopfSystem::automatic;
 };
 
 template <class V>
@@ -57,6 +65,7 @@ void visit_keys(HopfParams& p, V& v) {  // [hopf]
   v.real("lyapunov_step", p.lyapunov_step,
          "difference step of the first Lyapunov coefficient's 2nd/3rd derivatives (state units, radians; docs/validation.md s10)",
          half_open(0, 0.1), kNoFingerprint);
+  v.choice("system", p.system, "auto: the paper's reduced system where the equilibrium does not move with Ubar; general: always the one with the equilibrium's unknowns", kHopfSystemNames);
   v.boolean("sequenced", p.sequenced, "point: start from the Hopf points of coarser grids (grid sequencing: no inverse power here)", kNoFingerprint);
 }
 

@@ -71,14 +71,24 @@ double hopf_residual(HopfProblem& pb, const HopfState& s, VectorXd* r1, VectorXd
 
 namespace {
 
-// One Newton run (eq. 26) from s with the relaxation p.relaxation.
-HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const HopfMonitor& monitor, int attempt) {
+// |R| of the general system (with eq) or of R_A (eq null), and its parts; r0 = R(w0, mu).
+double full_residual(HopfProblem& pb, EquilibriumProblem* eq, const HopfState& s, VectorXd& r0, VectorXd& r1, VectorXd& r2,
+                     double& r3, double& r4) {
+  const double n = hopf_residual(pb, s, &r1, &r2, &r3, &r4);
+  if (!eq) return n;
+  eq->residual(s.mu, r0);
+  return std::sqrt(n * n + sq_norm(pb.comm(), r0));
+}
+
+// One Newton run (eq. 26) from s with the relaxation p.relaxation; with eq, on the general system.
+HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const HopfMonitor& monitor, int attempt,
+                       EquilibriumProblem* eq) {
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   HopfResult res;
-  VectorXd r1, r2;
+  VectorXd r0, r1, r2;
   double r3 = 0, r4 = 0;
-  double rn = hopf_residual(pb, s, &r1, &r2, &r3, &r4);
+  double rn = full_residual(pb, eq, s, r0, r1, r2, r3, r4);
   res.residual_initial = rn;
   BorderedOptions opt;
   opt.exact_A = p.lhs == HopfLhs::exact;
@@ -104,14 +114,41 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
       const size_t n = res.history.size();
       if (n < 2 || !(res.history[n - 1].residual < 0.5 * res.history[n - 2].residual) || ++polished > 3) break;
     }
+    // the general system: dw0 = a + dmu b, A a = -R, A b = -R_mu (the two halves of one real-form solve)
+    VectorXd a, b, col1, col2;
+    int linear_iterations = 0;
+    if (eq) {
+      BorderedOptions o0;
+      o0.with_parameters = false;
+      o0.exact_A = true;
+      const BorderedSystem sys0(pb, s.mu, 0.0, s.P1, s.P2, o0);
+      VectorXd Rmu, z0;
+      eq->apply_Rmu(s.mu, Rmu);
+      KrylovParams k0 = kp;
+      k0.rtol = std::min(kp.rtol, 1e-6);
+      const KrylovResult kr0 = solve_bordered(sys0, -sys0.join(r0, Rmu, 0, 0), z0, k0, pb.comm());
+      linear_iterations += kr0.iterations;
+      double u0, u1;
+      sys0.split(z0, a, b, u0, u1);
+      VectorXd t;
+      pb.apply_Amu(s.mu, s.P1, col1);
+      pb.apply_Amu(s.mu, s.P2, col2);
+      eq->second_derivative(s.mu, s.P1, b, t), col1 += t;  // A_mu P + B(P, dw0/dmu)
+      eq->second_derivative(s.mu, s.P2, b, t), col2 += t;
+      eq->second_derivative(s.mu, s.P1, a, t), r1 += t;    // the right-hand side's B(P, a)
+      eq->second_derivative(s.mu, s.P2, a, t), r2 += t;
+      opt.mu_column1 = &col1, opt.mu_column2 = &col2;
+    }
     const BorderedSystem sys(pb, s.mu, s.omega, s.P1, s.P2, opt);
     const VectorXd rhs = -sys.join(r1, r2, r3, r4);
     VectorXd z;
     const KrylovResult kr = solve_bordered(sys, rhs, z, kp, pb.comm());
-    res.linear_iterations += kr.iterations;
+    linear_iterations += kr.iterations;
+    res.linear_iterations += linear_iterations;
     VectorXd d1, d2;
     double dmu = 0, dw = 0;
     sys.split(z, d1, d2, dmu, dw);
+    const VectorXd w0 = eq ? eq->equilibrium() : VectorXd(), dw0 = eq ? VectorXd(a + dmu * b) : VectorXd();
     // relaxed update (eq. 26); halve psi while the residual grows tenfold (or turns NaN), 6 tries
     StepControl damping{p.relaxation, 0.5, 1.0, p.relaxation, p.relaxation / 32};
     double rnew = NAN;
@@ -120,12 +157,14 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
       const double psi = damping.scale;
       trial = s;
       trial.P1 += psi * d1, trial.P2 += psi * d2, trial.mu += psi * dmu, trial.omega += psi * dw;
-      rnew = hopf_residual(pb, trial, &r1, &r2, &r3, &r4);
+      if (eq) eq->set_equilibrium(w0 + psi * dw0);
+      rnew = full_residual(pb, eq, trial, r0, r1, r2, r3, r4);
       if (std::isfinite(rnew) && rnew < 10.0 * rn && trial.mu > 0) break;
       if (!damping.reject(psi)) break;
     }
     const double psi = damping.scale;
     if (!std::isfinite(rnew) || !(trial.mu > 0)) {
+      if (eq) eq->set_equilibrium(w0);
       res.reason = "Newton step " + std::to_string(it) + " diverged (|R_A| = " + std::to_string(rnew) + ")";
       break;
     }
@@ -133,7 +172,7 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
     s = trial;
     rn = rnew;
     res.iterations = it;
-    res.history.push_back({it, rn, s.mu, s.omega, kr.iterations, kr.true_residual, seconds(), psi, attempt});
+    res.history.push_back({it, rn, s.mu, s.omega, linear_iterations, kr.true_residual, seconds(), psi, attempt});
     if (monitor) monitor(res.history.back());
     if (stalled >= 2) {  // at round-off: further steps do not reduce R_A
       res.converged = true;
@@ -151,16 +190,20 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
   return res;
 }
 
-}  // namespace
 
-HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const HopfMonitor& monitor) {
+// Newton with one retry at half the relaxation; then the conjugate point and the omega check.
+HopfResult solve(HopfProblem& pb, EquilibriumProblem* eq, HopfState& s, const HopfParams& p, const HopfMonitor& monitor) {
   const HopfState start = s;
+  const VectorXd w0 = eq ? eq->equilibrium() : VectorXd();
   HopfParams q = p;
   HopfResult res;
   std::string first_failure;
   for (int attempt = 1; attempt <= 2; ++attempt, q.relaxation *= 0.5) {
-    if (attempt > 1) s = start;  // the retry starts where the first attempt did, with half the relaxation
-    HopfResult r = newton_hopf(pb, s, q, monitor, attempt);
+    if (attempt > 1) {  // the retry starts where the first attempt did, with half the relaxation
+      s = start;
+      if (eq) eq->set_equilibrium(w0);
+    }
+    HopfResult r = newton_hopf(pb, s, q, monitor, attempt, eq);
     r.attempts = attempt;
     r.linear_iterations += res.linear_iterations;
     r.wall_s += res.wall_s;
@@ -170,7 +213,10 @@ HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const 
     if (!std::isfinite(res.residual_initial)) break;  // a non-finite start: no relaxation helps
     first_failure = res.reason;
   }
-  if (!res.converged) return res;
+  if (!res.converged) {
+    if (eq) eq->set_equilibrium(w0);
+    return res;
+  }
   // the conjugate pair: P1 - i P2 at -w is the same point; keep w > 0 with S^T P = i (P1 -> -P1)
   if (s.omega < 0) s.omega = -s.omega, s.P1 = -s.P1;
   // w -> 0 is a real eigenvalue crossing the axis (static divergence), not a Hopf point
@@ -180,6 +226,16 @@ HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const 
                  ": a real eigenvalue on the axis (static divergence), not a Hopf point";
   }
   return res;
+}
+
+}  // namespace
+
+HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const HopfMonitor& monitor) {
+  return solve(pb, nullptr, s, p, monitor);
+}
+
+HopfResult solve_hopf_general(EquilibriumProblem& pb, HopfState& s, const HopfParams& p, const HopfMonitor& monitor) {
+  return solve(pb, &pb, s, p, monitor);
 }
 
 PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, const HopfParams& p) {

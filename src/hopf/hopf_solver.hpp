@@ -49,6 +49,19 @@ double hopf_residual(HopfProblem& pb, const HopfState& s, VectorXd* r1 = nullptr
 // it); a point with omega -> 0 (a real eigenvalue, static divergence) is reported as not converged.
 HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const HopfMonitor& monitor = {});
 
+// The general Hopf system, for an equilibrium w0 that moves with mu (flutter at mean incidence; the
+// paper's eq. 16 with its equilibrium rows): unknowns w0, P1, P2, mu, w with
+//   R(w0, mu) = 0,  A(w0, mu) P1 + w P2 = 0,  A P2 - w P1 = 0,  S^T P1 = 0,  S^T P2 = 1.
+// Newton's step eliminates the equilibrium: dw0 = a + dmu b with A a = -R and A b = -R_mu (one solve
+// with the two right-hand sides in the real form's halves), which leaves the bordered system of (20)
+// with the mu column A_mu P + B(P, b) (the total derivative of A P along the equilibrium's path) and
+// the right-hand side -(A P1 + w P2 + B(P1, a), A P2 - w P1 + B(P2, a), S^T P1, S^T P2 - 1),
+// B = R_ww the problem's second derivative. |R| here is the norm of all five parts. The equilibrium is
+// the problem's: on return it is the converged one (the start's where Newton failed). Retry and the
+// conjugate point as solve_hopf. With R = 0 and R_mu = 0 at the start (the symmetric problem) a = b = 0
+// and the iterates are solve_hopf's.
+HopfResult solve_hopf_general(EquilibriumProblem& pb, HopfState& s, const HopfParams& p, const HopfMonitor& monitor = {});
+
 // Inverse power iteration with the shift i w_s (eq. 29-30), on Abar as the paper (p.lhs = "modified")
 // or on the exact A with Abar's BILU(0) as preconditioner (p.lhs = "exact"); on return s.P1 + i s.P2
 // is the eigenvector normalised to S^T P = i and the eigenvalue nearest i w_s is returned as (re, im).

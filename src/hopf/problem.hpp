@@ -38,4 +38,17 @@ class HopfProblem {
   virtual void apply_Abar_ff(const double* xf, double* yf) const = 0;
 };
 
+// A problem whose equilibrium moves with mu (the general Hopf system of hopf_solver.hpp): the pieces
+// above are those of the current linearisation, about the equilibrium w0 held here.
+class EquilibriumProblem : public HopfProblem {
+ public:
+  virtual const VectorXd& equilibrium() const = 0;      // w0, A layout
+  // Moves the linearisation to w0: A, Abar and the coupling blocks there. Collective.
+  virtual void set_equilibrium(const VectorXd& w0) = 0;
+  virtual void residual(double mu, VectorXd& r) = 0;    // R(w0, mu), A layout. Collective.
+  virtual void apply_Rmu(double mu, VectorXd& y) = 0;   // dR/dmu at (w0, mu), A layout
+  // B(x, y) = d^2 R / dw^2 [x, y] at (w0, mu): the derivative of A(w0 + e y) x at e = 0. Collective.
+  virtual void second_derivative(double mu, const VectorXd& x, const VectorXd& y, VectorXd& out) = 0;
+};
+
 }  // namespace hopf

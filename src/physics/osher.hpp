@@ -28,9 +28,10 @@ void add(std::array<T, 4>& f, const std::array<T, 4>& a, const std::array<T, 4>&
 // y-momentum, energy. L is on the side n points away from. contact_band > 0: the contact path's
 // upwinding on the sign of q* is blended over |q*| < contact_band (aL + aR) / 2 by a C1 cubic step
 // instead of switched (an experiment: the switch makes the flux C1 but not C2 where q* = 0 at rest;
-// docs/validation.md s10); 0, the default, is the switch.
-template <class T>
-Cons<T> osher_flux(const Prim<T>& L, const Prim<T>& R, double nx, double ny, double wn, double g,
+// docs/validation.md s10); 0, the default, is the switch. N: the face geometry's number type (double;
+// Dual<N> for derivatives with respect to the face's normal and speed, Euler::geometry_jvp).
+template <class T, class N = double>
+Cons<T> osher_flux(const Prim<T>& L, const Prim<T>& R, const N& nx, const N& ny, const N& wn, double g,
                    double contact_band = 0.0) {
   using namespace osher_detail;
   using std::pow;

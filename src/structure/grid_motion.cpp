@@ -8,6 +8,7 @@ namespace hopf {
 
 GridState moved_grid(const std::vector<Block>& reference, const Eigen::Vector4d& ws, double x_ea, double y_ea) {
   GridState g = GridState::at_rest(reference);
+  if (ws == Eigen::Vector4d::Zero()) return g;  // the points as they are (the rotation by 0 would round them)
   const double h = ws[kH], hd = ws[kHdot], a = ws[kAlpha], ad = ws[kAlphadot];
   const double c = std::cos(a), s = std::sin(a);
   for (size_t b = 0; b < reference.size(); ++b) {

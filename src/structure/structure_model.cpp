@@ -45,6 +45,18 @@ Eigen::Matrix4d StructureModel::A_ss_structural(double ubar, const Eigen::Vector
 
 Eigen::Matrix4d StructureModel::A_mu(double ubar) const { return -mass().lu().solve(dstiffness_dubar(ubar)); }
 
+Eigen::Matrix4d StructureModel::A_mu(double ubar, const Eigen::Vector4d& ws) const {
+  Eigen::Matrix4d D = dstiffness_dubar(ubar);
+  D(3, 2) *= 1.0 + 3.0 * p_.k_alpha3 * ws[kAlpha] * ws[kAlpha];
+  return -mass().lu().solve(D);
+}
+
+Eigen::Vector4d StructureModel::dR_dubar(const Eigen::Vector4d& ws, double ubar) const {
+  Eigen::Vector4d s = ws;
+  s[kAlpha] += p_.k_alpha3 * std::pow(ws[kAlpha], 3);
+  return -mass().lu().solve(dstiffness_dubar(ubar) * s);
+}
+
 Eigen::Vector4d StructureModel::dR_dCL() const {
   return mass().lu().solve(Eigen::Vector4d(0.0, 2.0 / (p_.mu_s * M_PI), 0.0, 0.0));
 }

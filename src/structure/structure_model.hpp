@@ -30,8 +30,11 @@ class StructureModel {
   Eigen::Matrix4d A_ss_structural(double ubar) const;
   // The same at w_s (the cubic spring's tangent 1 + 3 k_alpha3 alpha^2): time marching's Newton matrix.
   Eigen::Matrix4d A_ss_structural(double ubar, const Eigen::Vector4d& ws) const;
-  // d^2 R_s / (d Ubar d w_s) = -M^-1 dK/dUbar (eq. 22).
+  // d^2 R_s / (d Ubar d w_s) = -M^-1 dK/dUbar (eq. 22); at w_s with the cubic spring's tangent.
   Eigen::Matrix4d A_mu(double ubar) const;
+  Eigen::Matrix4d A_mu(double ubar, const Eigen::Vector4d& ws) const;
+  // dR_s/dUbar at w_s and fixed loads: -M^-1 dK/dUbar w_s (alpha + k_alpha3 alpha^3 in the pitch spring).
+  Eigen::Vector4d dR_dubar(const Eigen::Vector4d& ws, double ubar) const;
   // dR_s/dC_l and dR_s/dC_m: M^-1 times the load columns of eq. (8).
   Eigen::Vector4d dR_dCL() const;
   Eigen::Vector4d dR_dCM() const;

@@ -1,0 +1,71 @@
+#include "src/flutter/equilibrium.hpp"
+
+#include <chrono>
+
+namespace hopf {
+namespace {
+
+// The structure part of an A-layout vector on every rank.
+Eigen::Vector4d structure_of(const Comm& comm, const VectorXd& v, int nf) {
+  std::vector<double> s(4, 0.0);
+  if (comm.root())
+    for (int k = 0; k < 4; ++k) s[k] = v[nf + k];
+  comm.broadcast(s);
+  return Eigen::Map<Eigen::Vector4d>(s.data());
+}
+
+double max_norm(const Comm& comm, const VectorXd& v) { return comm.max(v.size() ? v.lpNorm<Eigen::Infinity>() : 0.0); }
+
+}  // namespace
+
+MovingEquilibrium::MovingEquilibrium(CoupledModel& m) : m_(m) {
+  const int nf = pb().fluid_size();
+  w0_.resize(pb().a_size());
+  m_.euler->gather(*m_.w0, w0_.data());
+  if (comm().root()) w0_.tail(4) = m_.ws0;
+}
+
+void MovingEquilibrium::set_equilibrium(const VectorXd& w0) {
+  const auto t0 = std::chrono::steady_clock::now();
+  w0_ = w0;
+  m_.euler->scatter(w0.data(), *m_.w0);
+  m_.ws0 = structure_of(comm(), w0, pb().fluid_size());
+  const ModelParams& p = m_.params;
+  m_.problem = std::make_unique<AeroelasticProblem>(*m_.euler, StructureModel(p.structure), *m_.w0,
+                                                    p.flow.alpha_deg * M_PI / 180.0, p.hopf.products, m_.ws0);
+  rebuild_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+VectorXd MovingEquilibrium::residual_at(double mu, const VectorXd& d, double t) {
+  Euler& E = *m_.euler;
+  const int nf = pb().fluid_size();
+  Field wf = E.make_field(), Rf = E.make_field();
+  const VectorXd w = w0_ + t * d;
+  E.scatter(w.data(), wf);
+  Eigen::Vector4d Rs;
+  pb().coupled_residual(wf, structure_of(comm(), w, nf), mu, Rf, Rs);
+  VectorXd r(pb().a_size());
+  E.gather(Rf, r.data());
+  if (comm().root()) r.tail(4) = Rs;
+  return r;
+}
+
+void MovingEquilibrium::residual(double mu, VectorXd& r) { r = residual_at(mu, VectorXd::Zero(w0_.size()), 0.0); }
+
+void MovingEquilibrium::apply_Rmu(double mu, VectorXd& y) {
+  y = VectorXd::Zero(pb().a_size());  // Ubar enters the structure's equations only (eq. 8)
+  if (comm().root()) y.tail(4) = pb().structure().dR_dubar(m_.ws0, mu);
+}
+
+void MovingEquilibrium::second_derivative(double mu, const VectorXd& x, const VectorXd& y, VectorXd& out) {
+  const double nx = max_norm(comm(), x), ny = max_norm(comm(), y);
+  if (nx == 0 || ny == 0) {
+    out = VectorXd::Zero(x.size());
+    return;
+  }
+  const double h = kSecondDerivativeStep;
+  const VectorXd u = x / nx + y / ny, v = x / nx - y / ny;
+  out = (residual_at(mu, u, h) + residual_at(mu, u, -h) - residual_at(mu, v, h) - residual_at(mu, v, -h)) * (nx * ny / (4 * h * h));
+}
+
+}  // namespace hopf
