@@ -31,6 +31,7 @@ hopf_test(test_hopf_toy SOURCES test_hopf_toy.cpp RANKS 1 2 3 LIBS hopf_core)
 hopf_test(test_structure SOURCES test_structure.cpp RANKS 1 LIBS hopf_core)
 hopf_test(test_vg SOURCES test_vg.cpp test_lyapunov.cpp RANKS 1 LIBS hopf_core)
 hopf_test(test_aeroelastic SOURCES test_aeroelastic.cpp RANKS 1 2 LIBS hopf_core)
+hopf_test(test_general_hopf SOURCES test_general_hopf.cpp RANKS 1 2 LIBS hopf_core)
 hopf_test(test_march SOURCES test_march.cpp RANKS 2 LIBS hopf_core)
 hopf_test(test_io SOURCES test_case_file.cpp test_plot3d.cpp RANKS 1 LIBS hopf_io)
 

@@ -185,4 +185,21 @@ if not (b['sequenced'] and b['power_wall_s'] == 0 and du < 1e-10 and dw < 1e-10 
 sed "s/^points_normal = 65 .*/points_normal = 25/" "$work/seq.toml" >"$work/seq25.toml"  # 3 cells at vcoarse: no halving
 expect_error "sequenced without a coarser grid" "hopf.sequenced: no grid with half the cells" "$hopf" point "$work/seq25.toml" --level vcoarse --out "$work/seqbad"
 [ ! -e "$work/seqbad" ] && ok || bad "a refused sequenced point created its output folder"
+
+# Mean incidence: the static equilibrium (2 ranks) satisfies eq. (8) and is deflected nose-up and raised;
+# the Hopf point takes the general system; the commands not written for it yet refuse before any work
+${MPIEXEC:-mpirun} -n 2 "$hopf" static "$root/cases/naca0012_light.toml" --level vcoarse --alpha 1 --ubar 1.6 --out "$work/static" >"$work/log" 2>&1 \
+  || { bad "static run failed"; tail -5 "$work/log"; }
+[ -s "$work/static/static.csv" ] && [ -s "$work/static/solution.xdmf" ] && ok || bad "static did not write static.csv, solution.xdmf"
+/usr/bin/env python3 -c "
+import json, sys
+s = json.load(open('$work/static/summary.json'))
+print('  static: alpha %.6f deg, h %.6f, |R_s| %.1e, dC_m/dalpha %.4f, divergence Ubar %.4f' % (s['alpha_deg'], s['h'], s['structure_residual'], s['dcm_dalpha'], s['divergence_ubar']))
+if not (s['converged'] and s['alpha_deg'] > 0.5 and s['h'] > 0.05 and s['structure_residual'] < 1e-12 and s['divergence_ubar'] > 1.6): sys.exit(1)
+" && ok || bad "static summary"
+"$hopf" point "$root/cases/naca0012_light.toml" --level vcoarse --alpha 1 --out "$work/pinc" >"$work/log" 2>&1 || { bad "point at incidence failed"; tail -5 "$work/log"; }
+grep -q '"system": "general"' "$work/pinc/summary.json" && grep -q '"converged": true' "$work/pinc/summary.json" \
+  && grep -q '"equilibrium_alpha_deg"' "$work/pinc/summary.json" && ok || bad "point at incidence: summary"
+expect_error "sweep at incidence" "hopf sweep at mean incidence is not available yet" "$hopf" sweep "$root/cases/naca0012_light.toml" --alpha 1 --out "$work/swinc"
+[ ! -e "$work/swinc" ] && ok || bad "a refused sweep created its output folder"
 finish

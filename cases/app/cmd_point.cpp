@@ -71,6 +71,12 @@ int run_point(const Options& o, const Comm& comm) {
               {"problem_wall_s", m.problem_wall_s}, {"hopf_total_wall_s", m.problem_wall_s + pt.power_wall_s + r.wall_s + seq.coarse_wall_s},
               {"hopf_attempts", r.attempts}, {"wall_s", wall_s}, {"machine", figures}};
   if (lyapunov) summary.update(l1_keys);  // --lyapunov
+  summary["alpha_inf_deg"] = c.flow.alpha_deg;
+  summary["system"] = m.symmetric ? "symmetric" : "general";
+  if (!m.symmetric)  // the deflected equilibrium at the Hopf point
+    summary.update({{"equilibrium_h", m.ws0[kH]}, {"equilibrium_alpha_deg", m.ws0[kAlpha] * 180 / M_PI},
+                    {"equilibrium_incidence_deg", c.flow.alpha_deg + m.ws0[kAlpha] * 180 / M_PI},
+                    {"equilibrium_wall_s", pt.equilibrium_wall_s}});
   if (c.hopf.sequenced)  // the coarser grid's model and point are in hopf_total_wall_s
     summary.update({{"sequenced", seq.sequenced}, {"sequence_ubar", seq.ubar}, {"coarse_wall_s", seq.coarse_wall_s}});
   write_json((dir / "summary.json").string(), summary);

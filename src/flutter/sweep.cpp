@@ -117,6 +117,9 @@ SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* g
 
 std::vector<SweepPoint> run_sweep(const ModelParams& base, const SweepParams& sweep, std::shared_ptr<const Layout> layout,
                                   const Comm& comm, std::vector<SweepPoint> points, const SweepCallback& on_point) {
+  if (base.flow.alpha_deg != 0)
+    throw Error("flow.alpha_deg = " + std::to_string(base.flow.alpha_deg) +
+                ": a sweep at mean incidence is not available yet (hopf static, point and spectrum are)");
   const SweepPoint* last_good = nullptr;
   double last_done = -1.0;
   for (const SweepPoint& p : points) {
