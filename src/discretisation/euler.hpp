@@ -128,6 +128,7 @@ class Euler {
  private:
   template <class T>
   void residual_as(const Field& w, Field& R) const;
+  void dual_derivative(const Field& w, const Field* v, const std::vector<std::array<double, 3>>* rate, Field& out) const;
   template <class T>
   Cons<T> face_flux(const Face& f, const std::array<Cons<T>, 4>& w) const;
   template <class T, class N>

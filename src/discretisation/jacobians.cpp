@@ -166,10 +166,11 @@ std::pair<double, double> Euler::wall_pressure_rate(const WallFace& wf, const Fi
   return {p.v, p.d[0]};
 }
 
-void Euler::geometry_jvp(const Field& w, const std::vector<std::array<double, 3>>& rate, Field& out) const {
+// dR along a state direction v (null: none) and a geometry motion at the given face rates (null: none):
+// one Dual<1> evaluation of the face kernel, assembled as the residual.
+void Euler::dual_derivative(const Field& w, const Field* v, const std::vector<std::array<double, 3>>* rate, Field& out) const {
   std::fill(out.data(), out.data() + out.slots() * 4, 0.0);
   using D1 = Dual<1>;
-  auto normal = [&](size_t n) { return moving_normal(faces_[n], rate[n]); };
   const double* W = w.data();
   std::vector<Cons<double>> dF(faces_.size());
   for (size_t n = 0; n < faces_.size(); ++n) {
@@ -177,8 +178,13 @@ void Euler::geometry_jvp(const Field& w, const std::vector<std::array<double, 3>
     if (f.left < 0 && f.right < 0) continue;
     std::array<Cons<D1>, 4> st;
     for (int p = 0; p < 4; ++p)
-      for (int c = 0; c < 4; ++c) st[p][c] = D1(W[f.slot[p] * 4 + c]);
-    const Cons<D1> F = face_flux_at(f, st, normal(n), normal(f.bface >= 0 ? size_t(f.bface) : n));
+      for (int c = 0; c < 4; ++c) {
+        st[p][c] = D1(W[f.slot[p] * 4 + c]);
+        if (v) st[p][c].d[0] = v->data()[f.slot[p] * 4 + c];
+      }
+    const size_t bn = f.bface >= 0 ? size_t(f.bface) : n;
+    const Cons<D1> F = rate ? face_flux_at(f, st, moving_normal(f, (*rate)[n]), moving_normal(faces_[bn], (*rate)[bn]))
+                            : face_flux(f, st);
     for (int c = 0; c < 4; ++c) dF[n][c] = F[c].d[0];
   }
   for (size_t c = 0; c < cell_faces_.size(); ++c) {
@@ -188,28 +194,10 @@ void Euler::geometry_jvp(const Field& w, const std::vector<std::array<double, 3>
   }
 }
 
-void Euler::jvp(const Field& w, const Field& v, Field& Av) const {
-  std::fill(Av.data(), Av.data() + Av.slots() * 4, 0.0);
-  using D1 = Dual<1>;
-  const double *W = w.data(), *V = v.data();
-  std::vector<Cons<double>> dF(faces_.size());
-  for (size_t n = 0; n < faces_.size(); ++n) {
-    const Face& f = faces_[n];
-    if (f.left < 0 && f.right < 0) continue;
-    std::array<Cons<D1>, 4> st;
-    for (int p = 0; p < 4; ++p)
-      for (int c = 0; c < 4; ++c) {
-        st[p][c] = D1(W[f.slot[p] * 4 + c]);
-        st[p][c].d[0] = V[f.slot[p] * 4 + c];
-      }
-    const Cons<D1> F = face_flux(f, st);
-    for (int c = 0; c < 4; ++c) dF[n][c] = F[c].d[0];
-  }
-  for (size_t c = 0; c < cell_faces_.size(); ++c) {
-    const auto& cf = cell_faces_[c];
-    double* r = Av.data() + cell_slot_[c] * 4;
-    for (int k = 0; k < 4; ++k) r[k] = ((dF[cf[0]][k] - dF[cf[1]][k]) + (dF[cf[2]][k] - dF[cf[3]][k])) / volume_[c];
-  }
+void Euler::geometry_jvp(const Field& w, const std::vector<std::array<double, 3>>& rate, Field& out) const {
+  dual_derivative(w, nullptr, &rate, out);
 }
+
+void Euler::jvp(const Field& w, const Field& v, Field& Av) const { dual_derivative(w, &v, nullptr, Av); }
 
 }  // namespace hopf
