@@ -10,6 +10,7 @@
 #include "blocks/cmesh.hpp"
 #include "src/flutter/equilibrium.hpp"
 #include "src/flutter/point.hpp"
+#include "src/flutter/response.hpp"
 #include "src/flutter/spectrum.hpp"
 
 using namespace hopf;
@@ -129,4 +130,27 @@ TEST(GeneralHopf, PointAtIncidenceIsTheSpectrumsCrossing) {
                 im1, m.ws0[kAlpha] * 180 / M_PI);
   EXPECT_NEAR(u1, ubar, 1e-6 * ubar);
   EXPECT_NEAR(im1, omega, 1e-6 * omega);
+}
+
+// Time marching from the deflected equilibrium at the run's Ubar (plus the pitch disturbance): the motion
+// stays about the equilibrium (no static transient), decays at 0.98 Ubar* and grows at 1.02 Ubar*.
+TEST(GeneralHopf, MarchingFromTheDeflectedEquilibriumDecaysBelowAndGrowsAbove) {
+  const Comm comm;
+  CoupledModel m = build_model(light(1.0), grid(comm, 8), comm);
+  const HopfPoint pt = solve_point(m, false);
+  ASSERT_TRUE(pt.converged()) << pt.newton.reason;
+  MarchParams mp;
+  const int per_cycle = steps_per_cycle(mp, pt.state.omega);
+  for (double f : {0.98, 1.02}) {
+    const Response r = respond(m, mp, f * pt.state.mu, per_cycle, 6, false);
+    ASSERT_TRUE(r.ok()) << r.fit.reason;
+    double dev = 0;
+    for (const MarchSample& s : r.run.history) dev = std::max(dev, std::abs(s.alpha - m.ws0[kAlpha]));
+    if (comm.root())
+      std::printf("march at %.2f Ubar*: growth rate %+.4e, frequency %.5f, largest |alpha - alpha0| %.3e deg (alpha0 %.4f deg)\n", f,
+                  r.fit.growth_rate, r.fit.frequency, dev * 180 / M_PI, m.ws0[kAlpha] * 180 / M_PI);
+    EXPECT_LT(dev, 5 * mp.pitch_deg * M_PI / 180);  // about the equilibrium, not released from rest
+    if (f < 1) EXPECT_LT(r.fit.growth_rate, 0.0);
+    else EXPECT_GT(r.fit.growth_rate, 0.0);
+  }
 }

@@ -35,7 +35,9 @@ int run_march(const Options& o, const Comm& comm) {
   const int steps = per_cycle * c.march.cycles;
   if (comm.root()) std::cout << c.echo() << std::flush;
   prepare_output(o, comm);
-  CoupledModel m = build_model(model_params(c), make_layout(case_grid(c), comm, c.partition), comm, true);
+  EquilibriumStart eq;  // at incidence: the static equilibrium, first at the run's Ubar
+  eq.ubar = o.ubar ? *o.ubar : lo;
+  CoupledModel m = build_model(model_params(c), make_layout(case_grid(c), comm, c.partition), comm, true, nullptr, eq);
   std::vector<Response> runs;
   FlutterSearch search;
   if (o.bracket) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "blocks/error.hpp"
+#include "src/structure/grid_motion.hpp"
 
 namespace hopf {
 
@@ -17,11 +18,14 @@ int steps_per_cycle(const MarchParams& march, double omega) {
 
 Response respond(CoupledModel& m, const MarchParams& mp, double ubar, int per_cycle, int cycles, bool progress,
                  const Field* w0) {
-  require_symmetric(m, "time marching");
   const bool say = progress && m.comm().root();
   const int steps = per_cycle * cycles;
-  Field wf = w0 ? *w0 : *m.w0;
-  const Eigen::Vector4d ws0(0.0, 0.0, mp.pitch_deg * M_PI / 180.0, 0.0);
+  // from the equilibrium at this Ubar (deflected at incidence: the static one, solved here) plus the pitch
+  // disturbance
+  if (!m.symmetric) set_equilibrium_ubar(m, ubar, progress);
+  Field wf = w0 && m.symmetric ? *w0 : *m.w0;
+  const Eigen::Vector4d ws_eq = m.ws0;
+  const Eigen::Vector4d ws0 = ws_eq + Eigen::Vector4d(0.0, 0.0, mp.pitch_deg * M_PI / 180.0, 0.0);
   if (say)
     std::printf("march: Ubar = %.6g, dt = %g, %d steps (%d per cycle), pitch disturbance %g deg\n", ubar, mp.dt, steps,
                 per_cycle, mp.pitch_deg);
@@ -29,7 +33,8 @@ Response respond(CoupledModel& m, const MarchParams& mp, double ubar, int per_cy
   const auto t0 = std::chrono::steady_clock::now();
   Response r;
   r.ubar = ubar;
-  r.run = time_march(*m.euler, m.problem->structure(), m.grid(), wf, ws0, 0.0, ubar, steps, mp, m.params.solver,
+  r.run = time_march(*m.euler, m.problem->structure(), m.grid(), wf, ws0, m.params.flow.alpha_deg * M_PI / 180.0, ubar,
+                     steps, mp, m.params.solver,
                      [&](int step, const MarchSample& s) {
                        if (!say || step == 0 || (step % every != 0 && step != steps)) return;
                        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -37,13 +42,17 @@ Response respond(CoupledModel& m, const MarchParams& mp, double ubar, int per_cy
                                    step, s.t, s.alpha, s.h, s.CL, s.inner, s.drop, el);
                        std::fflush(stdout);
                      });
+  if (!m.symmetric) m.euler->set_grid(moved_grid(m.grid(), ws_eq, m.params.structure.x_ea, m.params.structure.y_ea));
   if (!r.run.ok) {
     r.settled.state = "diverged";
     return r;
   }
-  r.fit = fit_march(r.run, mp, mp.dt * per_cycle);
+  // growth, frequency and amplitudes of the motion about the equilibrium
+  MarchResult about = r.run;
+  for (MarchSample& s : about.history) s.alpha -= ws_eq[kAlpha], s.h -= ws_eq[kH];
+  r.fit = fit_march(about, mp, mp.dt * per_cycle);
   std::vector<std::vector<double>> ch(2);
-  for (const MarchSample& s : r.run.history) ch[0].push_back(s.alpha), ch[1].push_back(s.h);
+  for (const MarchSample& s : about.history) ch[0].push_back(s.alpha), ch[1].push_back(s.h);
   r.settled = settling(ch, mp.dt, r.fit.ok && r.fit.frequency > 0 ? 2 * M_PI / r.fit.frequency : mp.dt * per_cycle);
   if (say)
     std::printf("  response at Ubar = %.6g: growth rate %+.5e, frequency %.6f (%d modes; peaks: %+.5e, %.6f, %d), %s; "
