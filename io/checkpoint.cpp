@@ -47,6 +47,7 @@ std::string checksum(const SweepPoint& p) {
     const std::vector<double> l = lyapunov_numbers(p);
     add(l.data(), l.size());
   }
+  add(p.equilibrium.data(), p.equilibrium.size());  // at incidence
   char out[17];
   std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
   return out;
@@ -89,6 +90,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
         h5::write(g, "state", p.state, {hsize_t(p.state.size())});
       }
       if (p.has_lyapunov) h5::write(g, "lyapunov", lyapunov_numbers(p), {6});
+      if (!p.equilibrium.empty()) h5::write(g, "equilibrium", p.equilibrium, {4});
       if (!p.residual_history.empty()) h5::write(g, "residual_history", p.residual_history, {hsize_t(p.residual_history.size())});
       if (n + 1 == c.points.size()) maybe_die(count);
     }
@@ -142,6 +144,12 @@ Checkpoint read_checkpoint(const std::string& path) {
       p.state = h5::read(g, "state", path);
     }
     if (H5Lexists(g, "residual_history", H5P_DEFAULT) > 0) p.residual_history = h5::read(g, "residual_history", path);
+    if (H5Lexists(g, "equilibrium", H5P_DEFAULT) > 0) {
+      p.equilibrium = h5::read(g, "equilibrium", path);
+      if (p.equilibrium.size() != 4)
+        throw Error("checkpoint '" + path + "': point " + std::to_string(k) + ": 'equilibrium' holds " +
+                    std::to_string(p.equilibrium.size()) + " numbers, not 4");
+    }
     if (H5Lexists(g, "lyapunov", H5P_DEFAULT) > 0) {
       const std::vector<double> l = h5::read(g, "lyapunov", path);
       if (l.size() != 6) throw Error("checkpoint '" + path + "': point " + std::to_string(k) + ": 'lyapunov' holds " +

@@ -14,11 +14,13 @@ void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsor
   namespace fs = std::filesystem;
   const std::vector<SweepPoint> pts = by_mach(unsorted);  // the step control finishes inserted points late
   bool with_l1 = false;  // sweep.lyapunov: the criticality columns, keys and plot panel
-  for (const SweepPoint& p : pts) with_l1 = with_l1 || p.has_lyapunov;
+  bool with_eq = false;  // at incidence: the static equilibrium of each point
+  for (const SweepPoint& p : pts) with_l1 = with_l1 || p.has_lyapunov, with_eq = with_eq || !p.equilibrium.empty();
   write_file_atomic((fs::path(dir) / "boundary.csv").string(), [&](std::ostream& f) {
     f.precision(15);
     f << "mach,ubar,omega,omega_over_omega_alpha,flutter_speed_index,newton_iterations,converged,seconds";
     if (with_l1) f << ",lyapunov_l1,criticality,dreal_dubar,lco_pitch_amplitude_coefficient,lco_plunge_amplitude_coefficient";
+    if (with_eq) f << ",equilibrium_alpha_deg,equilibrium_h";
     f << "\n";
     for (const SweepPoint& p : pts) {
       f << p.mach << "," << p.ubar << "," << p.omega << "," << p.omega * p.ubar / 2 << "," << p.ubar / std::sqrt(info.mu_s)
@@ -28,6 +30,8 @@ void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsor
           << "," << p.lco_plunge_amplitude_coefficient;
       else if (with_l1)
         f << ",nan,,nan,nan,nan";
+      if (with_eq && p.equilibrium.size() == 4) f << "," << p.equilibrium[2] * 180 / M_PI << "," << p.equilibrium[0];
+      else if (with_eq) f << ",nan,nan";
       f << "\n";
     }
   });
@@ -65,6 +69,7 @@ void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsor
     nlohmann::json j = {{"mach", p.mach}, {"ubar", p.ubar}, {"omega", p.omega}, {"converged", p.converged},
                         {"newton_iterations", p.newton_iterations}, {"inserted", p.inserted}, {"reason", p.reason},
                         {"steady_wall_s", p.steady_wall_s}, {"hopf_wall_s", p.hopf_wall_s}, {"wall_s", p.wall_s}};
+    if (p.equilibrium.size() == 4) j.update({{"equilibrium_alpha_deg", p.equilibrium[2] * 180 / M_PI}, {"equilibrium_h", p.equilibrium[0]}});
     if (p.has_lyapunov)
       j.update(criticality_json(p.lyapunov_l1, p.lyapunov_step_sensitivity, p.dreal_dubar, p.lco_pitch_amplitude_coefficient,
                                 p.lco_plunge_amplitude_coefficient, p.lyapunov_wall_s));

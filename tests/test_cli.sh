@@ -200,6 +200,6 @@ if not (s['converged'] and s['alpha_deg'] > 0.5 and s['h'] > 0.05 and s['structu
 "$hopf" point "$root/cases/naca0012_light.toml" --level vcoarse --alpha 1 --out "$work/pinc" >"$work/log" 2>&1 || { bad "point at incidence failed"; tail -5 "$work/log"; }
 grep -q '"system": "general"' "$work/pinc/summary.json" && grep -q '"converged": true' "$work/pinc/summary.json" \
   && grep -q '"equilibrium_alpha_deg"' "$work/pinc/summary.json" && ok || bad "point at incidence: summary"
-expect_error "sweep at incidence" "hopf sweep at mean incidence is not available yet" "$hopf" sweep "$root/cases/naca0012_light.toml" --alpha 1 --out "$work/swinc"
+expect_error "l1 at incidence" "hopf sweep --lyapunov at mean incidence is not available yet" "$hopf" sweep "$root/cases/naca0012_light.toml" --alpha 1 --lyapunov --out "$work/swinc"
 [ ! -e "$work/swinc" ] && ok || bad "a refused sweep created its output folder"
 finish

@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "blocks/error.hpp"
+
 namespace hopf {
 namespace {
 
@@ -34,6 +36,20 @@ void MovingEquilibrium::set_equilibrium(const VectorXd& w0) {
   m_.problem = std::make_unique<AeroelasticProblem>(*m_.euler, StructureModel(p.structure), *m_.w0,
                                                     p.flow.alpha_deg * M_PI / 180.0, p.hopf.products, m_.ws0);
   rebuild_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool MovingEquilibrium::settle(double mu) {
+  const auto t0 = std::chrono::steady_clock::now();
+  bool ok = true;
+  try {
+    m_.statics = solve_static(m_, mu, false, false);
+    m_.euler->gather(*m_.w0, w0_.data());
+    if (comm().root()) w0_.tail(4) = m_.ws0;
+  } catch (const Error&) {  // every rank throws alike (the static solve's tests are collective)
+    ok = false;
+  }
+  rebuild_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return ok;
 }
 
 VectorXd MovingEquilibrium::residual_at(double mu, const VectorXd& d, double t) {

@@ -36,6 +36,7 @@ class MovingEquilibrium : public EquilibriumProblem {
   void residual(double mu, VectorXd& r) override;
   void apply_Rmu(double mu, VectorXd& y) override;
   void second_derivative(double mu, const VectorXd& x, const VectorXd& y, VectorXd& out) override;
+  bool settle(double mu) override;  // solve_static at mu from the current equilibrium
 
   double rebuild_wall_s() const { return rebuild_wall_s_; }  // in set_equilibrium, all calls
 

@@ -18,7 +18,9 @@ namespace {
 // the structure part zero), BILU(0) of Abar_ff as preconditioner. Collective.
 VectorXd solve_fluid(HopfProblem& pb, const VectorXd& b, const HopfParams& hp) {
   const int nf = pb.fluid_size();
-  const BILU0<4> ilu(pb.Abar_ff());
+  BlockMatrix<4> M = pb.Abar_ff();  // shifted as the equilibrium's solves (a singular pivot otherwise)
+  for (int r = 0; r < M.rows; ++r) M.val[M.diag[r]].diagonal().array() -= kEquilibriumPreconditionerShift;
+  const BILU0<4> ilu(M);
   VectorXd full = VectorXd::Zero(pb.a_size()), out;
   auto op = [&](const VectorXd& x, VectorXd& y) {
     full.head(nf) = x;
@@ -43,7 +45,7 @@ double static_norm(const Eigen::Vector4d& Rs) { return std::hypot(Rs[kHdot], Rs[
 
 }  // namespace
 
-StaticResult solve_static(CoupledModel& m, double ubar, bool progress) {
+StaticResult solve_static(CoupledModel& m, double ubar, bool progress, bool stiffness) {
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   if (!(ubar > 0) || !std::isfinite(ubar)) throw Error("static equilibrium: Ubar = " + std::to_string(ubar) + " must be positive");
@@ -98,6 +100,7 @@ StaticResult solve_static(CoupledModel& m, double ubar, bool progress) {
     BorderedOptions opt;
     opt.with_parameters = false;
     opt.exact_A = true;
+    opt.preconditioner_shift = kEquilibriumPreconditionerShift;
     const VectorXd none;
     const BorderedSystem sys(*m.problem, ubar, 0.0, none, none, opt);
     VectorXd b = VectorXd::Zero(m.problem->a_size());
@@ -140,6 +143,9 @@ StaticResult solve_static(CoupledModel& m, double ubar, bool progress) {
     throw Error("static equilibrium at Ubar = " + std::to_string(ubar) + ": no convergence in " + std::to_string(max_iterations) +
                 " Newton steps (last update " + std::to_string(res.history.back().update) + ")");
   res.ws = ws;
+  m.equilibrium_ubar = ubar;
+  res.wall_s = seconds();
+  if (!stiffness) return res;
   // the aerodynamic stiffness: the loads' total pitch derivative, the fluid re-converged
   AeroelasticProblem& pb = *m.problem;
   const VectorXd x = solve_fluid(pb, -pb.A_fs()[kAlpha], p.hopf);

@@ -51,6 +51,7 @@ struct StaticResult {
 // m.problem there; m.symmetric is left as it is (a symmetric model stays at w_s = 0 and only its loads
 // and stiffness are computed). Throws hopf::Error when it does not converge (the message says which
 // step and why: a steady solve failing, the update growing as beyond the divergence speed). Collective.
-StaticResult solve_static(CoupledModel& m, double ubar, bool progress = false);
+// stiffness: also the aerodynamic stiffness (one more fluid solve).
+StaticResult solve_static(CoupledModel& m, double ubar, bool progress = false, bool stiffness = true);
 
 }  // namespace hopf

@@ -7,6 +7,7 @@
 
 #include "blocks/error.hpp"
 #include "src/flutter/criticality.hpp"
+#include "src/flutter/equilibrium.hpp"
 #include "src/flutter/spectrum.hpp"
 #include "src/flutter/start.hpp"
 
@@ -73,8 +74,15 @@ SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* g
   SweepPoint pt;
   pt.mach = mach;
   try {
-    CoupledModel m = build_model(p, layout, comm, false, good ? &good->state : nullptr);
-    require_symmetric(m, "the sweep");
+    EquilibriumStart eq;  // at incidence: the last point's Ubar and deflection
+    if (good) eq.ubar = good->ubar;
+    if (good && good->equilibrium.size() == 4) eq.ws = Eigen::Map<const Eigen::Vector4d>(good->equilibrium.data());
+    CoupledModel m = build_model(p, layout, comm, false, good ? &good->state : nullptr, eq);
+    auto newton = [&](HopfState& s) {  // the general system where the equilibrium moves with Ubar
+      if (m.symmetric) return solve_hopf(*m.problem, s, p.hopf);
+      MovingEquilibrium me(m);
+      return solve_hopf_general(me, s, p.hopf);
+    };
     pt.steady_wall_s = m.steady.wall_s;
     const auto th = std::chrono::steady_clock::now();  // the Hopf point's cost: from here, and the problem's set-up
     HopfState st;
@@ -84,17 +92,17 @@ SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* g
     } else {
       st = hopf_start(m, nullptr);
     }
-    HopfResult r = solve_hopf(*m.problem, st, p.hopf);
-    if (good && !(r.converged && st.mu > 0 && st.omega > 0)) {
+    HopfResult r = newton(st);
+    if (good && m.symmetric && !(r.converged && st.mu > 0 && st.omega > 0)) {
       // continuation failed: start again from the least stable mode of the spectrum at the last Ubar
       if (comm.root()) std::printf("sweep M = %.4f: continuation failed (%s); spectral restart\n", mach, r.reason.c_str());
       const double wall = r.wall_s;
       st = spectral_start(m, good->ubar);
-      r = solve_hopf(*m.problem, st, p.hopf);
+      r = newton(st);
       r.wall_s += wall;
       pt.spectral_restart = true;
     }
-    if (sweep.check_lowest && r.converged && st.omega > 0 && !pt.spectral_restart) keep_lowest_crossing(m, mach, st, r, pt);
+    if (sweep.check_lowest && m.symmetric && r.converged && st.omega > 0 && !pt.spectral_restart) keep_lowest_crossing(m, mach, st, r, pt);
     pt.hopf_wall_s = m.problem_wall_s + seconds_since(th);
     pt.newton_iterations = r.iterations;
     for (const HopfStep& h : r.history) pt.residual_history.push_back(h.residual);
@@ -105,6 +113,7 @@ SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* g
     if (pt.converged) {
       pt.P1 = m.gather(st.P1), pt.P2 = m.gather(st.P2);
       pt.state = m.gather_w0();
+      if (!m.symmetric) pt.equilibrium.assign(m.ws0.data(), m.ws0.data() + 4);
     }
     if (pt.converged && sweep.lyapunov) add_criticality(m, pt);
   } catch (const Error& e) {
@@ -117,9 +126,8 @@ SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* g
 
 std::vector<SweepPoint> run_sweep(const ModelParams& base, const SweepParams& sweep, std::shared_ptr<const Layout> layout,
                                   const Comm& comm, std::vector<SweepPoint> points, const SweepCallback& on_point) {
-  if (base.flow.alpha_deg != 0)
-    throw Error("flow.alpha_deg = " + std::to_string(base.flow.alpha_deg) +
-                ": a sweep at mean incidence is not available yet (hopf static, point and spectrum are)");
+  if (base.flow.alpha_deg != 0 && sweep.lyapunov)
+    throw Error("flow.alpha_deg = " + std::to_string(base.flow.alpha_deg) + ": sweep.lyapunov at mean incidence is not available yet");
   const SweepPoint* last_good = nullptr;
   double last_done = -1.0;
   for (const SweepPoint& p : points) {

@@ -22,6 +22,7 @@ struct SweepPoint {
   int newton_iterations = 0;
   std::string reason;
   std::vector<double> P1, P2, state;    // global layout (rank 0); empty for a failed point
+  std::vector<double> equilibrium;      // at incidence: the structure's static equilibrium [h, hdot, alpha, alphadot]
   std::vector<double> residual_history;  // |R_A| per Newton step
   // sweep.lyapunov: the point's criticality (src/flutter/criticality.hpp); has_lyapunov false otherwise
   // or where l1 failed (the reason says why)

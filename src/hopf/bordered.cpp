@@ -39,6 +39,7 @@ BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const V
       if (k == A.diag[r]) {
         B.topRightCorner<4, 4>().diagonal().setConstant(wu);
         B.bottomLeftCorner<4, 4>().diagonal().setConstant(-wl);
+        B.diagonal().array() -= opt.preconditioner_shift;
       }
     }
   ilu_.factor(C_);

@@ -29,7 +29,14 @@ struct BorderedOptions {
   // A_mu P + B(P, dw0/dmu)); null: A_mu P from the problem.
   const VectorXd* mu_column1 = nullptr;
   const VectorXd* mu_column2 = nullptr;
+  // The preconditioner's fluid matrix from Abar - shift I instead of Abar (the operator unchanged): at
+  // omega = 0 (the equilibrium's solves) BILU(0) of Abar itself can meet a singular pivot block in
+  // transonic flow (light case, 1 deg, M = 0.7, coarse, rank 1 of 2).
+  double preconditioner_shift = 0.0;
 };
+
+// The shift of the omega = 0 solves' preconditioner (A's stable eigenvalues lie left of the axis).
+constexpr double kEquilibriumPreconditionerShift = 0.05;
 
 class BorderedSystem {
  public:

@@ -121,6 +121,7 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
       BorderedOptions o0;
       o0.with_parameters = false;
       o0.exact_A = true;
+      o0.preconditioner_shift = kEquilibriumPreconditionerShift;
       const BorderedSystem sys0(pb, s.mu, 0.0, s.P1, s.P2, o0);
       VectorXd Rmu, z0;
       eq->apply_Rmu(s.mu, Rmu);
@@ -159,7 +160,10 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
       trial.P1 += psi * d1, trial.P2 += psi * d2, trial.mu += psi * dmu, trial.omega += psi * dw;
       if (eq) eq->set_equilibrium(w0 + psi * dw0);
       rnew = full_residual(pb, eq, trial, r0, r1, r2, r3, r4);
-      if (std::isfinite(rnew) && rnew < 10.0 * rn && trial.mu > 0) break;
+      auto accepted = [&] { return std::isfinite(rnew) && rnew < 10.0 * rn && trial.mu > 0; };
+      // the linear prediction of the equilibrium too far off: the same step with it settled at trial.mu
+      if (!accepted() && eq) rnew = eq->settle(trial.mu) ? full_residual(pb, eq, trial, r0, r1, r2, r3, r4) : NAN;
+      if (accepted()) break;
       if (!damping.reject(psi)) break;
     }
     const double psi = damping.scale;

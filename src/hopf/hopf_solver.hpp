@@ -56,7 +56,9 @@ HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const 
 // with the two right-hand sides in the real form's halves), which leaves the bordered system of (20)
 // with the mu column A_mu P + B(P, b) (the total derivative of A P along the equilibrium's path) and
 // the right-hand side -(A P1 + w P2 + B(P1, a), A P2 - w P1 + B(P2, a), S^T P1, S^T P2 - 1),
-// B = R_ww the problem's second derivative. |R| here is the norm of all five parts. The equilibrium is
+// B = R_ww the problem's second derivative. A trial iterate whose residual grows tenfold is tried again
+// with its equilibrium settled at its mu by the problem (EquilibriumProblem::settle: the static solve)
+// before the relaxation is halved. |R| here is the norm of all five parts. The equilibrium is
 // the problem's: on return it is the converged one (the start's where Newton failed). Retry and the
 // conjugate point as solve_hopf. With R = 0 and R_mu = 0 at the start (the symmetric problem) a = b = 0
 // and the iterates are solve_hopf's.

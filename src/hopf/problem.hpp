@@ -49,6 +49,9 @@ class EquilibriumProblem : public HopfProblem {
   virtual void apply_Rmu(double mu, VectorXd& y) = 0;   // dR/dmu at (w0, mu), A layout
   // B(x, y) = d^2 R / dw^2 [x, y] at (w0, mu): the derivative of A(w0 + e y) x at e = 0. Collective.
   virtual void second_derivative(double mu, const VectorXd& x, const VectorXd& y, VectorXd& out) = 0;
+  // Re-converges the equilibrium at mu from the current one by the problem's own robust solver (Newton's
+  // linear prediction of w0 can be far off where a shock moves); false where that fails. Collective.
+  virtual bool settle(double /*mu*/) { return true; }
 };
 
 }  // namespace hopf
