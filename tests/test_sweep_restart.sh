@@ -95,7 +95,19 @@ same_boundary "$work/full/boundary.csv" "$d/boundary.csv" && ok || bad "the boun
 printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 100\n[hopf]\nubar_start = 4.9\nomega_start = 0.21\n' >"$work/heavy.toml"
 "$hopf" sweep "$work/heavy.toml" --level coarse --mach 0.75 --out "$work/full" --restart >"$work/o" 2>"$work/e"
 [ $? -ne 0 ] && grep -q "other settings: structure" "$work/e" && ok || { bad "a checkpoint of another case was accepted"; cat "$work/e"; }
+# the incidence is a match key: the zero-incidence checkpoint is refused at 1 deg
+"$hopf" sweep "$case" --level coarse --mach "$list" --alpha 1 --out "$work/full" --restart >"$work/o" 2>"$work/e"
+[ $? -ne 0 ] && grep -q "other settings: flow.alpha_deg" "$work/e" && ok || { bad "a zero-incidence checkpoint was accepted at 1 deg"; cat "$work/e"; }
 head -c 3000 "$work/full/checkpoint.h5" >"$work/cut.h5"; mkdir -p "$work/cut"; cp "$work/cut.h5" "$work/cut/checkpoint.h5"
 "$hopf" sweep "$case" --level coarse --mach 0.75 --out "$work/cut" --restart >"$work/o" 2>"$work/e"
 [ $? -ne 0 ] && grep -q "checkpoint" "$work/e" && [ "$(grep -c . "$work/e")" -eq 1 ] && ok || { bad "a truncated checkpoint was not reported in one line"; cat "$work/e"; }
+# 5. at mean incidence (1 deg, the deflected equilibrium per point): a restart after two points gives the
+# uninterrupted boundary, with the equilibrium's columns
+inc=("$hopf" sweep "$case" --level vcoarse --alpha 1 --mach 0.5,0.55,0.6)
+"${inc[@]}" --out "$work/incfull" >"$work/inc.log" 2>&1 || bad "the sweep at incidence failed"
+"$hopf" sweep "$case" --level vcoarse --alpha 1 --mach 0.5,0.55 --out "$work/inc" >>"$work/inc.log" 2>&1
+"${inc[@]}" --out "$work/inc" --restart >>"$work/inc.log" 2>&1 || bad "the restart at incidence failed"
+same_boundary "$work/incfull/boundary.csv" "$work/inc/boundary.csv" && ok || bad "the restarted boundary at incidence differs"
+head -1 "$work/inc/boundary.csv" | grep -q "equilibrium_alpha_deg,equilibrium_h" && [ "$(grep -c ',1,' "$work/inc/boundary.csv")" -eq 3 ] \
+  && ok || { bad "boundary.csv at incidence"; cat "$work/inc/boundary.csv"; }
 finish
