@@ -45,7 +45,9 @@ double static_norm(const Eigen::Vector4d& Rs) { return std::hypot(Rs[kHdot], Rs[
 
 }  // namespace
 
-StaticResult solve_static(CoupledModel& m, double ubar, bool progress, bool stiffness) {
+namespace {
+
+StaticResult solve_static_once(CoupledModel& m, double ubar, bool progress, bool stiffness) {
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   if (!(ubar > 0) || !std::isfinite(ubar)) throw Error("static equilibrium: Ubar = " + std::to_string(ubar) + " must be positive");
@@ -162,6 +164,32 @@ StaticResult solve_static(CoupledModel& m, double ubar, bool progress, bool stif
                 int(res.history.size()), ws[kH], ws[kAlpha] * 180 / M_PI, p.flow.alpha_deg + ws[kAlpha] * 180 / M_PI, res.cl,
                 res.cm, res.dcl_dalpha, res.dcm_dalpha, res.divergence_ubar, res.wall_s);
   return res;
+}
+
+}  // namespace
+
+StaticResult solve_static(CoupledModel& m, double ubar, bool progress, bool stiffness) {
+  const Field w0 = *m.w0;
+  const Eigen::Vector4d ws0 = m.ws0;
+  try {
+    return solve_static_once(m, ubar, progress, stiffness);
+  } catch (const Error& first) {
+    // Newton from here can head for the wrong side (the linearisation about a small deflection already
+    // beyond divergence while the deflected flow is stiffer): continuation in Ubar from half of it
+    if (progress && m.comm().root())
+      std::printf("static equilibrium: %s; continuation in Ubar from %.6g\n", first.what(), 0.5 * ubar);
+    *m.w0 = w0;
+    m.ws0 = ws0;
+    try {
+      const int steps = kStaticContinuationSteps;
+      for (int k = 0; k < steps; ++k) solve_static_once(m, ubar * (0.5 + 0.5 * k / steps), false, false);
+      return solve_static_once(m, ubar, progress, stiffness);
+    } catch (const Error& second) {
+      *m.w0 = w0;
+      m.ws0 = ws0;
+      throw Error(std::string(first.what()) + "; continuation in Ubar from " + std::to_string(0.5 * ubar) + " failed too: " + second.what());
+    }
+  }
 }
 
 }  // namespace hopf

@@ -18,6 +18,7 @@ struct CoupledModel;
 
 constexpr double kStaticMaxPitchStep = 0.05;  // radians: the largest pitch change of one Newton step
 constexpr double kStaticTolerance = 1e-11;    // the last update of h, alpha (chords, radians) when converged
+constexpr int kStaticContinuationSteps = 6;   // where Newton fails: solves at 0.5, 0.583, ... of Ubar first
 
 struct StaticStep {
   int iteration = 0;
@@ -47,7 +48,8 @@ struct StaticResult {
   double wall_s = 0;
 };
 
-// Moves m's equilibrium to the static one at ubar, starting from m's current w0 and ws0, and rebuilds
+// Moves m's equilibrium to the static one at ubar, starting from m's current w0 and ws0 (where that fails,
+// by continuation in Ubar from 0.5 ubar in kStaticContinuationSteps steps), and rebuilds
 // m.problem there; m.symmetric is left as it is (a symmetric model stays at w_s = 0 and only its loads
 // and stiffness are computed). Throws hopf::Error when it does not converge (the message says which
 // step and why: a steady solve failing, the update growing as beyond the divergence speed). Collective.

@@ -161,8 +161,10 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
       if (eq) eq->set_equilibrium(w0 + psi * dw0);
       rnew = full_residual(pb, eq, trial, r0, r1, r2, r3, r4);
       auto accepted = [&] { return std::isfinite(rnew) && rnew < 10.0 * rn && trial.mu > 0; };
-      // the linear prediction of the equilibrium too far off: the same step with it settled at trial.mu
-      if (!accepted() && eq) rnew = eq->settle(trial.mu) ? full_residual(pb, eq, trial, r0, r1, r2, r3, r4) : NAN;
+      // the linear prediction of the equilibrium too far off: the full step once more with it settled at
+      // trial.mu (once per Newton step: a static solve each)
+      if (!accepted() && eq && psi == p.relaxation)
+        rnew = eq->settle(trial.mu) ? full_residual(pb, eq, trial, r0, r1, r2, r3, r4) : NAN;
       if (accepted()) break;
       if (!damping.reject(psi)) break;
     }
