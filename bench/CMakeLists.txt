@@ -1,5 +1,5 @@
 # Benchmarks: each prints a table and writes bench/results/NAME.json (see README "Benchmarks").
-foreach(b bench_halo bench_steady bench_march bench_kernels)
+foreach(b bench_halo bench_steady bench_march bench_kernels bench_incidence)
   add_executable(${b} ${b}.cpp)
   target_include_directories(${b} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${b} PRIVATE hopf_io)
