@@ -156,7 +156,6 @@ StaticResult solve_static_once(CoupledModel& m, double ubar, bool progress, bool
   res.dcl_dalpha = dl[0] + pb.dCL_dws()[kAlpha], res.dcm_dalpha = dl[1] + pb.dCM_dws()[kAlpha];
   const double r2 = p.structure.r_alpha * p.structure.r_alpha;
   res.divergence_ubar = res.dcm_dalpha > 0 ? std::sqrt(2 * r2 * p.structure.mu_s * M_PI / (4 * res.dcm_dalpha)) : INFINITY;
-  m.equilibrium_ubar = ubar;
   res.wall_s = seconds();
   if (say)
     std::printf("static equilibrium: converged in %d iterations: h = %.8e, alpha = %.8f deg (incidence %.8f deg), C_l = %.8f, "
