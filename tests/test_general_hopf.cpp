@@ -43,7 +43,6 @@ TEST(GeneralHopf, SecondDerivativeBlockMatchesDifferencesOfExactProducts) {
   p.solver.contact_band = 0.05;  // the flux smooth enough for second derivatives (docs/validation.md s10)
   CoupledModel m = build_model(p, grid(comm, 8), comm);
   ASSERT_FALSE(m.symmetric);
-  PowerResult pw;
   HopfParams hp = p.hopf;
   HopfState st;
   st.mu = 1.6311;

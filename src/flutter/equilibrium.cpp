@@ -21,7 +21,6 @@ double max_norm(const Comm& comm, const VectorXd& v) { return comm.max(v.size() 
 }  // namespace
 
 MovingEquilibrium::MovingEquilibrium(CoupledModel& m) : m_(m) {
-  const int nf = pb().fluid_size();
   w0_.resize(pb().a_size());
   m_.euler->gather(*m_.w0, w0_.data());
   if (comm().root()) w0_.tail(4) = m_.ws0;
