@@ -2,8 +2,9 @@
 // independently, the static equilibrium solved at a series of Ubar values (solve_static), the critical
 // eigenvalue of each (shift-invert Arnoldi about i omega*, eigen_near) and a secant on its real part
 // from 0.99 and 1.01 Ubar* to 1e-12. Per case: Ubar*, omega*, the crossing's, the relative differences,
-// the deflection, Newton steps and wall times.
-//   mpirun -n R build/bench/bench_incidence [--level coarse|medium] [OUT.json]
+// the deflection, Newton steps and wall times. --march: also time-marching responses from the deflected
+// equilibrium at 0.98 and 1.02 Ubar* (the [march] defaults), their fitted growth rates.
+//   mpirun -n R build/bench/bench_incidence [--level coarse|medium] [--march] [OUT.json]
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -40,8 +41,10 @@ int main(int argc, char** argv) {
   MpiSession mpi(argc, argv);
   const Comm comm;
   std::string level = "coarse", out;
+  bool march = false;
   for (int k = 1; k < argc; ++k)
     if (!std::strcmp(argv[k], "--level") && k + 1 < argc) level = argv[++k];
+    else if (!std::strcmp(argv[k], "--march")) march = true;
     else out = argv[k];
   if (out.empty()) out = "bench/results/incidence_" + level + ".json";
   const auto L = make_layout(coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), level_stride(level)), comm);
@@ -78,6 +81,19 @@ int main(int argc, char** argv) {
                       "%.12f %.12f: %.1e, %.1e (Re %.2e at 0.99, %.2e at 1.01; %.1f s)\n",
                       c.alpha, c.mach, us, ws, alpha0, pt.newton.iterations, t_point, u1, e1.second, std::abs(u1 / us - 1),
                       std::abs(e1.second / ws - 1), re_below, re_above, now() - t);
+        for (double f : {0.98, 1.02}) {
+          if (!march) break;
+          t = now();
+          const MarchParams mp;
+          const Response r = respond(m, mp, f * us, steps_per_cycle(mp, ws), mp.cycles, false);
+          const std::string key = f < 1 ? "march_0.98" : "march_1.02";
+          j[key] = {{"ubar", f * us}, {"ok", r.ok()}, {"growth_rate", r.fit.growth_rate}, {"frequency", r.fit.frequency},
+                    {"decays", r.decays()}, {"wall_s", now() - t}};
+          if (comm.root())
+            std::printf("  march at %.2f Ubar*: growth rate %+.4e, frequency %.6f (%s; %.1f s)\n", f, r.fit.growth_rate,
+                        r.fit.frequency, r.ok() ? (r.decays() ? "decays" : "grows") : "failed", now() - t);
+          std::fflush(stdout);
+        }
       } else if (comm.root()) {
         std::printf("alpha %g deg, M %g: not converged (%s)\n", c.alpha, c.mach, pt.newton.reason.c_str());
       }
@@ -90,6 +106,6 @@ int main(int argc, char** argv) {
   }
   if (comm.root())
     write_json(out, {{"benchmark", "incidence"}, {"level", level}, {"cells", L->cells()}, {"ranks", comm.size()},
-                     {"cases", list}, {"machine", bench::machine()}});
+                     {"march", march}, {"cases", list}, {"machine", bench::machine()}});
   return 0;
 }

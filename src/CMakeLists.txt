@@ -34,7 +34,6 @@ add_library(hopf_flutter flutter/aeroelastic.cpp flutter/linear_theory.cpp flutt
             flutter/sweep_params.cpp flutter/response.cpp flutter/vg.cpp flutter/arnoldi.cpp
             flutter/lyapunov.cpp flutter/criticality.cpp flutter/statics.cpp flutter/equilibrium.cpp)
 target_link_libraries(hopf_flutter PUBLIC hopf_hopf hopf_march hopf_solvers hopf_structure)
-target_include_directories(hopf_flutter PRIVATE ${SPECTRA_INCLUDE_DIR})
 
 # everything below the command line, for tests and benchmarks
 add_library(hopf_core INTERFACE)

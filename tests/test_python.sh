@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The Python module: hopf.point gives the command line's Ubar to 1e-12 relative (coarse grid, M = 0.5), in
 # one process and under mpirun on 2 ranks (the same dict on both); errors arrive as hopf.Error naming the
-# key; the other functions return their arrays; hopf.vg's crossing is the Hopf point (vcoarse, 1e-4).
+# key; the other functions return their arrays; hopf.vg's crossing is the Hopf point (vcoarse, 1e-4); at 1 deg
+# incidence hopf.point gives the command line's general Hopf point (1e-12) and hopf.static its equilibrium.
 set -u
 hopf=$1; root=$2; python=$3; module=$4; mpiexec=${MPIEXEC:-mpiexec}
 source "$(dirname "$0")/harness.sh"
@@ -19,6 +20,23 @@ compare "one process" "$one"
   >"$work/np2" 2>>"$work/log" || bad "under mpirun -n 2: failed"
 [ "$(grep -c ' True$' "$work/np2")" -eq 2 ] && ok || { bad "under mpirun -n 2: not two converged answers"; cat "$work/np2"; }
 for r in 0 1; do compare "rank $r of 2" "$(awk -v r=$r '$1 == r { print $2 }' "$work/np2")"; done
+"$hopf" point "$case" --level vcoarse --alpha 1 --out "$work/cli1" >"$work/log1" 2>&1 || bad "hopf point --alpha 1 failed"
+"$python" - >"$work/inc" 2>&1 <<PY && ok || { bad "point, static, spectrum at incidence"; cat "$work/inc"; }
+import hopf, json
+cli = json.load(open("$work/cli1/summary.json"))
+p = hopf.point("$case", level="vcoarse", alpha=1.0)
+assert p["converged"] and p["system"] == "general" and cli["system"] == "general", (p["system"], cli["system"])
+assert abs(p["ubar"] / cli["ubar"] - 1) < 1e-12 and abs(p["omega"] / cli["omega"] - 1) < 1e-12, (p["ubar"], cli["ubar"])
+assert abs(p["equilibrium_alpha_deg"] - cli["equilibrium_alpha_deg"]) < 1e-9, (p["equilibrium_alpha_deg"], cli["equilibrium_alpha_deg"])
+s = hopf.static("$case", ubar=p["ubar"], level="vcoarse", alpha=1.0)
+assert s["converged"] and not s["symmetric"] and s["structure_residual"] < 1e-12, s["structure_residual"]
+assert abs(s["alpha_deg"] - p["equilibrium_alpha_deg"]) < 1e-8 and s["incidence_deg"] > 1.0, (s["alpha_deg"], p["equilibrium_alpha_deg"])
+z = hopf.static("$case", ubar=p["ubar"], level="vcoarse")
+assert z["symmetric"] and abs(z["alpha_deg"]) < 1e-12 and abs(z["h"]) < 1e-12, (z["alpha_deg"], z["h"])
+e = hopf.spectrum("$case", ubar=0.98 * p["ubar"], level="vcoarse", alpha=1.0, count=2, shift=p["omega"])
+assert e["system"] == "general" and e["eigenvalues"][0].real < 0, e["eigenvalues"]
+print("incidence ok")
+PY
 "$python" - >"$work/api" 2>&1 <<PY && ok || { bad "errors, spectrum, steady, mesh"; cat "$work/api"; }
 import hopf, numpy as np
 try:

@@ -71,7 +71,7 @@ Eigen::VectorXcd triangular_eigenvector(const Eigen::MatrixXcd& T, int i) {
 
 std::vector<ComplexEigenpair> eigenpairs_near(const Eigen::SparseMatrix<double>& A, const ShiftInvert& op, int nev,
                                               const Eigen::VectorXcd& start, int krylov, int restarts, double tol,
-                                              int* passes) {
+                                              int* passes, double op_tol) {
   const Eigen::Index n = A.rows();
   const int m = int(std::min<Eigen::Index>(krylov, n));  // m = n: the whole space (exact in one pass)
   nev = std::min(nev, m);
@@ -120,9 +120,13 @@ std::vector<ComplexEigenpair> eigenpairs_near(const Eigen::SparseMatrix<double>&
     for (int i = 0; i < nev; ++i) {
       ComplexEigenpair e;
       e.lambda = sigma + 1.0 / T(i, i);
-      e.v = (V.leftCols(m) * (Q * triangular_eigenvector(T, i))).normalized();
+      const Eigen::VectorXcd qy = Q * triangular_eigenvector(T, i);
+      e.v = (V.leftCols(m) * qy).normalized();
       e.residual = (Ac * e.v - e.lambda * e.v).norm();
-      if (e.residual <= tol * (1 + std::abs(e.lambda))) out.push_back(e);
+      // OP u - theta u = v_{m+1} (H_{m+1,:} Q y) for the Ritz vector u = V Q y
+      const double op_residual = std::abs((H.row(m).head(m) * qy)(0)) / qy.norm();
+      if (e.residual <= tol * (1 + std::abs(e.lambda)) && (op_tol <= 0 || op_residual <= op_tol * std::abs(T(i, i))))
+        out.push_back(e);
     }
     if (int(out.size()) == nev) break;
     const Eigen::RowVectorXcd b = H.row(m).head(m) * Q.leftCols(keep);  // restart: keep the leading Schur vectors

@@ -47,9 +47,11 @@ struct ComplexEigenpair {
 // The nev eigenpairs of A nearest op.sigma(), nearest first; start: a start vector (e.g. the
 // eigenvector at the last parameter value; empty: a fixed pseudo-random one). Fewer than nev when
 // they do not converge in `restarts` passes of a Krylov space of dimension `krylov` (those that did
-// are returned). passes: set to the passes made.
+// are returned). passes: set to the passes made. op_tol > 0: a pair also needs its residual in the
+// shift-inverted operator |OP u - theta u| <= op_tol |theta| (lambda then to about op_tol |lambda - sigma|
+// times its condition number, below what |A u - lambda u| can show where |A| is large: fine cells).
 std::vector<ComplexEigenpair> eigenpairs_near(const Eigen::SparseMatrix<double>& A, const ShiftInvert& op, int nev,
                                               const Eigen::VectorXcd& start = {}, int krylov = 30, int restarts = 20,
-                                              double tol = 1e-10, int* passes = nullptr);
+                                              double tol = 1e-10, int* passes = nullptr, double op_tol = 0);
 
 }  // namespace hopf

@@ -96,9 +96,9 @@ void require_symmetric(const CoupledModel& m, const std::string& what) {
                 " (a deflected equilibrium) is not available yet (static, point, sweep, march and spectrum are)");
 }
 
-void set_equilibrium_ubar(CoupledModel& m, double ubar, bool progress) {
+void set_equilibrium_ubar(CoupledModel& m, double ubar, bool progress, bool stiffness) {
   if (m.symmetric || ubar == m.equilibrium_ubar) return;
-  m.statics = solve_static(m, ubar, progress);
+  m.statics = solve_static(m, ubar, progress, stiffness);
 }
 
 std::vector<double> CoupledModel::gather(const VectorXd& v) const {

@@ -89,7 +89,8 @@ double equilibrium_start_ubar(const ModelParams& p);
 // deflected equilibrium).
 void require_symmetric(const CoupledModel& m, const std::string& what);
 
-// Moves the model's equilibrium to Ubar (a symmetric model: nothing to do). Collective.
-void set_equilibrium_ubar(CoupledModel& m, double ubar, bool progress = false);
+// Moves the model's equilibrium to Ubar (a symmetric model: nothing to do); stiffness: also the
+// aerodynamic stiffness in m.statics (one more fluid solve). Collective.
+void set_equilibrium_ubar(CoupledModel& m, double ubar, bool progress = false, bool stiffness = true);
 
 }  // namespace hopf

@@ -4,10 +4,9 @@
 #include <cstdio>
 
 #include <Eigen/Sparse>
-#include <Spectra/GenEigsComplexShiftSolver.h>
-#include <Spectra/MatOp/SparseGenComplexShiftSolve.h>
 
 #include "blocks/error.hpp"
+#include "src/flutter/arnoldi.hpp"
 
 namespace hopf {
 namespace {
@@ -38,36 +37,37 @@ Eigen::SparseMatrix<double> coupled_jacobian(CoupledModel& m, double ubar) {
   return A;
 }
 
-std::vector<Eigenvalue> eigen_near(CoupledModel& m, double ubar, double shift, int nev) {
-  const int n = 4 * m.cells() + 4;
-  const Eigen::SparseMatrix<double> A = coupled_jacobian(m, ubar);
+namespace {
+
+// eigen_near with the gathered A (on rank 0). Collective.
+std::vector<Eigenvalue> eigen_near(const Comm& comm, const Eigen::SparseMatrix<double>& A, double shift, int nev) {
   std::vector<double> flat;
-  if (m.comm().root()) {
-    Spectra::SparseGenComplexShiftSolve<double> op(A);
-    nev = std::min(nev, n - 3);
-    Spectra::GenEigsComplexShiftSolver<Spectra::SparseGenComplexShiftSolve<double>> eigs(op, nev, std::min(n - 1, 2 * nev + 20),
-                                                                                        0.0, shift);
-    eigs.init();
-    eigs.compute(Spectra::SortRule::LargestMagn, 2000, 1e-12);
-    if (eigs.info() == Spectra::CompInfo::Successful) {
-      const Eigen::VectorXcd l = eigs.eigenvalues();
-      for (int k = 0; k < l.size(); ++k)
-        if (l[k].imag() >= 0) flat.insert(flat.end(), {l[k].real(), l[k].imag()});
-    }
+  if (comm.root()) {  // complex shift-invert Krylov-Schur (arnoldi.hpp): i shift attracts, -i shift does not
+    // sigma just right of the axis: i shift itself may be an eigenvalue (a Hopf point's i omega), where
+    // A - sigma I is singular and the Krylov space collapses
+    const ShiftInvert op(A, std::complex<double>(1e-3 * shift, shift), 4);
+    const int krylov = std::min(int(A.rows()), 2 * nev + 20);
+    for (const ComplexEigenpair& e : eigenpairs_near(A, op, nev, {}, krylov, 20, kEigenResidual, nullptr, kEigenTolerance))
+      if (e.lambda.imag() >= 0) flat.insert(flat.end(), {e.lambda.real(), e.lambda.imag()});
   }
-  std::vector<Eigenvalue> ev = share(m.comm(), flat);
+  std::vector<Eigenvalue> ev = share(comm, flat);
   if (ev.empty()) throw Error("shift-invert Arnoldi about " + std::to_string(shift) + " i did not converge");
   return ev;
 }
 
+}  // namespace
+
+std::vector<Eigenvalue> eigen_near(CoupledModel& m, double ubar, double shift, int nev) {
+  return eigen_near(m.comm(), coupled_jacobian(m, ubar), shift, nev);
+}
+
 double least_stable_real_part(CoupledModel& m, double ubar, double* im_out) {
   const double w_alpha = 2.0 / ubar;
-  auto ev = eigen_near(m, ubar, 0.4 * w_alpha, 10);         // the plunge-like modes
-  const auto pitch = eigen_near(m, ubar, w_alpha, 10);      // the pitch-like modes
-  ev.insert(ev.end(), pitch.begin(), pitch.end());
+  const Eigen::SparseMatrix<double> A = coupled_jacobian(m, ubar);
   double re = -1e300, im = 0;
-  for (auto [r, i] : ev)
-    if (i > 0.05 * w_alpha && r > re) re = r, im = i;
+  for (double f : {0.4, 0.7, 1.0})  // the plunge-like modes, the coupled flutter modes between, the pitch-like
+    for (auto [r, i] : eigen_near(m.comm(), A, f * w_alpha, 10))
+      if (i > 0.05 * w_alpha && r > re) re = r, im = i;
   if (im_out) *im_out = im;
   return re;
 }

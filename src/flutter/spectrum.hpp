@@ -1,6 +1,6 @@
 #pragma once
 // Eigenvalues of the exact coupled Jacobian A(Ubar) (eq. 21) about the steady state: every one by a
-// dense solve on small grids, those nearest a shift i s by shift-invert Arnoldi (Spectra, sparse LU of
+// dense solve on small grids, those nearest a shift i s by shift-invert Arnoldi (arnoldi.hpp, sparse LU of
 // the gathered A on rank 0) on larger ones.
 #include <string>
 #include <utility>
@@ -18,12 +18,19 @@ using Eigenvalue = std::pair<double, double>;  // (real, imaginary part)
 // rank 0; empty elsewhere. Collective.
 Eigen::SparseMatrix<double> coupled_jacobian(CoupledModel& m, double ubar);
 
-// The eigenvalues nearest i shift, one of each conjugate pair (imaginary part >= 0), on every rank.
-// Throws hopf::Error when Arnoldi does not converge. Collective.
+// eigen_near's pairs: |OP u - theta u| <= kEigenTolerance |theta| in the shift-inverted operator
+// (OP = (A - sigma I)^-1, lambda = sigma + 1 / theta), and |A u - lambda u| <= kEigenResidual (1 + |lambda|).
+constexpr double kEigenTolerance = 1e-12;
+constexpr double kEigenResidual = 1e-8;
+
+// The nev eigenvalues nearest i shift (complex shift-invert Krylov-Schur, arnoldi.hpp, about
+// 1e-3 shift + i shift), those with
+// imaginary part >= 0, on every rank: fewer where not all converge in 20 restarts. Throws hopf::Error
+// when none does. Collective.
 std::vector<Eigenvalue> eigen_near(CoupledModel& m, double ubar, double shift, int nev);
 
 // The largest real part among the oscillating eigenvalues (imaginary part above 0.05 w_alpha,
-// w_alpha = 2 / Ubar) of the ten nearest i 0.4 w_alpha and the ten nearest i w_alpha, and its
+// w_alpha = 2 / Ubar) of the ten nearest each of i 0.4, i 0.7 and i 1.0 w_alpha, and its
 // imaginary part; -1e300 when there is none. Collective.
 double least_stable_real_part(CoupledModel& m, double ubar, double* im = nullptr);
 

@@ -1,5 +1,6 @@
 #include "src/flutter/start.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -44,53 +45,61 @@ HopfState hopf_start(CoupledModel& m, PowerResult* power_out, bool progress) {
 
 namespace {
 
-// The least stable oscillating eigenvalue at Ubar (least_stable_real_part) and the state that inverse
-// power iteration about it gives.
-bool least_stable(CoupledModel& m, double ubar, HopfState& best, PowerResult& bp) {
-  double im = 0;
-  const double re = least_stable_real_part(m, ubar, &im);
-  if (re == -1e300) return false;
-  HopfParams hp = m.params.hopf;
-  hp.power_iterations = std::max(hp.power_iterations, 12);
-  best = HopfState{};
-  best.mu = ubar;
-  bp = inverse_power(*m.problem, im, best, hp);
-  bp.re = re;  // the Arnoldi value (inverse power about i im converges to it)
-  return true;
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// The least stable oscillating eigenvalue at Ubar (least_stable_real_part), about the static equilibrium
+// there where the model is not symmetric.
+struct Probe {
+  double ubar = 0, re = -1e300, im = 0;
+};
+
+Probe probe_at(CoupledModel& m, double ubar) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!m.symmetric) set_equilibrium_ubar(m, ubar, false, false);
+  Probe p;
+  p.ubar = ubar;
+  p.re = least_stable_real_part(m, ubar, &p.im);
+  if (m.comm().root() && p.re != -1e300)
+    std::printf("  spectral restart: Ubar %.5f: least stable eigenvalue %+.5e %+.5f i (%.1f s)\n", ubar, p.re, p.im,
+                seconds_since(t0));
+  std::fflush(stdout);
+  return p;
 }
 
 }  // namespace
 
 HopfState spectral_start(CoupledModel& m, double ubar, PowerResult* chosen) {
-  const Comm& comm = m.comm();
-  HopfState prev, cur;
-  PowerResult pp, pc;
-  auto probe = [&](double u) {
-    const bool ok = least_stable(m, u, cur, pc);
-    if (ok && comm.root()) std::printf("  spectral restart: Ubar %.5f: least stable eigenvalue %+.5e %+.5f i\n", u, pc.re, pc.im);
-    std::fflush(stdout);
-    return ok;
-  };
   // down to a stable start (far down when the last point was a high crossing, e.g. sweep.check_lowest
   // on the very coarse grid's second Hopf point at Ubar 28.5, whose pitch mode is unstable from 1.7)
   double u = 0.6 * ubar;
-  while (probe(u) && pc.re > 0 && u > 0.02 * ubar) u /= 1.25;
-  if (!(pc.re < 0))
+  Probe cur = probe_at(m, u);
+  while (cur.re > 0 && u > 0.02 * ubar) cur = probe_at(m, u /= 1.25);
+  if (!(cur.re < 0 && cur.re != -1e300))
     throw Error("spectral restart: no stable Ubar found between " + std::to_string(0.02 * ubar) + " and " +
                 std::to_string(0.6 * ubar));
-  prev = cur, pp = pc;
-  for (u *= 1.05; u < 2.0 * ubar; u *= 1.05) {
-    if (!probe(u)) continue;
-    if (pc.re > 0) {
-      // the crossing lies between the last two values: start from the nearer, with its mode
-      const bool lower = std::abs(pp.re) < std::abs(pc.re);
-      HopfState st = lower ? prev : cur;
-      const PowerResult& pw = lower ? pp : pc;
+  for (Probe prev = cur; (u *= 1.05) < 2.0 * ubar; prev = cur) {
+    cur = probe_at(m, u);
+    if (cur.re == -1e300) {  // no oscillating eigenvalue found here: compare the next with the last found
+      cur = prev;
+      continue;
+    }
+    if (cur.re > 0) {
+      // the crossing lies between the last two values: start from the nearer, with its mode's
+      // eigenvector by inverse power about it (at its own equilibrium)
+      const Probe& near = std::abs(prev.re) < std::abs(cur.re) ? prev : cur;
+      if (!m.symmetric) set_equilibrium_ubar(m, near.ubar);
+      HopfParams hp = m.params.hopf;
+      hp.power_iterations = std::max(hp.power_iterations, 12);
+      HopfState st;
+      st.mu = near.ubar;
+      PowerResult pw = inverse_power(*m.problem, near.im, st, hp);
+      pw.re = near.re;  // the Arnoldi value (inverse power about i im converges to it)
       st.omega = pw.im;
       if (chosen) *chosen = pw;
       return st;
     }
-    prev = cur, pp = pc;
   }
   throw Error("spectral restart: no eigenvalue crosses the imaginary axis below Ubar = " + std::to_string(2.0 * ubar));
 }

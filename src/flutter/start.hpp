@@ -16,7 +16,9 @@ HopfState hopf_start(CoupledModel& m, PowerResult* power = nullptr, bool progres
 // Ubar at or below 0.6 times ubar (found by steps of 1/1.25 downwards, to 0.02 times it) Ubar is
 // scanned upwards in steps of 5%; at each the least stable oscillating eigenvalue is found by
 // shift-invert Arnoldi (least_stable_real_part); the state at the first crossing of the imaginary
-// axis (the nearer side, its inverse-power eigenvector) starts Newton. Throws hopf::Error when no
+// axis (the nearer side, its inverse-power eigenvector) starts Newton. Where the model is not symmetric
+// each Ubar's spectrum is that of its own static equilibrium (set_equilibrium_ubar), and the model is
+// left at the chosen Ubar's. Throws hopf::Error when no
 // stable start or no crossing below 2 ubar is found. Collective.
 HopfState spectral_start(CoupledModel& m, double ubar, PowerResult* chosen = nullptr);
 

@@ -93,7 +93,7 @@ SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* g
       st = hopf_start(m, nullptr);
     }
     HopfResult r = newton(st);
-    if (good && m.symmetric && !(r.converged && st.mu > 0 && st.omega > 0)) {
+    if (good && !(r.converged && st.mu > 0 && st.omega > 0)) {
       // continuation failed: start again from the least stable mode of the spectrum at the last Ubar
       if (comm.root()) std::printf("sweep M = %.4f: continuation failed (%s); spectral restart\n", mach, r.reason.c_str());
       const double wall = r.wall_s;

@@ -2,7 +2,7 @@
 // Damping diagrams (V-g, V-f): the eigenvalues of the exact coupled Jacobian A(Ubar) (eq. 21) of the
 // aeroelastic modes, followed along a list of Ubar values at one Mach number. Each mode's eigenvalue
 // at the next Ubar is sought by shift-invert Arnoldi about its value extrapolated from the last two
-// (Spectra, sparse LU of the gathered A on rank 0), and the eigenpairs found are matched to the modes
+// (arnoldi.hpp, sparse LU of the gathered A on rank 0), and the eigenpairs found are matched to the modes
 // by eigenvector overlap |v_prev^H v| (greedy, largest first), so a mode keeps its identity where two
 // frequencies come together. Damping g = 2 Re(lambda) / |Im(lambda)| (the structural damping that
 // would put the mode on the axis, with the sign of Re); frequency omega / omega_alpha = Im(lambda) Ubar / 2.

@@ -31,10 +31,20 @@ Case load(const std::string& path, const Overrides& o) {
   apply_overrides(c, o);
   return c;
 }
-Case load(const std::string& path, const std::optional<std::string>& level, const std::optional<double>& mach) {
+Case load(const std::string& path, const std::optional<std::string>& level, const std::optional<double>& mach,
+          const std::optional<double>& alpha = std::nullopt) {
   Overrides o;
-  o.level = level, o.mach = mach;
+  o.level = level, o.mach = mach, o.alpha_deg = alpha;
   return load(path, o);
+}
+
+// The deflected equilibrium a model at incidence is linearised about (none where symmetric).
+void add_equilibrium(py::dict& d, const CoupledModel& m, double alpha_inf_deg) {
+  d["alpha_inf_deg"] = alpha_inf_deg;
+  d["system"] = m.symmetric ? "symmetric" : "general";
+  if (m.symmetric) return;
+  d["equilibrium_h"] = m.ws0[kH], d["equilibrium_alpha_deg"] = m.ws0[kAlpha] * 180 / M_PI;
+  d["equilibrium_incidence_deg"] = alpha_inf_deg + m.ws0[kAlpha] * 180 / M_PI;
 }
 
 py::array_t<double> array(const std::vector<double>& v) { return py::array_t<double>(v.size(), v.data()); }
@@ -100,9 +110,11 @@ py::dict criticality_dict(double l1, double sensitivity, const std::string& crit
                   py::arg("lco_pitch_amplitude_coefficient") = pitch, py::arg("lco_plunge_amplitude_coefficient") = plunge);
 }
 
-py::dict point(const std::string& path, std::optional<std::string> level, std::optional<double> mach, bool progress,
-               bool lyapunov) {
-  const Case c = load(path, level, mach);
+py::dict point(const std::string& path, std::optional<std::string> level, std::optional<double> mach,
+               std::optional<double> alpha, bool progress, bool lyapunov) {
+  const Case c = load(path, level, mach, alpha);
+  if (c.hopf.sequenced && c.flow.alpha_deg != 0)
+    throw Error("flow.alpha_deg = " + std::to_string(c.flow.alpha_deg) + ": hopf.sequenced at mean incidence is not available yet");
   const Comm comm;
   SequencedPoint seq;  // hopf.sequenced: from the points of coarser grids, as hopf point
   if (c.hopf.sequenced) {
@@ -137,22 +149,51 @@ py::dict point(const std::string& path, std::optional<std::string> level, std::o
                   py::arg("mode_imag") = array(P2, P2.size() / 4, 4), py::arg("steady_wall_s") = m.steady.wall_s,
                   py::arg("hopf_wall_s") = p.newton.wall_s);
   for (auto item : l1) out[item.first] = item.second;
+  add_equilibrium(out, m, c.flow.alpha_deg);
   return out;
 }
 
+py::dict static_of(const std::string& path, double ubar, std::optional<std::string> level, std::optional<double> mach,
+                   std::optional<double> alpha, bool progress) {
+  const Case c = load(path, level, mach, alpha);
+  check_value("ubar", ubar, positive("must be a positive number"));
+  const Comm comm;
+  EquilibriumStart eq;
+  eq.ubar = ubar;
+  CoupledModel m = build_model(model_params(c), make_layout(case_grid(c), comm, c.partition), comm, progress, nullptr, eq);
+  if (m.symmetric) m.statics = solve_static(m, ubar, progress);  // w_s = 0: the loads and the stiffness
+  const StaticResult& s = m.statics;
+  std::vector<double> h, a, res;
+  for (const StaticStep& k : s.history) h.push_back(k.h), a.push_back(k.alpha * 180 / M_PI), res.push_back(k.structure_residual);
+  const std::vector<double> state = everywhere(comm, m.gather_w0());
+  return py::dict(py::arg("mach") = c.flow.mach, py::arg("alpha_inf_deg") = c.flow.alpha_deg, py::arg("ubar") = s.ubar,
+                  py::arg("converged") = s.converged, py::arg("symmetric") = m.symmetric, py::arg("h") = s.ws[kH],
+                  py::arg("alpha_deg") = s.ws[kAlpha] * 180 / M_PI,
+                  py::arg("incidence_deg") = c.flow.alpha_deg + s.ws[kAlpha] * 180 / M_PI, py::arg("CL") = s.cl,
+                  py::arg("CD") = s.cd, py::arg("CM") = s.cm, py::arg("structure_residual") = s.structure_residual,
+                  py::arg("dcl_dalpha") = s.dcl_dalpha, py::arg("dcm_dalpha") = s.dcm_dalpha,
+                  py::arg("divergence_ubar") = s.divergence_ubar, py::arg("history_h") = array(h),
+                  py::arg("history_alpha_deg") = array(a), py::arg("history_structure_residual") = array(res),
+                  py::arg("state") = array(state, state.size() / 4, 4), py::arg("wall_s") = s.wall_s);
+}
+
 py::dict spectrum_of(const std::string& path, double ubar, std::optional<std::string> level, std::optional<double> mach,
-                     int count, std::optional<double> shift) {
-  const Case c = load(path, level, mach);
+                     std::optional<double> alpha, int count, std::optional<double> shift) {
+  const Case c = load(path, level, mach, alpha);
   check_value("ubar", ubar, positive("must be a positive number"));
   check_value("count", count, at_least(1));
   if (shift) check_value("shift", *shift, positive("must be a positive number"));
   const Comm comm;
-  CoupledModel m = model_of(c, comm, false);
+  EquilibriumStart eq;  // at incidence: about the static equilibrium at ubar
+  eq.ubar = ubar;
+  CoupledModel m = build_model(model_params(c), make_layout(case_grid(c), comm, c.partition), comm, false, nullptr, eq);
   const Spectrum s = spectrum(m, ubar, count, shift ? *shift : (c.hopf.omega_start > 0 ? c.hopf.omega_start : 0.5));
   py::array_t<std::complex<double>> ev(s.eigenvalues.size());
   for (size_t k = 0; k < s.eigenvalues.size(); ++k) ev.mutable_data()[k] = {s.eigenvalues[k].first, s.eigenvalues[k].second};
-  return py::dict(py::arg("ubar") = ubar, py::arg("eigenvalues") = ev, py::arg("method") = s.method,
-                  py::arg("unknowns") = s.unknowns);
+  py::dict out(py::arg("ubar") = ubar, py::arg("eigenvalues") = ev, py::arg("method") = s.method,
+               py::arg("unknowns") = s.unknowns);
+  add_equilibrium(out, m, c.flow.alpha_deg);
+  return out;
 }
 
 // ubar: a list of values or "LO:HI:N".
@@ -184,9 +225,10 @@ py::dict vg(const std::string& path, py::object ubar, std::optional<std::string>
                   py::arg("min_overlap") = d.min_overlap);
 }
 
-py::dict sweep(const std::string& path, std::optional<std::string> level, py::object mach, bool lyapunov) {
+py::dict sweep(const std::string& path, std::optional<std::string> level, py::object mach, std::optional<double> alpha,
+               bool lyapunov) {
   Overrides o;
-  o.level = level;
+  o.level = level, o.alpha_deg = alpha;
   if (py::isinstance<py::str>(mach)) o.mach_list = mach.cast<std::string>();
   Case c = load(path, o);
   if (!mach.is_none() && !o.mach_list) c.sweep.mach = mach.cast<std::vector<double>>(), check_mach_list(c.sweep.mach);
@@ -205,6 +247,7 @@ py::dict sweep(const std::string& path, std::optional<std::string> level, py::ob
       for (auto item : criticality_dict(p.lyapunov_l1, p.lyapunov_step_sensitivity, p.criticality(), p.dreal_dubar,
                                         p.lco_pitch_amplitude_coefficient, p.lco_plunge_amplitude_coefficient))
         d[item.first] = item.second;
+    if (p.equilibrium.size() == 4) d["equilibrium_h"] = p.equilibrium[kH], d["equilibrium_alpha_deg"] = p.equilibrium[kAlpha] * 180 / M_PI;
     list.append(d);
   }
   return py::dict(py::arg("level") = c.level, py::arg("mu_s") = c.structure.mu_s, py::arg("mach") = array(M),
@@ -213,9 +256,9 @@ py::dict sweep(const std::string& path, std::optional<std::string> level, py::ob
 }
 
 py::dict march(const std::string& path, double ubar, std::optional<std::string> level, std::optional<double> mach,
-               std::optional<int> cycles, std::optional<double> dt, bool progress) {
+               std::optional<double> alpha, std::optional<int> cycles, std::optional<double> dt, bool progress) {
   Overrides o;
-  o.level = level, o.mach = mach, o.cycles = cycles, o.dt = dt;
+  o.level = level, o.mach = mach, o.alpha_deg = alpha, o.cycles = cycles, o.dt = dt;
   const Case c = load(path, o);
   check_value("ubar", ubar, positive("must be a positive number"));
   const Comm comm;
@@ -259,17 +302,24 @@ PYBIND11_MODULE(hopf, mod) {
   mod.def("mesh", &mesh, "the grid at a level: blocks of point coordinates", py::arg("case"), py::arg("level") = py::none());
   mod.def("steady", &steady, "the steady Euler flow: loads and the state (cells x 4)", py::arg("case"),
           py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("alpha") = py::none(), py::arg("progress") = false);
-  mod.def("point", &point, "the Hopf (flutter) point at one Mach number", py::arg("case"), py::arg("level") = py::none(),
-          py::arg("mach") = py::none(), py::arg("progress") = false, py::arg("lyapunov") = false);
+  mod.def("point", &point, "the Hopf (flutter) point at one Mach number (at incidence: the general system)", py::arg("case"),
+          py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("alpha") = py::none(),
+          py::arg("progress") = false, py::arg("lyapunov") = false);
+  mod.def("static", &static_of, "the static aeroelastic equilibrium at Ubar: deflection, loads, aerodynamic stiffness",
+          py::arg("case"), py::arg("ubar"), py::arg("level") = py::none(), py::arg("mach") = py::none(),
+          py::arg("alpha") = py::none(), py::arg("progress") = false);
   mod.def("spectrum", &spectrum_of, "eigenvalues of the coupled Jacobian at Ubar, largest real part first", py::arg("case"),
-          py::arg("ubar"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("count") = 10,
+          py::arg("ubar"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("alpha") = py::none(),
+          py::arg("count") = 10,
           py::arg("shift") = py::none());
   mod.def("vg", &vg, "damping diagram: the modes' eigenvalues along Ubar (a list or 'LO:HI:N'), rows = modes",
           py::arg("case"), py::arg("ubar"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("modes") = 2,
           py::arg("progress") = false);
   mod.def("sweep", &sweep, "the flutter boundary over a Mach list (a list or '0.5:0.95:0.05'; default the case's)",
-          py::arg("case"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("lyapunov") = false);
+          py::arg("case"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("alpha") = py::none(),
+          py::arg("lyapunov") = false);
   mod.def("march", &march, "a coupled time-marching response at Ubar: growth rate, frequency, histories", py::arg("case"),
-          py::arg("ubar"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("cycles") = py::none(),
+          py::arg("ubar"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("alpha") = py::none(),
+          py::arg("cycles") = py::none(),
           py::arg("dt") = py::none(), py::arg("progress") = false);
 }
