@@ -202,4 +202,29 @@ grep -q '"system": "general"' "$work/pinc/summary.json" && grep -q '"converged":
   && grep -q '"equilibrium_alpha_deg"' "$work/pinc/summary.json" && ok || bad "point at incidence: summary"
 expect_error "l1 at incidence" "hopf sweep --lyapunov at mean incidence is not available yet" "$hopf" sweep "$root/cases/naca0012_light.toml" --alpha 1 --lyapunov --out "$work/swinc"
 [ ! -e "$work/swinc" ] && ok || bad "a refused sweep created its output folder"
+# A cambered section at zero incidence carries loads at rest: the general system, about a nose-down equilibrium
+# (NACA 2412 about x_ea 0.4), from the 4-digit generator and from a coordinate file of the same section
+sed 's/airfoil = "naca0012" /airfoil = "naca2412" /' "$root/cases/naca0012_light.toml" >"$work/camber.toml"
+sed 's|airfoil = "naca0012" |coordinates = "naca2412.dat" |' "$root/cases/naca0012_light.toml" >"$work/camfile.toml"
+/usr/bin/env python3 -c "
+import math
+m, p, t, n = 0.02, 0.4, 0.12, 120
+def pt(beta, side):
+    x = 0.5 * (1 - math.cos(beta))
+    yt = 5 * t * (0.2969 * math.sqrt(x) - 0.1260 * x - 0.3516 * x**2 + 0.2843 * x**3 - 0.1036 * x**4)
+    yc, dy = (m / p**2 * (2 * p * x - x * x), 2 * m / p**2 * (p - x)) if x < p else (m / (1 - p)**2 * (1 - 2 * p + 2 * p * x - x * x), 2 * m / (1 - p)**2 * (p - x))
+    th = math.atan(dy)
+    return x - side * yt * math.sin(th), yc + side * yt * math.cos(th)
+pts = [pt(math.pi * (n - k) / n, 1) for k in range(n + 1)] + [pt(math.pi * k / n, -1) for k in range(1, n + 1)]
+open('$work/naca2412.dat', 'w').write('NACA 2412\n' + ''.join('%.8f %.8f\n' % q for q in pts))
+"
+"$hopf" point "$work/camber.toml" --level vcoarse --out "$work/pcam" >"$work/log" 2>&1 || { bad "point, cambered section"; tail -5 "$work/log"; }
+"$hopf" point "$work/camfile.toml" --level vcoarse --out "$work/pfile" >"$work/log" 2>&1 || { bad "point, cambered coordinate file"; tail -5 "$work/log"; }
+/usr/bin/env python3 -c "
+import json, sys
+a, b = (json.load(open('$work/%s/summary.json' % d)) for d in ('pcam', 'pfile'))
+print('  NACA 2412 at 0 deg: Ubar %.8f (generator) %.8f (file), alpha0 %.4f / %.4f deg' % (a['ubar'], b['ubar'], a['equilibrium_alpha_deg'], b['equilibrium_alpha_deg']))
+good = all(s['converged'] and s['system'] == 'general' and -2.0 < s['equilibrium_alpha_deg'] < -1.0 for s in (a, b))
+sys.exit(0 if good and abs(a['ubar'] / b['ubar'] - 1) < 5e-3 else 1)
+" && ok || bad "cambered section: not the general system about a nose-down equilibrium, or file and generator disagree"
 finish
