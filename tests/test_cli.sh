@@ -227,4 +227,10 @@ print('  NACA 2412 at 0 deg: Ubar %.8f (generator) %.8f (file), alpha0 %.4f / %.
 good = all(s['converged'] and s['system'] == 'general' and -2.0 < s['equilibrium_alpha_deg'] < -1.0 for s in (a, b))
 sys.exit(0 if good and abs(a['ubar'] / b['ubar'] - 1) < 5e-3 else 1)
 " && ok || bad "cambered section: not the general system about a nose-down equilibrium, or file and generator disagree"
+# Spectral restart at incidence (vcoarse, 1 deg): continuation from M 0.7 fails at 0.75 (a mode switch) and the
+# point restarts from the spectra of the static equilibria along Ubar (before: the point failed)
+"$hopf" sweep "$root/cases/naca0012_light.toml" --level vcoarse --alpha 1 --mach 0.7,0.75 --out "$work/swr" >"$work/log" 2>&1 \
+  || { bad "sweep at incidence failed"; tail -5 "$work/log"; }
+grep -q "M = 0.7500: continuation failed.*spectral restart" "$work/log" && [ "$(grep -c ',1,' "$work/swr/boundary.csv")" -eq 2 ] \
+  && ok || { bad "sweep at incidence: no spectral restart at M 0.75, or a point not converged"; grep "sweep M" "$work/log"; }
 finish

@@ -89,7 +89,7 @@ HopfState spectral_start(CoupledModel& m, double ubar, PowerResult* chosen) {
       // the crossing lies between the last two values: start from the nearer, with its mode's
       // eigenvector by inverse power about it (at its own equilibrium)
       const Probe& near = std::abs(prev.re) < std::abs(cur.re) ? prev : cur;
-      if (!m.symmetric) set_equilibrium_ubar(m, near.ubar);
+      if (!m.symmetric) set_equilibrium_ubar(m, near.ubar, false, false);
       HopfParams hp = m.params.hopf;
       hp.power_iterations = std::max(hp.power_iterations, 12);
       HopfState st;
