@@ -25,10 +25,7 @@ int run_static(const Options& o, const Comm& comm) {
   const std::vector<Block> grid = case_grid(c);
   std::shared_ptr<const Layout> layout = make_layout(grid, comm, c.partition);
   prepare_output(o, comm);
-  EquilibriumStart eq;
-  eq.ubar = *o.ubar;
-  CoupledModel m = build_model(model_params(c), layout, comm, true, nullptr, eq);
-  if (m.symmetric) m.statics = solve_static(m, *o.ubar, true);  // w_s = 0: the loads and the stiffness
+  CoupledModel m = static_model(model_params(c), layout, comm, *o.ubar, true);
   const StaticResult& s = m.statics;
   const std::vector<double> state = m.gather_w0();
   const double wall_s = seconds_since(t0);

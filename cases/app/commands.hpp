@@ -34,9 +34,6 @@ void prepare_output(const Options& o, const Comm& comm, bool overwrite_ok = fals
 // For files rank 0 writes between collective steps: no rank is left waiting when a write fails.
 void on_root(const Comm& comm, const std::function<void()>& work);
 
-// Seconds since t0.
-double seconds_since(std::chrono::steady_clock::time_point t0);
-
 int run_mesh(const Options& o, const Comm& comm);
 int run_steady(const Options& o, const Comm& comm);
 int run_point(const Options& o, const Comm& comm);

@@ -41,10 +41,6 @@ Case load_case(const Options& o) {
   return c;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 void on_root(const Comm& comm, const std::function<void()>& work) {
   std::string err;
   if (comm.root()) {

@@ -83,6 +83,15 @@ CoupledModel build_model(const ModelParams& p, std::shared_ptr<const Layout> lay
   return m;
 }
 
+CoupledModel static_model(const ModelParams& p, std::shared_ptr<const Layout> layout, const Comm& comm, double ubar,
+                          bool progress) {
+  EquilibriumStart eq;
+  eq.ubar = ubar;
+  CoupledModel m = build_model(p, std::move(layout), comm, progress, nullptr, eq);
+  if (m.symmetric) m.statics = solve_static(m, ubar, progress);
+  return m;
+}
+
 double equilibrium_start_ubar(const ModelParams& p) {
   if (p.hopf.ubar_start > 0) return p.hopf.ubar_start;
   const LinearEstimate e = linear_flutter_estimate(StructureModel(p.structure), p.flow.mach);

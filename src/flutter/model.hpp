@@ -3,6 +3,7 @@
 // flow about the airfoil at rest (alpha = 0, w_s = 0) and the coupled fluid / pitch-plunge problem
 // linearised about it (eq. 21, 22, 28). Everything the paper's section VII does at one Mach number
 // starts here: the Hopf start, the Hopf point, the spectrum, time-marching responses.
+#include <chrono>
 #include <memory>
 #include <vector>
 
@@ -26,6 +27,11 @@ struct ModelParams {
 
 // The discretisation's settings for a flow: free stream, gamma, MUSCL scheme, far-field vortex.
 FlowConfig flow_config(const FlowParams& flow, const SteadyParams& scheme);
+
+// Seconds since t (wall clock).
+inline double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
 
 // One progress line per steady step (rank 0 prints; the caller decides whether to call it).
 void print_steady_step(const SteadyStep& s, double r0);
@@ -78,6 +84,11 @@ struct EquilibriumStart {
 CoupledModel build_model(const ModelParams& p, std::shared_ptr<const Layout> layout, const Comm& comm,
                          bool progress = false, const std::vector<double>* initial_state = nullptr,
                          const EquilibriumStart& eq = {});
+
+// The model about its static equilibrium at ubar (build_model with eq.ubar = ubar); a symmetric one stays
+// at w_s = 0, with its loads and aerodynamic stiffness there in m.statics. Collective.
+CoupledModel static_model(const ModelParams& p, std::shared_ptr<const Layout> layout, const Comm& comm, double ubar,
+                          bool progress = false);
 
 // Loads at rest below which a section at zero incidence is taken as symmetric.
 constexpr double kSymmetricLoad = 1e-10;

@@ -45,10 +45,6 @@ HopfState hopf_start(CoupledModel& m, PowerResult* power_out, bool progress) {
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
 // The least stable oscillating eigenvalue at Ubar (least_stable_real_part), about the static equilibrium
 // there where the model is not symmetric.
 struct Probe {

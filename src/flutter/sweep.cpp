@@ -14,10 +14,6 @@
 namespace hopf {
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
 // sweep.check_lowest: a mode already unstable below Ubar* means another mode crossed first; the
 // spectral restart's upward scan from a stable Ubar finds that one. Probes at 0.6 .. 0.97 Ubar*: a mode
 // unstable over a band below Ubar* and stable again is found when the band is wider than about 10%.

@@ -158,10 +158,7 @@ py::dict static_of(const std::string& path, double ubar, std::optional<std::stri
   const Case c = load(path, level, mach, alpha);
   check_value("ubar", ubar, positive("must be a positive number"));
   const Comm comm;
-  EquilibriumStart eq;
-  eq.ubar = ubar;
-  CoupledModel m = build_model(model_params(c), make_layout(case_grid(c), comm, c.partition), comm, progress, nullptr, eq);
-  if (m.symmetric) m.statics = solve_static(m, ubar, progress);  // w_s = 0: the loads and the stiffness
+  CoupledModel m = static_model(model_params(c), make_layout(case_grid(c), comm, c.partition), comm, ubar, progress);
   const StaticResult& s = m.statics;
   std::vector<double> h, a, res;
   for (const StaticStep& k : s.history) h.push_back(k.h), a.push_back(k.alpha * 180 / M_PI), res.push_back(k.structure_residual);
