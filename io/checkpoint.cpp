@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -91,6 +92,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
       }
       if (p.has_lyapunov) h5::write(g, "lyapunov", lyapunov_numbers(p), {6});
       if (!p.equilibrium.empty()) h5::write(g, "equilibrium", p.equilibrium, {4});
+      if (std::isfinite(p.static_margin)) h5::write(g, "static_margin", std::vector<double>{p.static_margin}, {1});
       if (!p.residual_history.empty()) h5::write(g, "residual_history", p.residual_history, {hsize_t(p.residual_history.size())});
       if (n + 1 == c.points.size()) maybe_die(count);
     }
@@ -149,6 +151,12 @@ Checkpoint read_checkpoint(const std::string& path) {
       if (p.equilibrium.size() != 4)
         throw Error("checkpoint '" + path + "': point " + std::to_string(k) + ": 'equilibrium' holds " +
                     std::to_string(p.equilibrium.size()) + " numbers, not 4");
+    }
+    if (H5Lexists(g, "static_margin", H5P_DEFAULT) > 0) {
+      const std::vector<double> s = h5::read(g, "static_margin", path);
+      if (s.size() != 1) throw Error("checkpoint '" + path + "': point " + std::to_string(k) + ": 'static_margin' holds " +
+                                     std::to_string(s.size()) + " numbers, not 1");
+      p.static_margin = s[0];
     }
     if (H5Lexists(g, "lyapunov", H5P_DEFAULT) > 0) {
       const std::vector<double> l = h5::read(g, "lyapunov", path);

@@ -20,7 +20,7 @@ void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsor
     f.precision(15);
     f << "mach,ubar,omega,omega_over_omega_alpha,flutter_speed_index,newton_iterations,converged,seconds";
     if (with_l1) f << ",lyapunov_l1,criticality,dreal_dubar,lco_pitch_amplitude_coefficient,lco_plunge_amplitude_coefficient";
-    if (with_eq) f << ",equilibrium_alpha_deg,equilibrium_h";
+    if (with_eq) f << ",equilibrium_alpha_deg,equilibrium_h,equilibrium_static_margin";
     f << "\n";
     for (const SweepPoint& p : pts) {
       f << p.mach << "," << p.ubar << "," << p.omega << "," << p.omega * p.ubar / 2 << "," << p.ubar / std::sqrt(info.mu_s)
@@ -30,8 +30,9 @@ void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsor
           << "," << p.lco_plunge_amplitude_coefficient;
       else if (with_l1)
         f << ",nan,,nan,nan,nan";
-      if (with_eq && p.equilibrium.size() == 4) f << "," << p.equilibrium[2] * 180 / M_PI << "," << p.equilibrium[0];
-      else if (with_eq) f << ",nan,nan";
+      if (with_eq && p.equilibrium.size() == 4)
+        f << "," << p.equilibrium[2] * 180 / M_PI << "," << p.equilibrium[0] << "," << p.static_margin;
+      else if (with_eq) f << ",nan,nan,nan";
       f << "\n";
     }
   });
@@ -69,7 +70,9 @@ void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsor
     nlohmann::json j = {{"mach", p.mach}, {"ubar", p.ubar}, {"omega", p.omega}, {"converged", p.converged},
                         {"newton_iterations", p.newton_iterations}, {"inserted", p.inserted}, {"reason", p.reason},
                         {"steady_wall_s", p.steady_wall_s}, {"hopf_wall_s", p.hopf_wall_s}, {"wall_s", p.wall_s}};
-    if (p.equilibrium.size() == 4) j.update({{"equilibrium_alpha_deg", p.equilibrium[2] * 180 / M_PI}, {"equilibrium_h", p.equilibrium[0]}});
+    if (p.equilibrium.size() == 4)
+      j.update({{"equilibrium_alpha_deg", p.equilibrium[2] * 180 / M_PI}, {"equilibrium_h", p.equilibrium[0]},
+                {"equilibrium_static_margin", std::isfinite(p.static_margin) ? nlohmann::json(p.static_margin) : nlohmann::json(nullptr)}});
     if (p.has_lyapunov)
       j.update(criticality_json(p.lyapunov_l1, p.lyapunov_step_sensitivity, p.dreal_dubar, p.lco_pitch_amplitude_coefficient,
                                 p.lco_plunge_amplitude_coefficient, p.lyapunov_wall_s));
@@ -90,12 +93,16 @@ nlohmann::json criticality_json(double l1, double step_sensitivity, double dreal
 nlohmann::json write_vg(const std::string& base, const VgDiagram& d, const std::string& title) {
   write_file_atomic(base + ".csv", [&](std::ostream& f) {
     f.precision(15);
-    f << "ubar,mode,real,imag,damping,omega_over_omega_alpha,pitch_fraction,overlap\n";
+    const bool statics = !d.static_margin.empty();
+    f << "ubar,mode,real,imag,damping,omega_over_omega_alpha,pitch_fraction,overlap"
+      << (statics ? ",equilibrium_alpha_deg,static_margin\n" : "\n");
     for (size_t j = 0; j < d.ubar.size(); ++j)
       for (size_t k = 0; k < d.modes.size(); ++k) {
         const VgSample& s = d.modes[k].samples[j];
         f << s.ubar << "," << k + 1 << "," << s.lambda.real() << "," << s.lambda.imag() << "," << s.damping() << ","
-          << s.frequency_ratio() << "," << s.pitch_fraction << "," << s.overlap << "\n";
+          << s.frequency_ratio() << "," << s.pitch_fraction << "," << s.overlap;
+        if (statics) f << "," << d.equilibrium_alpha[j] * 180 / M_PI << "," << d.static_margin[j];
+        f << "\n";
       }
   });
   PlotSpec g{"Damping: " + title, "Ubar", "g = 2 Re(lambda) / Im(lambda)", {}},
@@ -110,9 +117,13 @@ nlohmann::json write_vg(const std::string& base, const VgDiagram& d, const std::
   Series hg{"Hopf points (g = 0)", {}, {}, "points pt 7 ps 2"}, hw = hg;
   nlohmann::json list = nlohmann::json::array();
   for (const VgCrossing& c : d.crossings) {
+    if (c.mode < 0) {  // static divergence
+      list.push_back({{"mode", nullptr}, {"kind", "static divergence"}, {"ubar", c.ubar}, {"destabilising", c.destabilising}});
+      continue;
+    }
     hg.x.push_back(c.ubar), hg.y.push_back(0.0), hw.x.push_back(c.ubar), hw.y.push_back(c.omega * c.ubar / 2);
-    list.push_back({{"mode", c.mode + 1}, {"ubar", c.ubar}, {"omega", c.omega}, {"omega_over_omega_alpha", c.omega * c.ubar / 2},
-                    {"destabilising", c.destabilising}});
+    list.push_back({{"mode", c.mode + 1}, {"kind", "hopf"}, {"ubar", c.ubar}, {"omega", c.omega},
+                    {"omega_over_omega_alpha", c.omega * c.ubar / 2}, {"destabilising", c.destabilising}});
   }
   if (!hg.x.empty()) g.series.push_back(hg), w.series.push_back(hw);
   plot_png(base + ".png", std::vector<PlotSpec>{g, w});

@@ -189,6 +189,48 @@ TEST(Statics, DeflectionSatisfiesTheStructureAndGrowsAsTheAerodynamicStiffnessSa
                 ws[kAlpha] * 180 / M_PI, (up - down) / (2 * d), predicted, w.m.statics.cl, rigid.CL, w.m.statics.cm, rigid.CM);
 }
 
+// The static margin against the spectrum: at M 0.7, 1 deg, Ubar 2.2 (past the undeflected section's
+// divergence speed, about 2.0 here) Newton from rest without the margin check lands on a nose-down
+// equilibrium with margin < 0, and the dense A there has a real eigenvalue > 0; the static solve with
+// its check continues from 1.1 to the nose-up equilibrium, margin > 0 and every real eigenvalue < 0.
+TEST(Statics, TheMarginsSignIsTheRealEigenvaluesAndTheSolveKeepsTheStableBranch) {
+  const Comm comm;
+  ModelParams p = light(1.0);
+  p.flow.mach = 0.7;
+  p.hopf.ubar_start = 1.2;
+  Coupled s = wrap(build_model(p, vcoarse(comm), comm));
+  auto largest_real = [&] {  // the largest real eigenvalue of the dense exact A (rank 0)
+    const Eigen::MatrixXd A = s.m.problem->dense_A(2.2);
+    double best = -1e300;
+    if (comm.root()) {
+      Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
+      for (int k = 0; k < A.rows(); ++k)
+        if (es.eigenvalues()[k].imag() == 0) best = std::max(best, es.eigenvalues()[k].real());
+    }
+    return best;
+  };
+  const Eigen::Vector4d rest = Eigen::Vector4d::Zero();
+  s.m.ws0 = rest;
+  s.m.euler->fill(*s.m.w0, s.m.euler->config().inf);
+  const StaticResult down = solve_static(s.m, 2.2, false, false);  // no margin check
+  StaticResult dk;
+  aerodynamic_stiffness(s.m, 2.2, dk);
+  const double l_down = largest_real();
+  const StaticResult up = solve_static(s.m, 2.2);
+  const double l_up = largest_real();
+  if (comm.root()) {
+    std::printf("M 0.7, 1 deg, Ubar 2.2: from rest alpha %.4f deg, margin %.4f, largest real eigenvalue %+.4e; checked: alpha %.4f "
+                "deg, margin %.4f, %+.4e\n", down.ws[kAlpha] * 180 / M_PI, dk.margin, l_down, up.ws[kAlpha] * 180 / M_PI, up.margin, l_up);
+    EXPECT_LT(down.ws[kAlpha], 0.0);
+    EXPECT_LT(dk.margin, 0.0);
+    EXPECT_GT(l_down, 0.0);
+    EXPECT_GT(up.ws[kAlpha], 0.1);
+    EXPECT_GT(up.margin, 0.0);
+    EXPECT_LT(l_up, 0.0);
+  }
+  EXPECT_EQ(s.m.static_margin, up.margin);
+}
+
 TEST(Statics, ZeroIncidenceOnASymmetricSectionStaysAtRest) {
   const Comm comm;
   Coupled s = make(comm);

@@ -200,6 +200,30 @@ if not (s['converged'] and s['alpha_deg'] > 0.5 and s['h'] > 0.05 and s['structu
 "$hopf" point "$root/cases/naca0012_light.toml" --level vcoarse --alpha 1 --out "$work/pinc" >"$work/log" 2>&1 || { bad "point at incidence failed"; tail -5 "$work/log"; }
 grep -q '"system": "general"' "$work/pinc/summary.json" && grep -q '"converged": true' "$work/pinc/summary.json" \
   && grep -q '"equilibrium_alpha_deg"' "$work/pinc/summary.json" && ok || bad "point at incidence: summary"
+# The damping diagram about each Ubar's own static equilibrium crosses the axis at the Hopf point (an
+# independent route at incidence: shift-invert Arnoldi along Ubar against Newton on the general system)
+"$hopf" vg "$root/cases/naca0012_light.toml" --level vcoarse --alpha 1 --ubar 1.52:1.85:12 --out "$work/vginc" >"$work/log" 2>&1 \
+  || { bad "vg at incidence failed"; tail -5 "$work/log"; }
+/usr/bin/env python3 -c "
+import json, sys
+p, v = json.load(open('$work/pinc/summary.json')), json.load(open('$work/vginc/summary.json'))
+x = [c for c in v['crossings'] if c['kind'] == 'hopf' and c['destabilising']]
+print('  vg at 1 deg: crossing Ubar %.8f omega %.8f; Hopf point %.8f %.8f' % (x[0]['ubar'], x[0]['omega'], p['ubar'], p['omega']))
+sys.exit(0 if v['system'] == 'general' and abs(x[0]['ubar'] / p['ubar'] - 1) < 2e-6 and abs(x[0]['omega'] / p['omega'] - 1) < 2e-6 else 1)
+" && head -1 "$work/vginc/vg.csv" | grep -q ",equilibrium_alpha_deg,static_margin$" && ok || bad "vg at incidence: crossing is not the Hopf point"
+# Past the undeflected section's divergence speed (about 2.0 here) Newton from rest lands on a statically
+# unstable nose-down branch (alpha -5.1 deg, margin -0.21): the static solve continues from half the speed
+# instead, to the nose-up equilibrium the section reaches from rest (alpha between its values at 2.0 and 2.4)
+for u in 2.0 2.2 2.4; do
+  "$hopf" static "$root/cases/naca0012_light.toml" --level vcoarse --mach 0.7 --alpha 1 --ubar $u --out "$work/st$u" >"$work/log" 2>&1 \
+    || { bad "static at Ubar $u failed"; tail -5 "$work/log"; }
+done
+/usr/bin/env python3 -c "
+import json, sys
+a, b, c = (json.load(open('$work/st%s/summary.json' % u)) for u in ('2.0', '2.2', '2.4'))
+print('  M 0.7, 1 deg: alpha %.4f / %.4f / %.4f deg, static margin %.3f / %.3f / %.3f at Ubar 2.0 / 2.2 / 2.4' % tuple([s['alpha_deg'] for s in (a, b, c)] + [s['static_margin'] for s in (a, b, c)]))
+sys.exit(0 if a['alpha_deg'] < b['alpha_deg'] < c['alpha_deg'] and min(s['static_margin'] for s in (a, b, c)) > 0 else 1)
+" && ok || bad "static past the undeflected divergence speed: not the nose-up branch"
 expect_error "l1 at incidence" "hopf sweep --lyapunov at mean incidence is not available yet" "$hopf" sweep "$root/cases/naca0012_light.toml" --alpha 1 --lyapunov --out "$work/swinc"
 [ ! -e "$work/swinc" ] && ok || bad "a refused sweep created its output folder"
 # A cambered section at zero incidence carries loads at rest: the general system, about a nose-down equilibrium

@@ -2,7 +2,8 @@
 # The Python module: hopf.point gives the command line's Ubar to 1e-12 relative (coarse grid, M = 0.5), in
 # one process and under mpirun on 2 ranks (the same dict on both); errors arrive as hopf.Error naming the
 # key; the other functions return their arrays; hopf.vg's crossing is the Hopf point (vcoarse, 1e-4); at 1 deg
-# incidence hopf.point gives the command line's general Hopf point (1e-12) and hopf.static its equilibrium.
+# incidence hopf.point gives the command line's general Hopf point (1e-12), hopf.static its equilibrium and margin, and
+# hopf.vg (each Ubar about its own equilibrium) its crossing (1e-5).
 set -u
 hopf=$1; root=$2; python=$3; module=$4; mpiexec=${MPIEXEC:-mpiexec}
 source "$(dirname "$0")/harness.sh"
@@ -35,6 +36,10 @@ z = hopf.static("$case", ubar=p["ubar"], level="vcoarse")
 assert z["symmetric"] and abs(z["alpha_deg"]) < 1e-12 and abs(z["h"]) < 1e-12, (z["alpha_deg"], z["h"])
 e = hopf.spectrum("$case", ubar=0.98 * p["ubar"], level="vcoarse", alpha=1.0, count=2, shift=p["omega"])
 assert e["system"] == "general" and e["eigenvalues"][0].real < 0, e["eigenvalues"]
+assert p["equilibrium_static_margin"] > 0 and abs(s["static_margin"] - p["equilibrium_static_margin"]) < 1e-6, (s["static_margin"], p["equilibrium_static_margin"])
+v = hopf.vg("$case", ubar=[0.97 * p["ubar"], 0.99 * p["ubar"], 1.01 * p["ubar"], 1.03 * p["ubar"]], level="vcoarse", alpha=1.0)
+x = [c for c in v["crossings"] if c["kind"] == "hopf" and c["destabilising"]]
+assert v["system"] == "general" and len(v["static_margin"]) == 4 and abs(x[0]["ubar"] / p["ubar"] - 1) < 1e-5, (x, p["ubar"])
 print("incidence ok")
 PY
 "$python" - >"$work/api" 2>&1 <<PY && ok || { bad "errors, spectrum, steady, mesh"; cat "$work/api"; }

@@ -76,7 +76,8 @@ int run_point(const Options& o, const Comm& comm) {
   if (!m.symmetric)  // the deflected equilibrium at the Hopf point
     summary.update({{"equilibrium_h", m.ws0[kH]}, {"equilibrium_alpha_deg", m.ws0[kAlpha] * 180 / M_PI},
                     {"equilibrium_incidence_deg", c.flow.alpha_deg + m.ws0[kAlpha] * 180 / M_PI},
-                    {"equilibrium_wall_s", pt.equilibrium_wall_s}});
+                    {"equilibrium_wall_s", pt.equilibrium_wall_s},
+                    {"equilibrium_static_margin", std::isfinite(m.static_margin) ? nlohmann::json(m.static_margin) : nlohmann::json(nullptr)}});
   if (c.hopf.sequenced)  // the coarser grid's model and point are in hopf_total_wall_s
     summary.update({{"sequenced", seq.sequenced}, {"sequence_ubar", seq.ubar}, {"coarse_wall_s", seq.coarse_wall_s}});
   write_json((dir / "summary.json").string(), summary);

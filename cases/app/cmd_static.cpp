@@ -56,6 +56,7 @@ int run_static(const Options& o, const Comm& comm) {
               {"incidence_deg", c.flow.alpha_deg + s.ws[kAlpha] * 180 / M_PI}, {"CL", s.cl}, {"CD", s.cd}, {"CM", s.cm},
               {"structure_residual", s.structure_residual}, {"dcl_dalpha", s.dcl_dalpha}, {"dcm_dalpha", s.dcm_dalpha},
               {"divergence_ubar", std::isfinite(s.divergence_ubar) ? nlohmann::json(s.divergence_ubar) : nlohmann::json(nullptr)},
+              {"static_margin", s.margin},
               {"history", hist}, {"wall_s", wall_s}, {"machine", figures}});
   std::printf("hopf static: Ubar = %.8g: h = %.10e, alpha = %.10f deg (incidence %.10f deg), C_l = %.10f, C_m = %.10f, "
               "|R_s| = %.2e; %.1f s\n  wrote %s/summary.json, static.csv, solution.h5, solution.xdmf\n",

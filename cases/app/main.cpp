@@ -30,10 +30,10 @@ Case load_case(const Options& o) {
   if (o.lyapunov && o.command == "sweep") c.sweep.lyapunov = true;
   if (o.ubar_range) parse_range(*o.ubar_range, "command line: --ubar");
   if (o.ubar) check_value("--ubar", *o.ubar, positive("must be a positive number"), where);
-  if (c.flow.alpha_deg != 0 && (o.vg || o.command == "vg" || o.check || o.lyapunov || c.sweep.lyapunov || (c.hopf.sequenced && o.command == "point")))
+  if (c.flow.alpha_deg != 0 && (o.vg || o.check || o.lyapunov || c.sweep.lyapunov || (c.hopf.sequenced && o.command == "point")))
     throw Error("flow.alpha_deg = " + std::to_string(c.flow.alpha_deg) + ": hopf " + o.command + (o.lyapunov ? " --lyapunov" : "") +
                 (o.check ? " --check" : "") + (o.vg ? " --vg" : "") + (c.hopf.sequenced ? " with hopf.sequenced" : "") +
-                " at mean incidence is not available yet (static, point, sweep, march and spectrum are)");
+                " at mean incidence is not available yet (static, point, sweep, march, spectrum and vg are)");
   if (o.shift) check_value("--shift", *o.shift, positive("must be a positive number"), where);
   if (o.margin) check_value("--margin", *o.margin, open(0.0, 0.5), where);
   if (o.count) check_value("--count", *o.count, at_least(1), where);

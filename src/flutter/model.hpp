@@ -4,6 +4,7 @@
 // linearised about it (eq. 21, 22, 28). Everything the paper's section VII does at one Mach number
 // starts here: the Hopf start, the Hopf point, the spectrum, time-marching responses.
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -51,6 +52,9 @@ struct CoupledModel {
   Eigen::Vector4d ws0 = Eigen::Vector4d::Zero();
   double equilibrium_ubar = 0;           // 0 where symmetric
   StaticResult statics;                  // the last static solve (not symmetric)
+  // The static margin (StaticResult::margin) of the current equilibrium: set by a static solve with its
+  // stiffness and after a Hopf point on the general system (NaN where not computed, or symmetric).
+  double static_margin = NAN;
 
   const std::vector<Block>& grid() const { return layout->blocks(); }
   const Comm& comm() const { return euler->comm(); }

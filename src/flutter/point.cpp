@@ -35,7 +35,15 @@ HopfPoint solve_point(CoupledModel& m, bool progress) {
     if (say) std::printf("general Hopf system (the equilibrium's unknowns too): from Ubar = %.8g\n", p.state.mu);
     MovingEquilibrium eq(m);
     p.newton = solve_hopf_general(eq, p.state, m.params.hopf, monitor);
-    if (p.newton.converged) m.equilibrium_ubar = p.state.mu;
+    if (p.newton.converged) {
+      m.equilibrium_ubar = p.state.mu;
+      StaticResult s;  // is the equilibrium at the Hopf point statically stable?
+      aerodynamic_stiffness(m, p.state.mu, s);
+      m.static_margin = s.margin;
+      if (say && s.margin <= 0)
+        std::printf("warning: the equilibrium at this Hopf point is statically unstable (static margin %.4g): past static "
+                    "divergence, or on a branch the section does not reach from rest\n", s.margin);
+    }
     p.equilibrium_wall_s = eq.rebuild_wall_s();
   }
   return p;

@@ -53,13 +53,15 @@ struct Probe {
 
 Probe probe_at(CoupledModel& m, double ubar) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (!m.symmetric) set_equilibrium_ubar(m, ubar, false, false);
+  if (!m.symmetric) set_equilibrium_ubar(m, ubar, false, true);
   Probe p;
   p.ubar = ubar;
   p.re = least_stable_real_part(m, ubar, &p.im);
-  if (m.comm().root() && p.re != -1e300)
-    std::printf("  spectral restart: Ubar %.5f: least stable eigenvalue %+.5e %+.5f i (%.1f s)\n", ubar, p.re, p.im,
-                seconds_since(t0));
+  if (m.comm().root() && p.re != -1e300) {
+    std::printf("  spectral restart: Ubar %.5f: least stable eigenvalue %+.5e %+.5f i", ubar, p.re, p.im);
+    if (!m.symmetric) std::printf(" (alpha0 %.3f deg, static margin %.3f)", m.statics.ws[kAlpha] * 180 / M_PI, m.statics.margin);
+    std::printf(" (%.1f s)\n", seconds_since(t0));
+  }
   std::fflush(stdout);
   return p;
 }
@@ -76,7 +78,31 @@ HopfState spectral_start(CoupledModel& m, double ubar, PowerResult* chosen) {
     throw Error("spectral restart: no stable Ubar found between " + std::to_string(0.02 * ubar) + " and " +
                 std::to_string(0.6 * ubar));
   for (Probe prev = cur; (u *= 1.05) < 2.0 * ubar; prev = cur) {
-    cur = probe_at(m, u);
+    // where the static equilibrium cannot be followed this far (a steady solve failing at a large
+    // deflection), shorter steps from the last one's
+    for (int halving = 0;; ++halving) {
+      try {
+        cur = probe_at(m, u);
+        break;
+      } catch (const Error& e) {
+        if (m.symmetric || halving == 3) {
+          if (m.symmetric) throw;
+          throw Error("spectral restart: every probe stable up to Ubar " + std::to_string(prev.ubar) +
+                      ", and the static equilibrium cannot be followed beyond it: " + e.what());
+        }
+        u = prev.ubar + 0.5 * (u - prev.ubar);
+        if (m.comm().root()) std::printf("  spectral restart: no static equilibrium found: Ubar %.5f next\n", u);
+      }
+    }
+    const double incidence = m.params.flow.alpha_deg + m.ws0[kAlpha] * 180 / M_PI;
+    if (!m.symmetric && std::abs(incidence) > kScanMaxIncidenceDeg)
+      throw Error("spectral restart: every probe stable up to Ubar " + std::to_string(prev.ubar) + "; at " + std::to_string(u) +
+                  " the static equilibrium's incidence is " + std::to_string(incidence) + " deg, beyond " +
+                  std::to_string(int(kScanMaxIncidenceDeg)) + " deg (no flutter onset on the branch from rest below it)");
+    if (!m.symmetric && m.statics.margin <= 0)
+      throw Error("spectral restart: static divergence between Ubar " + std::to_string(prev.ubar) + " and " +
+                  std::to_string(u) + " (static margin " + std::to_string(m.statics.margin) +
+                  ") before any oscillating eigenvalue crosses the axis");
     if (cur.re == -1e300) {  // no oscillating eigenvalue found here: compare the next with the last found
       cur = prev;
       continue;

@@ -20,6 +20,10 @@ HopfState hopf_start(CoupledModel& m, PowerResult* power = nullptr, bool progres
 // each Ubar's spectrum is that of its own static equilibrium (set_equilibrium_ubar), and the model is
 // left at the chosen Ubar's. Throws hopf::Error when no
 // stable start or no crossing below 2 ubar is found. Collective.
+// At incidence the scan also stops (throws) where a probe's static equilibrium needs an incidence beyond
+// kScanMaxIncidenceDeg (the range of flow.alpha_deg), where its margin is <= 0 (static divergence), and
+// where the static solve fails after three halvings of the step.
+constexpr double kScanMaxIncidenceDeg = 20.0;
 HopfState spectral_start(CoupledModel& m, double ubar, PowerResult* chosen = nullptr);
 
 }  // namespace hopf

@@ -45,6 +45,21 @@ double static_norm(const Eigen::Vector4d& Rs) { return std::hypot(Rs[kHdot], Rs[
 
 }  // namespace
 
+void aerodynamic_stiffness(CoupledModel& m, double ubar, StaticResult& res) {
+  // the loads' total pitch derivative, the fluid re-converged
+  const ModelParams& p = m.params;
+  AeroelasticProblem& pb = *m.problem;
+  const VectorXd x = solve_fluid(pb, -pb.A_fs()[kAlpha], p.hopf);
+  std::vector<double> dl = {pb.dCL_dwf().dot(x), pb.dCM_dwf().dot(x)};
+  m.comm().sum(dl);
+  res.dcl_dalpha = dl[0] + pb.dCL_dws()[kAlpha], res.dcm_dalpha = dl[1] + pb.dCM_dws()[kAlpha];
+  const double a0 = m.ws0[kAlpha];
+  const double spring = 2 * p.structure.r_alpha * p.structure.r_alpha * (1 + 3 * p.structure.k_alpha3 * a0 * a0);
+  const double aero = 4 * res.dcm_dalpha / (p.structure.mu_s * M_PI);
+  res.divergence_ubar = res.dcm_dalpha > 0 ? std::sqrt(spring / aero) : INFINITY;
+  res.margin = 1 - ubar * ubar * aero / spring;
+}
+
 namespace {
 
 StaticResult solve_static_once(CoupledModel& m, double ubar, bool progress, bool stiffness) {
@@ -68,14 +83,23 @@ StaticResult solve_static_once(CoupledModel& m, double ubar, bool progress, bool
     std::printf("static equilibrium: M = %g, alpha_inf = %g deg, Ubar = %.8g, %d cells, %d ranks\n", p.flow.mach, p.flow.alpha_deg,
                 ubar, m.cells(), comm.size());
   const int max_iterations = 16;
+  Field last = *m.w0;  // the last iterate's converged flow (on its grid)
   for (int it = 1;; ++it) {
     // the fluid on the grid of ws, from the last iterate (its prediction w_f + dw_f)
     E.set_grid(moved_grid(m.layout->blocks(), ws, p.structure.x_ea, p.structure.y_ea));
     SteadyResult st = solve_steady(E, *m.w0, sp, {}, freestream_residual(E));
-    if (!st.converged) {  // a prediction the steady solver cannot take: from the free stream on this grid
-      E.fill(*m.w0, E.config().inf);
-      st = solve_steady(E, *m.w0, sp);
+    if (!st.converged && it > 1) {  // a prediction the steady solver cannot take: from the last converged flow
+      *m.w0 = last;
+      E.fill_halo(*m.w0);
+      st = solve_steady(E, *m.w0, sp, {}, freestream_residual(E));
     }
+    if (!st.converged) {  // from the free stream on this grid, with twice the steps (a strong shock forms slowly)
+      E.fill(*m.w0, E.config().inf);
+      SteadyParams longer = sp;
+      longer.max_steps = 2 * sp.max_steps;
+      st = solve_steady(E, *m.w0, longer);
+    }
+    last = *m.w0;
     if (!st.converged)
       throw Error("static equilibrium at Ubar = " + std::to_string(ubar) + ", iteration " + std::to_string(it) +
                   ": the steady solve at alpha = " + std::to_string(ws[kAlpha] * 180 / M_PI) + " deg did not converge: " + st.reason);
@@ -146,22 +170,17 @@ StaticResult solve_static_once(CoupledModel& m, double ubar, bool progress, bool
                 " Newton steps (last update " + std::to_string(res.history.back().update) + ")");
   res.ws = ws;
   m.equilibrium_ubar = ubar;
+  m.static_margin = NAN;
   res.wall_s = seconds();
   if (!stiffness) return res;
-  // the aerodynamic stiffness: the loads' total pitch derivative, the fluid re-converged
-  AeroelasticProblem& pb = *m.problem;
-  const VectorXd x = solve_fluid(pb, -pb.A_fs()[kAlpha], p.hopf);
-  std::vector<double> dl = {pb.dCL_dwf().dot(x), pb.dCM_dwf().dot(x)};
-  comm.sum(dl);
-  res.dcl_dalpha = dl[0] + pb.dCL_dws()[kAlpha], res.dcm_dalpha = dl[1] + pb.dCM_dws()[kAlpha];
-  const double r2 = p.structure.r_alpha * p.structure.r_alpha;
-  res.divergence_ubar = res.dcm_dalpha > 0 ? std::sqrt(2 * r2 * p.structure.mu_s * M_PI / (4 * res.dcm_dalpha)) : INFINITY;
+  aerodynamic_stiffness(m, ubar, res);
+  m.static_margin = res.margin;
   res.wall_s = seconds();
   if (say)
     std::printf("static equilibrium: converged in %d iterations: h = %.8e, alpha = %.8f deg (incidence %.8f deg), C_l = %.8f, "
-                "C_m = %.8f; dC_l/dalpha = %.6g, dC_m/dalpha = %.6g per rad, divergence Ubar %.6g; %.2f s\n",
+                "C_m = %.8f; dC_l/dalpha = %.6g, dC_m/dalpha = %.6g per rad, divergence Ubar %.6g (margin %.4g); %.2f s\n",
                 int(res.history.size()), ws[kH], ws[kAlpha] * 180 / M_PI, p.flow.alpha_deg + ws[kAlpha] * 180 / M_PI, res.cl,
-                res.cm, res.dcl_dalpha, res.dcm_dalpha, res.divergence_ubar, res.wall_s);
+                res.cm, res.dcl_dalpha, res.dcm_dalpha, res.divergence_ubar, res.margin, res.wall_s);
   return res;
 }
 
@@ -170,25 +189,48 @@ StaticResult solve_static_once(CoupledModel& m, double ubar, bool progress, bool
 StaticResult solve_static(CoupledModel& m, double ubar, bool progress, bool stiffness) {
   const Field w0 = *m.w0;
   const Eigen::Vector4d ws0 = m.ws0;
-  try {
-    return solve_static_once(m, ubar, progress, stiffness);
-  } catch (const Error& first) {
-    // Newton from here can head for the wrong side (the linearisation about a small deflection already
-    // beyond divergence while the deflected flow is stiffer): continuation in Ubar from half of it
-    if (progress && m.comm().root())
-      std::printf("static equilibrium: %s; continuation in Ubar from %.6g\n", first.what(), 0.5 * ubar);
+  const bool say = progress && m.comm().root();
+  auto restore = [&] {
     *m.w0 = w0;
     m.ws0 = ws0;
+  };
+  // continuation in Ubar from half of it, each step from the last
+  auto by_continuation = [&] {
+    const int steps = kStaticContinuationSteps;
+    for (int k = 0; k < steps; ++k) solve_static_once(m, ubar * (0.5 + 0.5 * k / steps), false, false);
+    return solve_static_once(m, ubar, progress, stiffness);
+  };
+  StaticResult direct;
+  try {
+    direct = solve_static_once(m, ubar, progress, stiffness);
+  } catch (const Error& first) {
+    // Newton from here can head for the wrong side (the linearisation about a small deflection already
+    // beyond divergence while the deflected flow is stiffer)
+    if (say) std::printf("static equilibrium: %s; continuation in Ubar from %.6g\n", first.what(), 0.5 * ubar);
+    restore();
     try {
-      const int steps = kStaticContinuationSteps;
-      for (int k = 0; k < steps; ++k) solve_static_once(m, ubar * (0.5 + 0.5 * k / steps), false, false);
-      return solve_static_once(m, ubar, progress, stiffness);
+      return by_continuation();
     } catch (const Error& second) {
-      *m.w0 = w0;
-      m.ws0 = ws0;
+      restore();
       throw Error(std::string(first.what()) + "; continuation in Ubar from " + std::to_string(0.5 * ubar) + " failed too: " + second.what());
     }
   }
+  if (!stiffness || direct.margin > 0) return direct;
+  // a statically unstable equilibrium: is there a stable one on the branch from lower speeds?
+  if (say)
+    std::printf("static equilibrium: statically unstable (margin %.4g, alpha %.4f deg); continuation in Ubar from %.6g\n",
+                direct.margin, direct.ws[kAlpha] * 180 / M_PI, 0.5 * ubar);
+  const Field w_direct = *m.w0;
+  restore();
+  try {
+    StaticResult cont = by_continuation();
+    if (cont.margin > 0) return cont;
+  } catch (const Error&) {
+  }
+  // both unstable (past divergence) or continuation failing: the direct solve's equilibrium
+  *m.w0 = w_direct;
+  m.ws0 = direct.ws;
+  return solve_static_once(m, ubar, false, stiffness);  // converged at once: rebuilds m.problem there
 }
 
 }  // namespace hopf

@@ -41,9 +41,15 @@ struct StaticResult {
   // The aerodynamic stiffness at the equilibrium: dC_l/dalpha and dC_m/dalpha with the fluid re-converged
   // (-A_sf A_ff^-1 A_fs plus the loads' dependence on the grid at fixed fluid), per radian of pitch.
   double dcl_dalpha = 0, dcm_dalpha = 0;
-  // Ubar at which the pitch spring equals that stiffness, 2 r_alpha^2 / Ubar^2 = 4 dC_m/dalpha / (mu_s pi)
+  // Ubar at which the pitch spring's tangent equals that stiffness,
+  // 2 r_alpha^2 (1 + 3 k_alpha3 alpha^2) / Ubar^2 = 4 dC_m/dalpha / (mu_s pi)
   // (static divergence at this state; infinite where dC_m/dalpha <= 0).
   double divergence_ubar = 0;
+  // The static margin 1 - (Ubar / divergence_ubar)^2: the pitch equation's tangent stiffness over the
+  // spring's. The static Jacobian's determinant has its sign (the plunge spring is positive and the
+  // steady loads do not depend on h), so < 0 is a statically unstable equilibrium (a real eigenvalue
+  // > 0): one past static divergence, or on a branch the section does not reach from rest.
+  double margin = 1;
   std::vector<StaticStep> history;
   double wall_s = 0;
 };
@@ -53,7 +59,15 @@ struct StaticResult {
 // m.problem there; m.symmetric is left as it is (a symmetric model stays at w_s = 0 and only its loads
 // and stiffness are computed). Throws hopf::Error when it does not converge (the message says which
 // step and why: a steady solve failing, the update growing as beyond the divergence speed). Collective.
-// stiffness: also the aerodynamic stiffness (one more fluid solve).
+// stiffness: also the aerodynamic stiffness and the margin (one more fluid solve); where the margin is
+// negative (Newton from a small deflection can land on an unstable branch past the undeflected
+// section's divergence speed) the solve is repeated by continuation in Ubar from 0.5 ubar, and the
+// statically stable result of the two is kept (the unstable one where both are).
 StaticResult solve_static(CoupledModel& m, double ubar, bool progress = false, bool stiffness = true);
+
+// The aerodynamic stiffness (dcl_dalpha, dcm_dalpha), divergence_ubar and margin of res at m's current
+// equilibrium (m.problem, m.ws0: a static solve's, or a Hopf point's on the general system) and ubar:
+// one fluid solve. Collective.
+void aerodynamic_stiffness(CoupledModel& m, double ubar, StaticResult& res);
 
 }  // namespace hopf

@@ -89,6 +89,13 @@ SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* g
       st = hopf_start(m, nullptr);
     }
     HopfResult r = newton(st);
+    // at incidence: the margin of the equilibrium at the point (< 0: statically unstable, not an onset)
+    auto margin = [&] {
+      if (m.symmetric || !r.converged) return double(NAN);
+      StaticResult s;
+      aerodynamic_stiffness(m, st.mu, s);
+      return s.margin;
+    };
     if (good && !(r.converged && st.mu > 0 && st.omega > 0)) {
       // continuation failed: start again from the least stable mode of the spectrum at the last Ubar
       if (comm.root()) std::printf("sweep M = %.4f: continuation failed (%s); spectral restart\n", mach, r.reason.c_str());
@@ -98,6 +105,11 @@ SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* g
       r.wall_s += wall;
       pt.spectral_restart = true;
     }
+    // Continuation in Mach can carry the equilibrium onto a statically unstable branch (coarse, 1 deg,
+    // M 0.725: margin -0.14): such a point solves the Hopf equations but is not an onset; it is kept and
+    // flagged (a spectral restart from the branch the section reaches from rest found no crossing there
+    // up to a static pitch of 20 deg: docs/validation.md s11)
+    const double static_margin = margin();
     if (sweep.check_lowest && m.symmetric && r.converged && st.omega > 0 && !pt.spectral_restart) keep_lowest_crossing(m, mach, st, r, pt);
     pt.hopf_wall_s = m.problem_wall_s + seconds_since(th);
     pt.newton_iterations = r.iterations;
@@ -109,7 +121,11 @@ SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* g
     if (pt.converged) {
       pt.P1 = m.gather(st.P1), pt.P2 = m.gather(st.P2);
       pt.state = m.gather_w0();
-      if (!m.symmetric) pt.equilibrium.assign(m.ws0.data(), m.ws0.data() + 4);
+      if (!m.symmetric) {
+        pt.equilibrium.assign(m.ws0.data(), m.ws0.data() + 4);
+        pt.static_margin = static_margin;
+        if (pt.static_margin <= 0) pt.reason += " (the equilibrium is statically unstable: past static divergence)";
+      }
     }
     if (pt.converged && sweep.lyapunov) add_criticality(m, pt);
   } catch (const Error& e) {

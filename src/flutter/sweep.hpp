@@ -6,6 +6,7 @@
 // goes on, while a converged point that still jumps is kept (flagged in its reason). Where
 // continuation fails the point restarts from the spectrum (spectral_start); sweep.check_lowest makes
 // sure each point is the lowest crossing.
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -23,6 +24,7 @@ struct SweepPoint {
   std::string reason;
   std::vector<double> P1, P2, state;    // global layout (rank 0); empty for a failed point
   std::vector<double> equilibrium;      // at incidence: the structure's static equilibrium [h, hdot, alpha, alphadot]
+  double static_margin = NAN;           // at incidence: that equilibrium's static margin (< 0: statically unstable)
   std::vector<double> residual_history;  // |R_A| per Newton step
   // sweep.lyapunov: the point's criticality (src/flutter/criticality.hpp); has_lyapunov false otherwise
   // or where l1 failed (the reason says why)

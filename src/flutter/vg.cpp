@@ -82,7 +82,6 @@ std::vector<Eigenpair> first_modes(const SparseA& A, const StructureParams& sp, 
     if (near.empty()) throw Error("shift-invert Arnoldi about " + std::to_string(s) + " i did not converge");
     std::sort(near.begin(), near.end(),
               [](const Eigenpair& a, const Eigenpair& b) { return structural_share(a.v) > structural_share(b.v); });
-    for (const Eigenpair& p : near) std::printf("CAND %g %g share %g pitch %g\n", p.lambda.real(), p.lambda.imag(), structural_share(p.v), pitch_fraction(p.v));
     for (const Eigenpair& p : near) {  // the most structural one not chosen yet (omega_r = 1: both shifts agree)
       const bool taken = std::any_of(chosen.begin(), chosen.end(), [&](const Eigenpair& q) { return q.lambda == p.lambda; });
       if (!taken) {
@@ -167,7 +166,6 @@ std::vector<VgCrossing> find_crossings(const std::vector<VgMode>& modes) {
 }
 
 VgDiagram damping_diagram(CoupledModel& m, const std::vector<double>& ubar, int modes, bool progress) {
-  require_symmetric(m, "the damping diagram");
   const auto t0 = std::chrono::steady_clock::now();
   if (ubar.size() < 2) throw Error("damping diagram: at least two Ubar values are needed");
   if (modes < 1) throw Error("damping diagram: at least one mode is needed");
@@ -177,6 +175,12 @@ VgDiagram damping_diagram(CoupledModel& m, const std::vector<double>& ubar, int 
   std::vector<Complex> before;   // rank 0: each mode's eigenvalue one Ubar earlier (for the prediction)
   std::vector<ModeSolver> solvers(static_cast<size_t>(modes));
   for (size_t j = 0; j < ubar.size(); ++j) {
+    if (!m.symmetric) {  // about the static equilibrium at this Ubar, continued from the last one's
+      set_equilibrium_ubar(m, ubar[j], false, true);
+      d.equilibrium_alpha.push_back(m.statics.ws[kAlpha]);
+      d.static_margin.push_back(m.statics.margin);
+      for (ModeSolver& s : solvers) s.op.reset();  // A_ff moved with the equilibrium
+    }
     const SparseA A = coupled_jacobian(m, ubar[j]);
     std::vector<double> flat;  // per mode: re, im, overlap, pitch fraction
     std::string err;
@@ -233,6 +237,7 @@ VgDiagram damping_diagram(CoupledModel& m, const std::vector<double>& ubar, int 
         const VgSample& s = d.modes[k].samples.back();
         std::printf("  mode %zu: g %+.5f w/wa %.4f", k + 1, s.damping(), s.frequency_ratio());
       }
+      if (!m.symmetric) std::printf("  alpha0 %.4f deg, static margin %.4f", m.statics.ws[kAlpha] * 180 / M_PI, m.statics.margin);
       std::printf("  (overlap >= %.4f)\n", d.min_overlap);
       std::fflush(stdout);
     }
@@ -242,6 +247,16 @@ VgDiagram damping_diagram(CoupledModel& m, const std::vector<double>& ubar, int 
   m.comm().broadcast(count);
   d.factorisations = int(count[0]);
   d.crossings = find_crossings(d.modes);
+  for (size_t j = 0; j + 1 < d.static_margin.size(); ++j) {  // static divergence: the margin's sign change, linear
+    const double a = d.static_margin[j], b = d.static_margin[j + 1];
+    if ((a > 0) == (b > 0)) continue;
+    VgCrossing x;
+    x.mode = -1;
+    x.ubar = ubar[j] + (ubar[j + 1] - ubar[j]) * a / (a - b);
+    x.destabilising = (ubar[j + 1] > ubar[j]) == (b <= 0);
+    d.crossings.push_back(x);
+  }
+  std::sort(d.crossings.begin(), d.crossings.end(), [](const VgCrossing& a, const VgCrossing& b) { return a.ubar < b.ubar; });
   d.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return d;
 }

@@ -29,6 +29,8 @@ struct VgMode {
 
 // Where a mode's real part changes sign between two samples: the zero of the cubic through the four
 // samples about the change (two at the ends of the list), omega interpolated the same way.
+// At incidence also where the static margin changes sign (mode -1, omega 0: static divergence), by
+// linear interpolation of the margin.
 struct VgCrossing {
   int mode = 0;
   double ubar = 0, omega = 0;
@@ -39,6 +41,9 @@ struct VgDiagram {
   std::vector<double> ubar;
   std::vector<VgMode> modes;  // modes[0], [1]: the plunge-like and pitch-like structural modes
   std::vector<VgCrossing> crossings;
+  // At incidence (the model not symmetric), per Ubar: the static equilibrium's pitch (rad) and margin
+  // (StaticResult::margin); empty otherwise.
+  std::vector<double> equilibrium_alpha, static_margin;
   double min_overlap = 1;     // over every mode and step: a small value says a step was too large
   int factorisations = 0;     // sparse LUs of A_ff - sigma I made while following (the first Ubar's not counted)
   double wall_s = 0;
@@ -48,7 +53,9 @@ struct VgDiagram {
 // i omega_h and among the six nearest i omega_alpha (the wind-off frequencies omega_alpha = 2 / Ubar,
 // omega_h = omega_r omega_alpha), then (modes > 2) the least stable other oscillating eigenvalues near
 // them. ubar: increasing or decreasing, at least 2 values. Same result on every rank; progress: a line
-// per Ubar on rank 0. Throws hopf::Error when Arnoldi fails. Collective.
+// per Ubar on rank 0. At incidence each Ubar's A is that of its own static equilibrium, each solved from
+// the last one's (the branch followed from ubar[0]; a list from low to high Ubar follows the section from
+// rest). Throws hopf::Error when Arnoldi or a static solve fails. Collective.
 VgDiagram damping_diagram(CoupledModel& m, const std::vector<double>& ubar, int modes = 2, bool progress = true);
 
 // The crossings of the samples' real parts (used by damping_diagram; exposed for tests).

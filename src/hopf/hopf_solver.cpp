@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 
 #include "src/hopf/bordered.hpp"
 #include "src/linalg/krylov.hpp"
@@ -100,6 +101,8 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
   kp.max_iterations = p.max_linear_iterations;
   const double target = res.residual_initial * std::pow(10.0, -p.residual_drop);
   int stalled = 0, polished = 0;
+  double best = rn;  // the smallest |R_A| so far and its step: a run that stops improving is given up early
+  int best_it = 0;
   for (int it = 1; it <= p.max_iterations; ++it) {
     if (!std::isfinite(rn)) {
       res.reason = "R_A is not finite at Newton step " + std::to_string(it);
@@ -183,6 +186,15 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
     if (stalled >= 2) {  // at round-off: further steps do not reduce R_A
       res.converged = true;
       res.reason = "converged to round-off";
+      break;
+    }
+    if (rn < best) {
+      best = rn, best_it = it;
+    } else if (it - best_it >= kNewtonNoProgressSteps) {
+      char why[160];
+      std::snprintf(why, sizeof why, "no progress: |R_A| has stayed above %.3e (step %d) for %d steps", best, best_it,
+                    kNewtonNoProgressSteps);
+      res.reason = why;
       break;
     }
   }

@@ -44,6 +44,10 @@ using HopfMonitor = std::function<void(const HopfStep&)>;
 double hopf_residual(HopfProblem& pb, const HopfState& s, VectorXd* r1 = nullptr, VectorXd* r2 = nullptr,
                      double* r3 = nullptr, double* r4 = nullptr);
 
+// A Newton run whose |R_A| has not fallen below its smallest value so far for this many steps stops
+// (wandering: the start is outside the basin), so that a failing run costs a fraction of max_iterations.
+constexpr int kNewtonNoProgressSteps = 10;
+
 // A failed Newton run (divergence, non-finite R_A, no convergence in max_iterations) is retried once
 // from the same start with half the relaxation. On return omega > 0 (the conjugate point is mapped to
 // it); a point with omega -> 0 (a real eigenvalue, static divergence) is reported as not converged.

@@ -14,7 +14,7 @@ struct FlowParams {
 template <class V>
 void visit_keys(FlowParams& p, V& v) {  // [flow]
   v.real("mach", p.mach, "free-stream Mach number (a sweep takes sweep.mach)", open(0, 5), kRequired | kNoFingerprint);
-  v.real("alpha_deg", p.alpha_deg, "mean incidence, degrees (vg, march --check, l1 need 0)", closed(-20, 20));
+  v.real("alpha_deg", p.alpha_deg, "mean incidence, degrees (--vg, march --check, l1 need 0)", closed(-20, 20));
   v.real("gamma", p.gamma, "ratio of specific heats", open(1, 2));
   v.boolean("farfield_vortex", p.farfield_vortex, "far-field state corrected by the point vortex of the airfoil's lift");
 }

@@ -45,6 +45,7 @@ void add_equilibrium(py::dict& d, const CoupledModel& m, double alpha_inf_deg) {
   if (m.symmetric) return;
   d["equilibrium_h"] = m.ws0[kH], d["equilibrium_alpha_deg"] = m.ws0[kAlpha] * 180 / M_PI;
   d["equilibrium_incidence_deg"] = alpha_inf_deg + m.ws0[kAlpha] * 180 / M_PI;
+  d["equilibrium_static_margin"] = m.static_margin;
 }
 
 py::array_t<double> array(const std::vector<double>& v) { return py::array_t<double>(v.size(), v.data()); }
@@ -169,7 +170,7 @@ py::dict static_of(const std::string& path, double ubar, std::optional<std::stri
                   py::arg("incidence_deg") = c.flow.alpha_deg + s.ws[kAlpha] * 180 / M_PI, py::arg("CL") = s.cl,
                   py::arg("CD") = s.cd, py::arg("CM") = s.cm, py::arg("structure_residual") = s.structure_residual,
                   py::arg("dcl_dalpha") = s.dcl_dalpha, py::arg("dcm_dalpha") = s.dcm_dalpha,
-                  py::arg("divergence_ubar") = s.divergence_ubar, py::arg("history_h") = array(h),
+                  py::arg("divergence_ubar") = s.divergence_ubar, py::arg("static_margin") = s.margin, py::arg("history_h") = array(h),
                   py::arg("history_alpha_deg") = array(a), py::arg("history_structure_residual") = array(res),
                   py::arg("state") = array(state, state.size() / 4, 4), py::arg("wall_s") = s.wall_s);
 }
@@ -194,15 +195,15 @@ py::dict spectrum_of(const std::string& path, double ubar, std::optional<std::st
 }
 
 // ubar: a list of values or "LO:HI:N".
-py::dict vg(const std::string& path, py::object ubar, std::optional<std::string> level, std::optional<double> mach, int modes,
-            bool progress) {
-  const Case c = load(path, level, mach);
+py::dict vg(const std::string& path, py::object ubar, std::optional<std::string> level, std::optional<double> mach,
+            std::optional<double> alpha, int modes, bool progress) {
+  const Case c = load(path, level, mach, alpha);
   const std::vector<double> u =
       py::isinstance<py::str>(ubar) ? parse_range(ubar.cast<std::string>(), "ubar") : ubar.cast<std::vector<double>>();
   for (double x : u) check_value("ubar", x, positive("must be a positive number"));
   check_value("modes", modes, at_least(1));
   const Comm comm;
-  CoupledModel m = model_of(c, comm, false);
+  CoupledModel m = static_model(model_params(c), make_layout(case_grid(c), comm, c.partition), comm, u.front(), false);
   const VgDiagram d = damping_diagram(m, u, modes, progress);
   const size_t nu = u.size(), nm = d.modes.size();
   py::array_t<std::complex<double>> ev({nm, nu});
@@ -215,11 +216,20 @@ py::dict vg(const std::string& path, py::object ubar, std::optional<std::string>
     }
   py::list crossings;
   for (const VgCrossing& x : d.crossings)
-    crossings.append(py::dict(py::arg("mode") = x.mode + 1, py::arg("ubar") = x.ubar, py::arg("omega") = x.omega,
-                              py::arg("destabilising") = x.destabilising));
-  return py::dict(py::arg("ubar") = array(u), py::arg("eigenvalues") = ev, py::arg("damping") = g,
-                  py::arg("omega_over_omega_alpha") = w, py::arg("pitch_fraction") = pitch, py::arg("crossings") = crossings,
-                  py::arg("min_overlap") = d.min_overlap);
+    crossings.append(py::dict(py::arg("mode") = x.mode < 0 ? py::object(py::none()) : py::object(py::int_(x.mode + 1)),
+                              py::arg("kind") = x.mode < 0 ? "static divergence" : "hopf", py::arg("ubar") = x.ubar,
+                              py::arg("omega") = x.omega, py::arg("destabilising") = x.destabilising));
+  py::dict out(py::arg("ubar") = array(u), py::arg("eigenvalues") = ev, py::arg("damping") = g,
+               py::arg("omega_over_omega_alpha") = w, py::arg("pitch_fraction") = pitch, py::arg("crossings") = crossings,
+               py::arg("min_overlap") = d.min_overlap, py::arg("alpha_inf_deg") = c.flow.alpha_deg,
+               py::arg("system") = m.symmetric ? "symmetric" : "general");
+  if (!m.symmetric) {
+    std::vector<double> a;
+    for (double x : d.equilibrium_alpha) a.push_back(x * 180 / M_PI);
+    out["equilibrium_alpha_deg"] = array(a);
+    out["static_margin"] = array(d.static_margin);
+  }
+  return out;
 }
 
 py::dict sweep(const std::string& path, std::optional<std::string> level, py::object mach, std::optional<double> alpha,
@@ -244,7 +254,10 @@ py::dict sweep(const std::string& path, std::optional<std::string> level, py::ob
       for (auto item : criticality_dict(p.lyapunov_l1, p.lyapunov_step_sensitivity, p.criticality(), p.dreal_dubar,
                                         p.lco_pitch_amplitude_coefficient, p.lco_plunge_amplitude_coefficient))
         d[item.first] = item.second;
-    if (p.equilibrium.size() == 4) d["equilibrium_h"] = p.equilibrium[kH], d["equilibrium_alpha_deg"] = p.equilibrium[kAlpha] * 180 / M_PI;
+    if (p.equilibrium.size() == 4) {
+      d["equilibrium_h"] = p.equilibrium[kH], d["equilibrium_alpha_deg"] = p.equilibrium[kAlpha] * 180 / M_PI;
+      d["equilibrium_static_margin"] = p.static_margin;
+    }
     list.append(d);
   }
   return py::dict(py::arg("level") = c.level, py::arg("mu_s") = c.structure.mu_s, py::arg("mach") = array(M),
@@ -310,8 +323,8 @@ PYBIND11_MODULE(hopf, mod) {
           py::arg("count") = 10,
           py::arg("shift") = py::none());
   mod.def("vg", &vg, "damping diagram: the modes' eigenvalues along Ubar (a list or 'LO:HI:N'), rows = modes",
-          py::arg("case"), py::arg("ubar"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("modes") = 2,
-          py::arg("progress") = false);
+          py::arg("case"), py::arg("ubar"), py::arg("level") = py::none(), py::arg("mach") = py::none(),
+          py::arg("alpha") = py::none(), py::arg("modes") = 2, py::arg("progress") = false);
   mod.def("sweep", &sweep, "the flutter boundary over a Mach list (a list or '0.5:0.95:0.05'; default the case's)",
           py::arg("case"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("alpha") = py::none(),
           py::arg("lyapunov") = false);
