@@ -11,6 +11,7 @@
 #include "blocks/cmesh.hpp"
 #include "src/flutter/criticality.hpp"
 #include "src/flutter/model.hpp"
+#include "src/flutter/start.hpp"
 #include "src/hopf/hopf_solver.hpp"
 #include "src/discretisation/loads.hpp"
 #include "src/solvers/steady.hpp"
@@ -229,6 +230,17 @@ TEST(Statics, TheMarginsSignIsTheRealEigenvaluesAndTheSolveKeepsTheStableBranch)
     EXPECT_LT(l_up, 0.0);
   }
   EXPECT_EQ(s.m.static_margin, up.margin);
+}
+
+// The spectral restart's scan below the crossing (Hopf point 1.684 here; the scan from 0.6 x 0.7 up to
+// 2 x 0.7, 25 probes) finds no onset and says so with NoOnset (a sweep records it without halving its
+// step). The restart that does find the crossing: test_cli (vcoarse sweep at 1 deg, M 0.75). One rank
+// (the scan's Arnoldi runs on rank 0 whatever the count).
+TEST(Aeroelastic, SpectralRestartReportsNoOnsetBelowItsRange) {
+  const Comm comm;
+  if (comm.size() > 1) GTEST_SKIP() << "rank 0's Arnoldi: the same on any count";
+  Coupled s = make(comm);
+  EXPECT_THROW(spectral_start(s.m, 0.7), NoOnset);
 }
 
 TEST(Statics, ZeroIncidenceOnASymmetricSectionStaysAtRest) {

@@ -102,7 +102,7 @@ double equilibrium_start_ubar(const ModelParams& p) {
 void require_symmetric(const CoupledModel& m, const std::string& what) {
   if (!m.symmetric)
     throw Error(what + " at flow.alpha_deg = " + std::to_string(m.params.flow.alpha_deg) +
-                " (a deflected equilibrium) is not available yet (static, point, sweep, march and spectrum are)");
+                " (a deflected equilibrium) is not available yet (static, point, sweep, march, spectrum and vg are)");
 }
 
 void set_equilibrium_ubar(CoupledModel& m, double ubar, bool progress, bool stiffness) {

@@ -77,32 +77,36 @@ HopfState spectral_start(CoupledModel& m, double ubar, PowerResult* chosen) {
   if (!(cur.re < 0 && cur.re != -1e300))
     throw Error("spectral restart: no stable Ubar found between " + std::to_string(0.02 * ubar) + " and " +
                 std::to_string(0.6 * ubar));
+  double last = u;  // the last Ubar whose static equilibrium was found (at incidence)
   for (Probe prev = cur; (u *= 1.05) < 2.0 * ubar; prev = cur) {
-    // where the static equilibrium cannot be followed this far (a steady solve failing at a large
-    // deflection), shorter steps from the last one's
-    for (int halving = 0;; ++halving) {
-      try {
-        cur = probe_at(m, u);
-        break;
-      } catch (const Error& e) {
-        if (m.symmetric || halving == 3) {
-          if (m.symmetric) throw;
-          throw Error("spectral restart: every probe stable up to Ubar " + std::to_string(prev.ubar) +
-                      ", and the static equilibrium cannot be followed beyond it: " + e.what());
+    if (!m.symmetric) {
+      // where the static equilibrium cannot be followed this far (a steady solve failing at a large
+      // deflection), shorter steps from the last one's
+      for (int halving = 0;; ++halving) {
+        try {
+          set_equilibrium_ubar(m, u, false, true);
+          break;
+        } catch (const Error& e) {
+          if (halving == 3)
+            throw NoOnset("spectral restart: every probe stable up to Ubar " + std::to_string(last) +
+                          ", and the static equilibrium cannot be followed beyond it: " + e.what());
+          u = last + 0.5 * (u - last);
+          if (m.comm().root()) std::printf("  spectral restart: no static equilibrium found: Ubar %.5f next\n", u);
         }
-        u = prev.ubar + 0.5 * (u - prev.ubar);
-        if (m.comm().root()) std::printf("  spectral restart: no static equilibrium found: Ubar %.5f next\n", u);
       }
+      const double before = last;
+      last = u;
+      const double incidence = m.params.flow.alpha_deg + m.ws0[kAlpha] * 180 / M_PI;
+      if (std::abs(incidence) > kScanMaxIncidenceDeg)
+        throw NoOnset("spectral restart: every probe stable up to Ubar " + std::to_string(before) + "; at " + std::to_string(u) +
+                      " the static equilibrium's incidence is " + std::to_string(incidence) + " deg, beyond " +
+                      std::to_string(int(kScanMaxIncidenceDeg)) + " deg (no flutter onset on the branch from rest below it)");
+      if (m.statics.margin <= 0)
+        throw NoOnset("spectral restart: static divergence between Ubar " + std::to_string(before) + " and " + std::to_string(u) +
+                      " (static margin " + std::to_string(m.statics.margin) + "; the oscillating modes stable up to " +
+                      std::to_string(before) + ")");
     }
-    const double incidence = m.params.flow.alpha_deg + m.ws0[kAlpha] * 180 / M_PI;
-    if (!m.symmetric && std::abs(incidence) > kScanMaxIncidenceDeg)
-      throw Error("spectral restart: every probe stable up to Ubar " + std::to_string(prev.ubar) + "; at " + std::to_string(u) +
-                  " the static equilibrium's incidence is " + std::to_string(incidence) + " deg, beyond " +
-                  std::to_string(int(kScanMaxIncidenceDeg)) + " deg (no flutter onset on the branch from rest below it)");
-    if (!m.symmetric && m.statics.margin <= 0)
-      throw Error("spectral restart: static divergence between Ubar " + std::to_string(prev.ubar) + " and " +
-                  std::to_string(u) + " (static margin " + std::to_string(m.statics.margin) +
-                  ") before any oscillating eigenvalue crosses the axis");
+    cur = probe_at(m, u);  // about the equilibrium just solved (set_equilibrium_ubar returns at once)
     if (cur.re == -1e300) {  // no oscillating eigenvalue found here: compare the next with the last found
       cur = prev;
       continue;
@@ -123,7 +127,7 @@ HopfState spectral_start(CoupledModel& m, double ubar, PowerResult* chosen) {
       return st;
     }
   }
-  throw Error("spectral restart: no eigenvalue crosses the imaginary axis below Ubar = " + std::to_string(2.0 * ubar));
+  throw NoOnset("spectral restart: no eigenvalue crosses the imaginary axis below Ubar = " + std::to_string(2.0 * ubar));
 }
 
 }  // namespace hopf

@@ -24,6 +24,14 @@ HopfState hopf_start(CoupledModel& m, PowerResult* power = nullptr, bool progres
 // kScanMaxIncidenceDeg (the range of flow.alpha_deg), where its margin is <= 0 (static divergence), and
 // where the static solve fails after three halvings of the step.
 constexpr double kScanMaxIncidenceDeg = 20.0;
+
+// The scan's own outcomes that say there is no flutter onset to start from (no crossing in its range,
+// static divergence first, the equilibrium beyond the incidence limit or not to be followed): a result
+// about the section, not a failure of the solver, so a sweep records the point and does not halve its step.
+class NoOnset : public Error {
+ public:
+  using Error::Error;
+};
 HopfState spectral_start(CoupledModel& m, double ubar, PowerResult* chosen = nullptr);
 
 }  // namespace hopf

@@ -189,10 +189,17 @@ StaticResult solve_static_once(CoupledModel& m, double ubar, bool progress, bool
 StaticResult solve_static(CoupledModel& m, double ubar, bool progress, bool stiffness) {
   const Field w0 = *m.w0;
   const Eigen::Vector4d ws0 = m.ws0;
+  const double ubar0 = m.equilibrium_ubar, margin0 = m.static_margin;
   const bool say = progress && m.comm().root();
+  // the model as it came (a failed solve leaves the grid, the problem and the steady result of its last try)
   auto restore = [&] {
     *m.w0 = w0;
     m.ws0 = ws0;
+    m.equilibrium_ubar = ubar0, m.static_margin = margin0;
+    const ModelParams& p = m.params;
+    m.euler->set_grid(moved_grid(m.layout->blocks(), ws0, p.structure.x_ea, p.structure.y_ea));
+    m.problem = std::make_unique<AeroelasticProblem>(*m.euler, StructureModel(p.structure), *m.w0, p.flow.alpha_deg * M_PI / 180.0,
+                                                     p.hopf.products, ws0);
   };
   // continuation in Ubar from half of it, each step from the last
   auto by_continuation = [&] {
@@ -230,7 +237,9 @@ StaticResult solve_static(CoupledModel& m, double ubar, bool progress, bool stif
   // both unstable (past divergence) or continuation failing: the direct solve's equilibrium
   *m.w0 = w_direct;
   m.ws0 = direct.ws;
-  return solve_static_once(m, ubar, false, stiffness);  // converged at once: rebuilds m.problem there
+  StaticResult again = solve_static_once(m, ubar, false, stiffness);  // converged at once: rebuilds m.problem there
+  again.history = direct.history;
+  return again;
 }
 
 }  // namespace hopf

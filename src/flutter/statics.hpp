@@ -8,6 +8,8 @@
 // the loads' whole response through the fluid), moves the grid by dw_s (at most kStaticMaxPitchStep in
 // pitch) and re-converges the fluid there with the steady solver from w_f + dw_f, so every iterate's
 // fluid is a converged steady state. At zero incidence on a symmetric section w_s = 0 at every Ubar.
+#include <cmath>
+
 #include <Eigen/Dense>
 #include <string>
 #include <vector>
@@ -49,7 +51,7 @@ struct StaticResult {
   // spring's. The static Jacobian's determinant has its sign (the plunge spring is positive and the
   // steady loads do not depend on h), so < 0 is a statically unstable equilibrium (a real eigenvalue
   // > 0): one past static divergence, or on a branch the section does not reach from rest.
-  double margin = 1;
+  double margin = NAN;  // computed with the stiffness only
   std::vector<StaticStep> history;
   double wall_s = 0;
 };

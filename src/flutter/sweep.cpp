@@ -28,7 +28,13 @@ void keep_lowest_crossing(CoupledModel& m, double mach, HopfState& st, HopfResul
   if (m.comm().root())
     std::printf("sweep M = %.4f: at Ubar = %.5f (below Ubar* = %.5f) an eigenvalue %+.3e %+.4f i is unstable: not "
                 "the lowest crossing; spectral restart\n", mach, at, st.mu, re, im);
-  HopfState alt = spectral_start(m, st.mu);
+  HopfState alt;
+  try {
+    alt = spectral_start(m, st.mu);
+  } catch (const NoOnset& e) {  // no lower crossing after all: the point stands
+    if (m.comm().root()) std::printf("sweep M = %.4f: %s; the point stands\n", mach, e.what());
+    return;
+  }
   HopfResult r2 = solve_hopf(*m.problem, alt, m.params.hopf);
   if (r2.converged && alt.mu > 0 && alt.mu < st.mu) {
     st = alt, r = r2;
@@ -128,6 +134,10 @@ SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* g
       }
     }
     if (pt.converged && sweep.lyapunov) add_criticality(m, pt);
+  } catch (const NoOnset& e) {
+    pt.converged = false;
+    pt.no_onset = true;
+    pt.reason = e.what();
   } catch (const Error& e) {
     pt.converged = false;
     pt.reason = e.what();
@@ -153,7 +163,7 @@ std::vector<SweepPoint> run_sweep(const ModelParams& base, const SweepParams& sw
     if (comm.root())
       std::printf("sweep M = %.4f: %s  Ubar = %.8f  omega = %.8f  (omega/omega_alpha %.5f)  newton %2d  "
                   "steady %.1f s  hopf %.1f s%s\n",
-                  p.mach, p.converged ? "converged" : "FAILED   ", p.ubar, p.omega, p.omega * p.ubar / 2, p.newton_iterations,
+                  p.mach, p.converged ? "converged" : p.no_onset ? "NO ONSET " : "FAILED   ", p.ubar, p.omega, p.omega * p.ubar / 2, p.newton_iterations,
                   p.steady_wall_s, p.hopf_wall_s, p.converged ? "" : ("  (" + p.reason + ")").c_str());
     std::fflush(stdout);
     points.push_back(std::move(p));
@@ -162,14 +172,23 @@ std::vector<SweepPoint> run_sweep(const ModelParams& base, const SweepParams& sw
   for (double target : sweep.mach) {
     if (target <= last_done + 1e-12) continue;
     double attempt = target;
+    bool may_halve = true;  // until a halved attempt finds no onset: then the target is tried once more as it is
     while (true) {
       SweepPoint p = sweep_point(base, attempt, have_good ? &good : nullptr, sweep, layout, comm);
       const double jump = have_good && p.converged ? std::abs(p.ubar - good.ubar) / good.ubar : 0.0;
+      if (p.no_onset) {  // a finding, not a solver failure: recorded where it was tried, no step halving
+        p.inserted = attempt != target;
+        finish(std::move(p));
+        if (attempt == target) break;
+        attempt = target;
+        may_halve = false;
+        continue;
+      }
       // after a spectral restart the jump is the mode switch itself: accept it
       if (!(p.converged && (jump <= sweep.max_ubar_jump || p.spectral_restart))) {
         const std::string why = p.converged ? "Ubar jumped by " + std::to_string(100 * jump) + "%" : p.reason;
         const double half = have_good ? 0.5 * (attempt - good.mach) : 0.0;
-        if (have_good && half >= sweep.min_mach_step) {  // halve the step from the last good point
+        if (have_good && half >= sweep.min_mach_step && may_halve) {  // halve the step from the last good point
           if (comm.root()) std::printf("sweep M = %.4f: %s; retrying at M = %.4f\n", attempt, why.c_str(), good.mach + half);
           attempt = good.mach + half;
           continue;

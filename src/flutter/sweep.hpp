@@ -20,6 +20,7 @@ struct SweepPoint {
   double mach = 0, ubar = 0, omega = 0, wall_s = 0, steady_wall_s = 0, hopf_wall_s = 0;
   bool converged = false, inserted = false;  // inserted: a point the step control added
   bool spectral_restart = false;             // continuation failed; restarted from the spectrum (not stored)
+  bool no_onset = false;                     // failed: the spectral restart found no onset to start from (NoOnset)
   int newton_iterations = 0;
   std::string reason;
   std::vector<double> P1, P2, state;    // global layout (rank 0); empty for a failed point

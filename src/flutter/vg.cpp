@@ -249,7 +249,7 @@ VgDiagram damping_diagram(CoupledModel& m, const std::vector<double>& ubar, int 
   d.crossings = find_crossings(d.modes);
   for (size_t j = 0; j + 1 < d.static_margin.size(); ++j) {  // static divergence: the margin's sign change, linear
     const double a = d.static_margin[j], b = d.static_margin[j + 1];
-    if ((a > 0) == (b > 0)) continue;
+    if (!std::isfinite(a) || !std::isfinite(b) || (a > 0) == (b > 0)) continue;
     VgCrossing x;
     x.mode = -1;
     x.ubar = ubar[j] + (ubar[j + 1] - ubar[j]) * a / (a - b);

@@ -195,8 +195,8 @@ py::dict spectrum_of(const std::string& path, double ubar, std::optional<std::st
 }
 
 // ubar: a list of values or "LO:HI:N".
-py::dict vg(const std::string& path, py::object ubar, std::optional<std::string> level, std::optional<double> mach,
-            std::optional<double> alpha, int modes, bool progress) {
+py::dict vg(const std::string& path, py::object ubar, std::optional<std::string> level, std::optional<double> mach, int modes,
+            bool progress, std::optional<double> alpha) {
   const Case c = load(path, level, mach, alpha);
   const std::vector<double> u =
       py::isinstance<py::str>(ubar) ? parse_range(ubar.cast<std::string>(), "ubar") : ubar.cast<std::vector<double>>();
@@ -323,8 +323,8 @@ PYBIND11_MODULE(hopf, mod) {
           py::arg("count") = 10,
           py::arg("shift") = py::none());
   mod.def("vg", &vg, "damping diagram: the modes' eigenvalues along Ubar (a list or 'LO:HI:N'), rows = modes",
-          py::arg("case"), py::arg("ubar"), py::arg("level") = py::none(), py::arg("mach") = py::none(),
-          py::arg("alpha") = py::none(), py::arg("modes") = 2, py::arg("progress") = false);
+          py::arg("case"), py::arg("ubar"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("modes") = 2,
+          py::arg("progress") = false, py::arg("alpha") = py::none());  // alpha last: positional calls keep their meaning
   mod.def("sweep", &sweep, "the flutter boundary over a Mach list (a list or '0.5:0.95:0.05'; default the case's)",
           py::arg("case"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("alpha") = py::none(),
           py::arg("lyapunov") = false);
