@@ -95,13 +95,6 @@ SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* g
       st = hopf_start(m, nullptr);
     }
     HopfResult r = newton(st);
-    // at incidence: the margin of the equilibrium at the point (< 0: statically unstable, not an onset)
-    auto margin = [&] {
-      if (m.symmetric || !r.converged) return double(NAN);
-      StaticResult s;
-      aerodynamic_stiffness(m, st.mu, s);
-      return s.margin;
-    };
     if (good && !(r.converged && st.mu > 0 && st.omega > 0)) {
       // continuation failed: start again from the least stable mode of the spectrum at the last Ubar
       if (comm.root()) std::printf("sweep M = %.4f: continuation failed (%s); spectral restart\n", mach, r.reason.c_str());
@@ -115,7 +108,12 @@ SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* g
     // M 0.725: margin -0.14): such a point solves the Hopf equations but is not an onset; it is kept and
     // flagged (a spectral restart from the branch the section reaches from rest found no crossing there
     // up to a static pitch of 20 deg: docs/validation.md s11)
-    const double static_margin = margin();
+    double static_margin = NAN;
+    if (!m.symmetric && r.converged) {
+      StaticResult s;
+      aerodynamic_stiffness(m, st.mu, s);
+      static_margin = s.margin;
+    }
     if (sweep.check_lowest && m.symmetric && r.converged && st.omega > 0 && !pt.spectral_restart) keep_lowest_crossing(m, mach, st, r, pt);
     pt.hopf_wall_s = m.problem_wall_s + seconds_since(th);
     pt.newton_iterations = r.iterations;
