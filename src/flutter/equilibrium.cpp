@@ -31,9 +31,7 @@ void MovingEquilibrium::set_equilibrium(const VectorXd& w0) {
   w0_ = w0;
   m_.euler->scatter(w0.data(), *m_.w0);
   m_.ws0 = structure_of(comm(), w0, pb().fluid_size());
-  const ModelParams& p = m_.params;
-  m_.problem = std::make_unique<AeroelasticProblem>(*m_.euler, StructureModel(p.structure), *m_.w0,
-                                                    p.flow.alpha_deg * M_PI / 180.0, p.hopf.products, m_.ws0);
+  rebuild_problem(m_);
   rebuild_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 

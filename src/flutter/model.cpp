@@ -69,7 +69,7 @@ CoupledModel build_model(const ModelParams& p, std::shared_ptr<const Layout> lay
     throw Error("steady state at M = " + std::to_string(p.flow.mach) + " did not converge: " + m.steady.reason);
   const double alpha_inf = p.flow.alpha_deg * M_PI / 180.0;
   const auto tp = std::chrono::steady_clock::now();
-  m.problem = std::make_unique<AeroelasticProblem>(*m.euler, StructureModel(p.structure), *m.w0, alpha_inf, p.hopf.products, m.ws0);
+  rebuild_problem(m);
   m.problem_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
   m.symmetric = p.hopf.system == HopfSystem::automatic && p.flow.alpha_deg == 0.0 && m.ws0 == Eigen::Vector4d::Zero();
   if (m.symmetric) {
@@ -103,6 +103,18 @@ void require_symmetric(const CoupledModel& m, const std::string& what) {
   if (!m.symmetric)
     throw Error(what + " at flow.alpha_deg = " + std::to_string(m.params.flow.alpha_deg) +
                 " (a deflected equilibrium) is not available yet (static, point, sweep, march, spectrum and vg are)");
+}
+
+void rebuild_problem(CoupledModel& m) {
+  const ModelParams& p = m.params;
+  m.problem = std::make_unique<AeroelasticProblem>(*m.euler, StructureModel(p.structure), *m.w0, p.flow.alpha_deg * M_PI / 180.0,
+                                                   p.hopf.products, m.ws0);
+}
+
+double equilibrium_margin(CoupledModel& m, double ubar) {
+  StaticResult s;
+  aerodynamic_stiffness(m, ubar, s);
+  return m.static_margin = s.margin;
 }
 
 void set_equilibrium_ubar(CoupledModel& m, double ubar, bool progress, bool stiffness) {

@@ -104,6 +104,13 @@ double equilibrium_start_ubar(const ModelParams& p);
 // deflected equilibrium).
 void require_symmetric(const CoupledModel& m, const std::string& what);
 
+// m.problem linearised about m.w0 and m.ws0, on the Euler grid as it is (moved by m.ws0 where deflected).
+void rebuild_problem(CoupledModel& m);
+
+// The static margin (StaticResult::margin) of m's current equilibrium (a Hopf point's on the general
+// system) at ubar: one fluid solve; also stored in m.static_margin. Collective.
+double equilibrium_margin(CoupledModel& m, double ubar);
+
 // Moves the model's equilibrium to Ubar (a symmetric model: nothing to do); stiffness: also the
 // aerodynamic stiffness in m.statics (one more fluid solve). Collective.
 void set_equilibrium_ubar(CoupledModel& m, double ubar, bool progress = false, bool stiffness = true);

@@ -37,12 +37,10 @@ HopfPoint solve_point(CoupledModel& m, bool progress) {
     p.newton = solve_hopf_general(eq, p.state, m.params.hopf, monitor);
     if (p.newton.converged) {
       m.equilibrium_ubar = p.state.mu;
-      StaticResult s;  // is the equilibrium at the Hopf point statically stable?
-      aerodynamic_stiffness(m, p.state.mu, s);
-      m.static_margin = s.margin;
-      if (say && s.margin <= 0)
+      const double margin = equilibrium_margin(m, p.state.mu);  // is the equilibrium statically stable?
+      if (say && margin <= 0)
         std::printf("warning: the equilibrium at this Hopf point is statically unstable (static margin %.4g): past static "
-                    "divergence, or on a branch the section does not reach from rest\n", s.margin);
+                    "divergence, or on a branch the section does not reach from rest\n", margin);
     }
     p.equilibrium_wall_s = eq.rebuild_wall_s();
   }

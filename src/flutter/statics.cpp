@@ -105,7 +105,7 @@ StaticResult solve_static_once(CoupledModel& m, double ubar, bool progress, bool
                   ": the steady solve at alpha = " + std::to_string(ws[kAlpha] * 180 / M_PI) + " deg did not converge: " + st.reason);
     m.steady = st;
     m.ws0 = ws;
-    m.problem = std::make_unique<AeroelasticProblem>(E, S, *m.w0, alpha_inf, p.hopf.products, ws);
+    rebuild_problem(m);
     const Loads L = compute_loads(E, *m.w0, alpha_inf, p.structure.x_ea, p.structure.y_ea + ws[kH]);
     const Eigen::Vector4d Rs = S.residual(ws, L.CL, L.CM, ubar);
     StaticStep step;
@@ -198,8 +198,7 @@ StaticResult solve_static(CoupledModel& m, double ubar, bool progress, bool stif
     m.equilibrium_ubar = ubar0, m.static_margin = margin0;
     const ModelParams& p = m.params;
     m.euler->set_grid(moved_grid(m.layout->blocks(), ws0, p.structure.x_ea, p.structure.y_ea));
-    m.problem = std::make_unique<AeroelasticProblem>(*m.euler, StructureModel(p.structure), *m.w0, p.flow.alpha_deg * M_PI / 180.0,
-                                                     p.hopf.products, ws0);
+    rebuild_problem(m);
   };
   // continuation in Ubar from half of it, each step from the last
   auto by_continuation = [&] {

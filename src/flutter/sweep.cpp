@@ -108,12 +108,7 @@ SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* g
     // M 0.725: margin -0.14): such a point solves the Hopf equations but is not an onset; it is kept and
     // flagged (a spectral restart from the branch the section reaches from rest found no crossing there
     // up to a static pitch of 20 deg: docs/validation.md s11)
-    double static_margin = NAN;
-    if (!m.symmetric && r.converged) {
-      StaticResult s;
-      aerodynamic_stiffness(m, st.mu, s);
-      static_margin = s.margin;
-    }
+    const double static_margin = !m.symmetric && r.converged ? equilibrium_margin(m, st.mu) : NAN;
     if (sweep.check_lowest && m.symmetric && r.converged && st.omega > 0 && !pt.spectral_restart) keep_lowest_crossing(m, mach, st, r, pt);
     pt.hopf_wall_s = m.problem_wall_s + seconds_since(th);
     pt.newton_iterations = r.iterations;
