@@ -27,7 +27,7 @@ target_link_libraries(hopf_solvers PUBLIC hopf_discretisation)
 add_library(hopf_march march/march_params.cpp march/response_fit.cpp march/time_march.cpp)
 target_link_libraries(hopf_march PUBLIC hopf_solvers hopf_structure)
 
-add_library(hopf_hopf hopf/hopf_params.cpp hopf/bordered.cpp hopf/hopf_solver.cpp)
+add_library(hopf_hopf hopf/hopf_params.cpp hopf/bordered.cpp hopf/hopf_solver.cpp hopf/continuation.cpp)
 target_link_libraries(hopf_hopf PUBLIC hopf_linalg)
 
 add_library(hopf_flutter flutter/aeroelastic.cpp flutter/linear_theory.cpp flutter/model.cpp flutter/start.cpp flutter/spectrum.cpp flutter/point.cpp flutter/sweep.cpp

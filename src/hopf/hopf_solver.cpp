@@ -4,6 +4,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <stdexcept>
 
 #include "src/hopf/bordered.hpp"
 #include "src/linalg/krylov.hpp"
@@ -81,9 +82,17 @@ double full_residual(HopfProblem& pb, EquilibriumProblem* eq, const HopfState& s
   return std::sqrt(n * n + sq_norm(pb.comm(), r0));
 }
 
+// The last Newton update of mu (and of nu, on a line) below 1e-10 relative: the change between the last
+// two steps (none before the second).
+bool parameters_settled(const std::vector<HopfStep>& h, const HopfState& s, bool with_nu) {
+  if (h.size() < 2) return false;
+  const HopfStep &x = h[h.size() - 1], &y = h[h.size() - 2];
+  return std::abs(x.mu - y.mu) <= 1e-10 * std::abs(s.mu) && (!with_nu || std::abs(x.nu - y.nu) <= 1e-10 * std::abs(s.nu));
+}
+
 // One Newton run (eq. 26) from s with the relaxation p.relaxation; with eq, on the general system.
 HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const HopfMonitor& monitor, int attempt,
-                       EquilibriumProblem* eq) {
+                       EquilibriumProblem* eq, const ParameterLine* line) {
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   HopfResult res;
@@ -99,7 +108,12 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
   kp.method = p.krylov;
   kp.rtol = p.linear_tolerance;
   kp.max_iterations = p.max_linear_iterations;
-  const double target = res.residual_initial * std::pow(10.0, -p.residual_drop);
+  // On a line (a trace's corrector, whose predictor may already be close) |R| is measured against the
+  // larger of its start and the system's own scale omega |P| (A P1 = -omega P2 at the point): a start near
+  // round-off then converges rather than never falling 8 orders below itself.
+  const double scale = line ? std::max(res.residual_initial, std::abs(s.omega) * std::sqrt(sq_norm(pb.comm(), s.P1) + sq_norm(pb.comm(), s.P2)))
+                            : res.residual_initial;
+  const double target = scale * std::pow(10.0, -p.residual_drop);
   int stalled = 0, polished = 0;
   double best = rn;  // the smallest |R_A| so far and its step: a run that stops improving is given up early
   int best_it = 0;
@@ -109,8 +123,7 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
       break;
     }
     // converged: R_A down by the orders asked for, and the last Ubar update below 1e-10 relative
-    const double last_dmu = res.history.size() > 1 ? std::abs(res.history.back().mu - res.history[res.history.size() - 2].mu) : 1.0;
-    if (rn <= target && last_dmu <= 1e-10 * std::abs(s.mu)) {
+    if (rn <= target && parameters_settled(res.history, s, line != nullptr)) {
       res.converged = true;
       res.reason = "converged";
       // then on to round-off while a step still halves |R_A| (results independent of the rank count)
@@ -128,6 +141,11 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
       const BorderedSystem sys0(pb, s.mu, 0.0, s.P1, s.P2, o0);
       VectorXd Rmu, z0;
       eq->apply_Rmu(s.mu, Rmu);
+      if (line) {  // the derivative along the line
+        VectorXd Rnu;
+        eq->apply_Rnu(s.mu, Rnu);
+        Rmu = line->dmu * Rmu + line->dnu * Rnu;
+      }
       KrylovParams k0 = kp;
       k0.rtol = std::min(kp.rtol, 1e-6);
       const KrylovResult kr0 = solve_bordered(sys0, -sys0.join(r0, Rmu, 0, 0), z0, k0, pb.comm());
@@ -137,6 +155,13 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
       VectorXd t;
       pb.apply_Amu(s.mu, s.P1, col1);
       pb.apply_Amu(s.mu, s.P2, col2);
+      if (line) {
+        VectorXd t1, t2;
+        eq->apply_Anu(s.mu, s.P1, t1);
+        eq->apply_Anu(s.mu, s.P2, t2);
+        col1 = line->dmu * col1 + line->dnu * t1;
+        col2 = line->dmu * col2 + line->dnu * t2;
+      }
       eq->second_derivative(s.mu, s.P1, b, t), col1 += t;  // A_mu P + B(P, dw0/dmu)
       eq->second_derivative(s.mu, s.P2, b, t), col2 += t;
       eq->second_derivative(s.mu, s.P1, a, t), r1 += t;    // the right-hand side's B(P, a)
@@ -160,7 +185,13 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
     while (true) {
       const double psi = damping.scale;
       trial = s;
-      trial.P1 += psi * d1, trial.P2 += psi * d2, trial.mu += psi * dmu, trial.omega += psi * dw;
+      trial.P1 += psi * d1, trial.P2 += psi * d2, trial.omega += psi * dw;
+      if (line) {  // dmu is the step of sigma along the line
+        trial.mu += psi * dmu * line->dmu, trial.nu += psi * dmu * line->dnu;
+        eq->set_nu(trial.nu);
+      } else {
+        trial.mu += psi * dmu;
+      }
       if (eq) eq->set_equilibrium(w0 + psi * dw0);
       rnew = full_residual(pb, eq, trial, r0, r1, r2, r3, r4);
       auto accepted = [&] { return std::isfinite(rnew) && rnew < 10.0 * rn && trial.mu > 0; };
@@ -173,15 +204,16 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
     }
     const double psi = damping.scale;
     if (!std::isfinite(rnew) || !(trial.mu > 0)) {
+      if (line) eq->set_nu(s.nu);
       if (eq) eq->set_equilibrium(w0);
       res.reason = "Newton step " + std::to_string(it) + " diverged (|R_A| = " + std::to_string(rnew) + ")";
       break;
     }
-    stalled = (rnew > 0.5 * rn && rnew < 1e-9 * res.residual_initial) ? stalled + 1 : 0;
+    stalled = (rnew > 0.5 * rn && rnew < 1e-9 * scale) ? stalled + 1 : 0;
     s = trial;
     rn = rnew;
     res.iterations = it;
-    res.history.push_back({it, rn, s.mu, s.omega, linear_iterations, kr.true_residual, seconds(), psi, attempt});
+    res.history.push_back({it, rn, s.mu, s.omega, linear_iterations, kr.true_residual, seconds(), psi, attempt, s.nu});
     if (monitor) monitor(res.history.back());
     if (stalled >= 2) {  // at round-off: further steps do not reduce R_A
       res.converged = true;
@@ -199,8 +231,7 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
     }
   }
   if (res.reason.empty()) {
-    res.converged = rn <= target && res.history.size() > 1 &&
-                    std::abs(res.history.back().mu - res.history[res.history.size() - 2].mu) <= 1e-10 * std::abs(s.mu);
+    res.converged = rn <= target && res.history.size() > 1 && parameters_settled(res.history, s, line != nullptr);
     res.reason = res.converged ? "converged" : "max_iterations reached";
   }
   res.residual_final = rn;
@@ -210,7 +241,8 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
 
 
 // Newton with one retry at half the relaxation; then the conjugate point and the omega check.
-HopfResult solve(HopfProblem& pb, EquilibriumProblem* eq, HopfState& s, const HopfParams& p, const HopfMonitor& monitor) {
+HopfResult solve(HopfProblem& pb, EquilibriumProblem* eq, HopfState& s, const HopfParams& p, const HopfMonitor& monitor,
+                 const ParameterLine* line = nullptr) {
   const HopfState start = s;
   const VectorXd w0 = eq ? eq->equilibrium() : VectorXd();
   HopfParams q = p;
@@ -219,9 +251,10 @@ HopfResult solve(HopfProblem& pb, EquilibriumProblem* eq, HopfState& s, const Ho
   for (int attempt = 1; attempt <= 2; ++attempt, q.relaxation *= 0.5) {
     if (attempt > 1) {  // the retry starts where the first attempt did, with half the relaxation
       s = start;
+      if (line) eq->set_nu(start.nu);
       if (eq) eq->set_equilibrium(w0);
     }
-    HopfResult r = newton_hopf(pb, s, q, monitor, attempt, eq);
+    HopfResult r = newton_hopf(pb, s, q, monitor, attempt, eq, line);
     r.attempts = attempt;
     r.linear_iterations += res.linear_iterations;
     r.wall_s += res.wall_s;
@@ -232,6 +265,7 @@ HopfResult solve(HopfProblem& pb, EquilibriumProblem* eq, HopfState& s, const Ho
     first_failure = res.reason;
   }
   if (!res.converged) {
+    if (line) eq->set_nu(start.nu), s = start;
     if (eq) eq->set_equilibrium(w0);
     return res;
   }
@@ -254,6 +288,22 @@ HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const 
 
 HopfResult solve_hopf_general(EquilibriumProblem& pb, HopfState& s, const HopfParams& p, const HopfMonitor& monitor) {
   return solve(pb, &pb, s, p, monitor);
+}
+
+HopfResult solve_hopf_on_line(EquilibriumProblem& pb, HopfState& s, const ParameterLine& line, const HopfParams& p,
+                              const HopfMonitor& monitor) {
+  const double n2 = line.dnu * line.dnu + line.dmu * line.dmu;
+  if (!(n2 > 0) || (line.dnu != 0 && !pb.has_nu()))
+    throw std::invalid_argument("solve_hopf_on_line: a line with no direction, or along a nu the problem does not have");
+  // the start projected onto the line
+  const double sigma = ((s.nu - line.nu0) * line.dnu + (s.mu - line.mu0) * line.dmu) / n2;
+  const double nu = line.nu0 + sigma * line.dnu, mu = line.mu0 + sigma * line.dmu;
+  if (nu != pb.nu()) {
+    pb.set_nu(nu);
+    pb.set_equilibrium(pb.equilibrium());
+  }
+  s.nu = nu, s.mu = mu;
+  return solve(pb, &pb, s, p, monitor, &line);
 }
 
 PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, const HopfParams& p) {

@@ -17,6 +17,7 @@ namespace hopf {
 struct HopfState {
   VectorXd P1, P2;  // A layout
   double mu = 0, omega = 0;
+  double nu = 0;  // the second parameter (EquilibriumProblem::nu): set and changed by solve_hopf_on_line only
 };
 
 struct HopfStep {
@@ -26,6 +27,7 @@ struct HopfStep {
   double linear_residual, wall_s;
   double relaxation;  // psi of the step taken (after halvings of the line search)
   int attempt;        // 1; 2 on the retry with half the relaxation
+  double nu = 0;      // the second parameter (solve_hopf_on_line)
 };
 
 struct HopfResult {
@@ -67,6 +69,23 @@ HopfResult solve_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const 
 // conjugate point as solve_hopf. With R = 0 and R_mu = 0 at the start (the symmetric problem) a = b = 0
 // and the iterates are solve_hopf's.
 HopfResult solve_hopf_general(EquilibriumProblem& pb, HopfState& s, const HopfParams& p, const HopfMonitor& monitor = {});
+
+// The general system with the point (nu, mu) on a line of the parameter plane,
+//   (nu, mu) = (nu0, mu0) + sigma (dnu, dmu),
+// sigma the Newton unknown in place of mu: the corrector of pseudo-arclength continuation (the line
+// through the predictor normal to the curve's tangent, trace_hopf_curve), or a fixed mu (dnu = 1,
+// dmu = 0: nu free) or a fixed nu (dnu = 0, dmu = 1: solve_hopf_general at s.nu). The mu column of the
+// bordered system becomes the derivative along the line, dmu (A_mu P + ...) + dnu (A_nu P + ...), with
+// dw0/dsigma from A b = -(dmu R_mu + dnu R_nu). The start's (s.nu, s.mu) is projected onto the line;
+// the problem must be at s.nu with its equilibrium there (pb.nu() == s.nu). Converged: |R| as
+// solve_hopf_general and the last updates of mu and nu below 1e-10 relative. On failure s, nu and the
+// equilibrium are the start's. Requires pb.has_nu() where dnu != 0.
+struct ParameterLine {
+  double nu0 = 0, mu0 = 0;
+  double dnu = 0, dmu = 1;
+};
+HopfResult solve_hopf_on_line(EquilibriumProblem& pb, HopfState& s, const ParameterLine& line, const HopfParams& p,
+                              const HopfMonitor& monitor = {});
 
 // Inverse power iteration with the shift i w_s (eq. 29-30), on Abar as the paper (p.lhs = "modified")
 // or on the exact A with Abar's BILU(0) as preconditioner (p.lhs = "exact"); on return s.P1 + i s.P2

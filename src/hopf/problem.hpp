@@ -52,6 +52,22 @@ class EquilibriumProblem : public HopfProblem {
   // Re-converges the equilibrium at mu from the current one by the problem's own robust solver (Newton's
   // linear prediction of w0 can be far off where a shock moves); false where that fails. Collective.
   virtual bool settle(double /*mu*/) { return true; }
+
+  // A second parameter nu (the aeroelastic problem's Mach number) for following the Hopf curve in the
+  // (nu, mu) plane (solve_hopf_on_line, trace_hopf_curve). set_nu moves the problem to nu; the
+  // linearisation follows at the next set_equilibrium (callers set both). The partial derivatives are at
+  // fixed state. A problem without one (has_nu() false) is traced by nobody.
+  virtual bool has_nu() const { return false; }
+  virtual double nu() const { return 0.0; }
+  virtual void set_nu(double /*nu*/) {}
+  virtual void apply_Rnu(double mu, VectorXd& y) {  // dR/dnu at (w0, mu, nu), A layout
+    (void)mu;
+    y = VectorXd::Zero(a_size());
+  }
+  virtual void apply_Anu(double mu, const VectorXd& x, VectorXd& y) {  // (dA/dnu) x at (w0, mu, nu)
+    (void)mu;
+    y = VectorXd::Zero(x.size());
+  }
 };
 
 }  // namespace hopf

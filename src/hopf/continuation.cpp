@@ -1,0 +1,253 @@
+#include "src/hopf/continuation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace hopf {
+
+double parabola_vertex(const double mu[3], const double nu[3]) {
+  // nu = nu0 + f01 (mu - mu0) + f012 (mu - mu0)(mu - mu1): dnu/dmu = 0 at (mu0 + mu1) / 2 - f01 / (2 f012)
+  const double f01 = (nu[1] - nu[0]) / (mu[1] - mu[0]), f12 = (nu[2] - nu[1]) / (mu[2] - mu[1]);
+  const double f012 = (f12 - f01) / (mu[2] - mu[0]);
+  if (!(std::abs(f012) > 0) || !std::isfinite(f012)) return NAN;
+  return 0.5 * (mu[0] + mu[1]) - f01 / (2 * f012);
+}
+
+namespace {
+
+std::string format(const char* fmt, double a, double b = 0, double c = 0, double d = 0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c, d);
+  return buf;
+}
+
+class Tracer {
+ public:
+  Tracer(EquilibriumProblem& pb, const HopfParams& hp, const TraceParams& tp, const TraceEvents& ev)
+      : pb_(pb), hp_(hp), tp_(tp), ev_(ev) {}
+
+  void say(const std::string& s) const {
+    if (ev_.say) ev_.say(s);
+  }
+  double dist(const HopfState& a, const HopfState& b) const { return std::hypot(a.nu - b.nu, (a.mu - b.mu) / tp_.mu_scale); }
+
+  // The problem at (nu, mu) with the equilibrium w0 settled there (false where the settle fails twice:
+  // from w0 and from `fallback`).
+  bool place(double nu, double mu, const VectorXd& w0, const VectorXd& fallback) {
+    pb_.set_nu(nu);
+    pb_.set_equilibrium(w0);
+    if (pb_.settle(mu)) return true;
+    pb_.set_equilibrium(fallback);
+    return pb_.settle(mu);
+  }
+
+  // The Hopf point on `line` from state s (the problem already placed there); converged with omega > 0.
+  bool correct(HopfState& s, const ParameterLine& line, HopfResult& r) {
+    r = solve_hopf_on_line(pb_, s, line, hp_);
+    return r.converged && s.omega > 0 && s.mu > 0;
+  }
+
+  // A fixed-nu point at nu from the state interpolated between a and b (fraction f from a).
+  bool fixed_nu_point(double nu, const CurvePoint& a, const CurvePoint& b, double f, CurvePoint& out) {
+    HopfState s = a.state;
+    s.P1 += f * (b.state.P1 - a.state.P1), s.P2 += f * (b.state.P2 - a.state.P2);
+    s.omega += f * (b.state.omega - a.state.omega);
+    s.mu += f * (b.state.mu - a.state.mu);
+    s.nu = nu;
+    const VectorXd w0 = a.w0 + f * (b.w0 - a.w0);
+    if (!place(nu, s.mu, w0, a.w0)) return false;
+    HopfResult r;
+    if (!correct(s, ParameterLine{nu, s.mu, 0.0, 1.0}, r)) return false;
+    out.state = s, out.w0 = pb_.equilibrium(), out.newton = r;
+    return true;
+  }
+
+  // The fold near points[k] (the secant's nu changes sign there): successive parabolic interpolation of
+  // nu(mu) on a triple that brackets the extremum (its middle point has the extremal nu).
+  CurveFold locate_fold(const std::vector<CurvePoint>& pts, size_t k) {
+    CurveFold f;
+    f.near_point = k;
+    f.maximum = pts[k].state.nu > pts[k - 1].state.nu;
+    std::vector<CurvePoint> three = {pts[k - 1], pts[k], pts[k + 1]};
+    auto by_mu = [](const CurvePoint& a, const CurvePoint& b) { return a.state.mu < b.state.mu; };
+    std::sort(three.begin(), three.end(), by_mu);
+    double vprev = NAN;
+    for (int n = 0; n < tp_.max_fold_solves; ++n) {
+      double mu[3], nu[3];
+      for (int i = 0; i < 3; ++i) mu[i] = three[i].state.mu, nu[i] = three[i].state.nu;
+      double v = parabola_vertex(mu, nu);
+      if (!std::isfinite(v)) {
+        f.reason = "the three points nearest the fold are collinear";
+        break;
+      }
+      v = std::clamp(v, mu[0], mu[2]);
+      if (n > 0) {
+        f.vertex_change = std::abs(v - vprev) / tp_.mu_scale;
+        if (f.vertex_change <= tp_.fold_tolerance) {
+          f.located = true;
+          break;
+        }
+      }
+      // the parabola's nu at v, the start from the point nearest v in mu
+      const double f01 = (nu[1] - nu[0]) / (mu[1] - mu[0]), f12 = (nu[2] - nu[1]) / (mu[2] - mu[1]);
+      const double nu_v = nu[0] + f01 * (v - mu[0]) + (f12 - f01) / (mu[2] - mu[0]) * (v - mu[0]) * (v - mu[1]);
+      int near = 0;
+      for (int i = 1; i < 3; ++i)
+        if (std::abs(mu[i] - v) < std::abs(mu[near] - v)) near = i;
+      CurvePoint c = three[near];
+      c.state.nu = nu_v, c.state.mu = v;
+      HopfResult r;
+      if (!place(nu_v, v, three[near].w0, three[near].w0) || !correct(c.state, ParameterLine{nu_v, v, 1.0, 0.0}, r)) {
+        f.reason = format("the fixed-Ubar solve at mu = %.10g did not converge", v) + (r.reason.empty() ? "" : ": " + r.reason);
+        break;
+      }
+      ++f.solves;
+      c.w0 = pb_.equilibrium(), c.newton = r;
+      f.nu = c.state.nu, f.mu = c.state.mu, f.omega = c.state.omega;
+      say(format("trace: fold solve %.0f at mu = %.12f: nu = %.12f (omega %.8f)", double(f.solves), v, c.state.nu, c.state.omega));
+      // the new triple: of the four points, the one with the extremal nu and its neighbours in mu
+      std::vector<CurvePoint> four = three;
+      four.push_back(c);
+      std::sort(four.begin(), four.end(), by_mu);
+      int ext = 0;
+      for (int i = 1; i < 4; ++i)
+        if (f.maximum ? four[i].state.nu > four[ext].state.nu : four[i].state.nu < four[ext].state.nu) ext = i;
+      const int lo = std::clamp(ext - 1, 0, 1);
+      three.assign(four.begin() + lo, four.begin() + lo + 3);
+      vprev = v;
+    }
+    if (!f.located && f.reason.empty()) f.reason = format("the vertex still moved by %.3e after %.0f solves", f.vertex_change, double(f.solves));
+    if (f.located) f.reason = "located";
+    return f;
+  }
+
+  TraceResult run(std::vector<CurvePoint> pts, double nu_end) {
+    TraceResult out;
+    if (pts.empty()) throw std::invalid_argument("trace_hopf_curve: no start point");
+    if (!pb_.has_nu()) throw std::invalid_argument("trace_hopf_curve: the problem has no second parameter");
+    const double nu_first = pts.front().state.nu;
+    const double dir = nu_end >= nu_first ? 1.0 : -1.0;
+    auto beyond_end = [&](double nu) { return (nu - nu_end) * dir > -1e-12; };
+    auto publish = [&] {
+      if (ev_.on_point) ev_.on_point(pts);
+    };
+    double ds = tp_.step;
+    if (pts.size() == 1 && !beyond_end(pts[0].state.nu)) {  // the second point: a fixed-nu step towards nu_end
+      CurvePoint b;
+      const double nu1 = dir > 0 ? std::min(nu_first + ds, nu_end) : std::max(nu_first - ds, nu_end);
+      if (!fixed_nu_point(nu1, pts[0], pts[0], 0.0, b)) {
+        out.reason = format("the second point, at fixed nu = %.8g, did not converge", nu1);
+        out.points = pts;
+        return out;
+      }
+      b.arclength = dist(b.state, pts[0].state);
+      pts.push_back(b);
+      publish();
+    }
+    while (!beyond_end(pts.back().state.nu)) {
+      if (int(pts.size()) >= tp_.max_points) {
+        out.reason = "max_points reached";
+        break;
+      }
+      const CurvePoint &a = pts[pts.size() - 2], &b = pts.back();
+      const double d = dist(b.state, a.state);
+      const double tn = (b.state.nu - a.state.nu) / d, tm = (b.state.mu - a.state.mu) / tp_.mu_scale / d;
+      // predictor: along the secant, the vectors extrapolated with it
+      const double f = ds / d;
+      HopfState s = b.state;
+      s.nu = b.state.nu + ds * tn, s.mu = b.state.mu + ds * tm * tp_.mu_scale;
+      s.P1 += f * (b.state.P1 - a.state.P1), s.P2 += f * (b.state.P2 - a.state.P2);
+      s.omega += f * (b.state.omega - a.state.omega);
+      const HopfState predicted = s;
+      HopfResult r;
+      bool ok = place(s.nu, s.mu, VectorXd(b.w0 + f * (b.w0 - a.w0)), b.w0);
+      std::string why = ok ? "" : "the equilibrium at the predictor did not settle";
+      // corrector: on the line through the predictor normal to the secant (scaled plane)
+      if (ok) {
+        ok = correct(s, ParameterLine{s.nu, s.mu, -tm, tn * tp_.mu_scale}, r);
+        if (!ok) why = "the corrector did not converge (" + r.reason + ")";
+      }
+      if (ok) {
+        const double off = dist(s, predicted), e = dist(s, b.state);
+        const double turn = std::acos(std::clamp(((s.nu - b.state.nu) * tn + (s.mu - b.state.mu) / tp_.mu_scale * tm) / e, -1.0, 1.0));
+        if (off > ds) ok = false, why = format("the corrector landed %.3g from the predictor (step %.3g)", off, ds);
+        else if (turn > kTraceMaxTurn) ok = false, why = format("the secant turned by %.3g rad", turn);
+      }
+      if (!ok) {
+        ds *= 0.5;
+        if (ds < tp_.min_step) {
+          out.reason = "the step fell below trace.min_step at nu = " + format("%.8g", b.state.nu) + ": " + why;
+          break;
+        }
+        say(format("trace: step rejected at nu = %.8f, mu = %.8f; the step halved to %.4g", b.state.nu, b.state.mu, ds) + " (" + why + ")");
+        continue;
+      }
+      CurvePoint c;
+      c.state = s, c.w0 = pb_.equilibrium(), c.newton = r, c.step = ds;
+      c.arclength = b.arclength + dist(s, b.state);
+      if (beyond_end(s.nu)) {  // past the end: the last point at nu_end exactly
+        const double th = (nu_end - b.state.nu) / (s.nu - b.state.nu);
+        CurvePoint e;
+        if (std::abs(s.nu - nu_end) <= 1e-12 * std::abs(nu_end)) {
+          e = c;
+        } else if (!fixed_nu_point(nu_end, b, c, th, e)) {
+          out.reason = format("the last point, at fixed nu = %.8g, did not converge", nu_end);
+          break;
+        }
+        e.arclength = b.arclength + dist(e.state, b.state);
+        pts.push_back(e);
+        publish();
+        out.reached_end = true;
+        out.reason = "reached the end";
+        break;
+      }
+      pts.push_back(c);
+      publish();
+      const int n = r.iterations;
+      if (n <= tp_.newton_target - 2) ds = std::min(tp_.max_step, 1.5 * ds);
+      else if (n > tp_.newton_target + 2) ds = std::max(tp_.min_step, 0.7 * ds);
+      // a fold: the secant's nu changed sign at the point before this one
+      const size_t k = pts.size() - 2;
+      if (k >= 1) {
+        const double d1 = pts[k].state.nu - pts[k - 1].state.nu, d2 = pts[k + 1].state.nu - pts[k].state.nu;
+        if (d1 * d2 < 0) {
+          say(format("trace: a fold near nu = %.8f, mu = %.8f: locating it", pts[k].state.nu, pts[k].state.mu));
+          CurveFold fold = locate_fold(pts, k);
+          out.folds.push_back(fold);
+          say(format("trace: fold at nu = %.12f, mu = %.12f, omega = %.10f", fold.nu, fold.mu, fold.omega) +
+              (fold.maximum ? " (nu largest: the curve turns back)" : " (nu smallest: the curve turns forward)") + ", " + fold.reason);
+          if (ev_.on_fold) ev_.on_fold(fold);
+          pb_.set_nu(pts.back().state.nu);
+          pb_.set_equilibrium(pts.back().w0);
+        }
+      }
+      if ((pts.back().state.nu - nu_first) * dir < 0) {
+        out.reason = format("the curve turned back and left the range at nu = %.8g", pts.back().state.nu);
+        break;
+      }
+    }
+    if (out.reason.empty()) out.reached_end = true, out.reason = "reached the end";
+    pb_.set_nu(pts.back().state.nu);
+    pb_.set_equilibrium(pts.back().w0);
+    out.points = std::move(pts);
+    return out;
+  }
+
+ private:
+  EquilibriumProblem& pb_;
+  const HopfParams& hp_;
+  const TraceParams& tp_;
+  const TraceEvents& ev_;
+};
+
+}  // namespace
+
+TraceResult trace_hopf_curve(EquilibriumProblem& pb, std::vector<CurvePoint> start, double nu_end, const HopfParams& hp,
+                             const TraceParams& tp, const TraceEvents& ev) {
+  Tracer t(pb, hp, tp, ev);
+  return t.run(std::move(start), nu_end);
+}
+
+}  // namespace hopf

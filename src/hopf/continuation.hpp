@@ -1,0 +1,81 @@
+#pragma once
+// Following the Hopf curve of a two-parameter problem through the (nu, mu) plane (the flutter boundary
+// Ubar(Mach) with Mach = nu, Ubar = mu) by pseudo-arclength continuation, so that a curve turning back
+// on itself (several flutter speeds at one Mach number) is followed rather than jumped:
+//   predictor  (nu, mu)_p = x_k + ds t_k,   t_k = (x_k - x_{k-1}) / |x_k - x_{k-1}|  (the secant),
+//              P, omega, w0 extrapolated along the same secant, the equilibrium settled at (nu, mu)_p;
+//   corrector  the general Hopf system with the point on the line through (nu, mu)_p normal to t_k
+//              (solve_hopf_on_line): t_k . (x - x_p) = 0, the arclength equation;
+// lengths in the scaled plane (nu, mu / mu_scale). The step ds adapts to the corrector's Newton count
+// (newton_target); a corrector that fails, lands farther than ds from the predictor or turns the secant
+// by more than kTraceMaxTurn is retried with half the step, down to min_step.
+// A fold, where dnu/ds changes sign between two secants, is located by the fixed-mu solves
+// (solve_hopf_on_line with nu free, which is regular there) at the vertex mu of the parabola nu(mu)
+// through the three points nearest it, the farthest replaced by each new one, until the vertex moves
+// by less than fold_tolerance (relative to mu_scale).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "src/hopf/hopf_solver.hpp"
+
+namespace hopf {
+
+struct TraceParams {
+  double step = 0.01;        // the first arclength step (scaled plane)
+  double min_step = 1e-4;    // a step below which the trace gives up
+  double max_step = 0.05;
+  double mu_scale = 1.0;     // mu's unit in the arclength (nu's is 1)
+  int newton_target = 6;     // the corrector's Newton steps aimed at: grow the step below it, cut it above
+  int max_points = 400;
+  double fold_tolerance = 1e-8;  // the fold's vertex mu, relative to mu_scale, between two solves
+  int max_fold_solves = 16;
+};
+
+// The most the secant may turn from one step to the next (radians): a sharper turn is a step too long.
+constexpr double kTraceMaxTurn = 0.5;
+
+struct CurvePoint {
+  HopfState state;  // nu, mu, omega and the eigenvector (A layout)
+  VectorXd w0;      // the equilibrium (A layout)
+  HopfResult newton;
+  double arclength = 0;  // from the first point, scaled plane
+  double step = 0;       // the step ds that predicted it (0: a start or a fixed-nu point)
+};
+
+struct CurveFold {
+  double nu = 0, mu = 0, omega = 0;
+  bool located = false;    // the vertex settled to fold_tolerance
+  int solves = 0;          // fixed-mu Hopf solves spent locating it
+  double vertex_change = 0;  // the vertex's last move (scaled)
+  bool maximum = true;     // nu is largest at the fold (the curve turns back towards smaller nu)
+  size_t near_point = 0;   // the traced point the fold is nearest (index into the points)
+  std::string reason;
+};
+
+struct TraceEvents {
+  std::function<void(const std::vector<CurvePoint>&)> on_point;  // after each new point (all so far)
+  std::function<void(const CurveFold&)> on_fold;
+  std::function<void(const std::string&)> say;                   // progress lines (every rank calls)
+};
+
+struct TraceResult {
+  std::vector<CurvePoint> points;
+  std::vector<CurveFold> folds;
+  bool reached_end = false;  // the last point lies at nu_end
+  std::string reason;        // why the trace stopped
+};
+
+// From the converged points `start` (one or more, in trace order; the problem at the last one's nu and
+// equilibrium), on towards nu_end; with one start point the second is a fixed-nu point one step towards
+// nu_end. The trace stops at nu_end (its last point solved there at fixed nu), when it leaves the range
+// back past the first point's nu, after max_points, or when the step falls below min_step. The problem is
+// left at the last point. Collective.
+TraceResult trace_hopf_curve(EquilibriumProblem& pb, std::vector<CurvePoint> start, double nu_end, const HopfParams& hp,
+                             const TraceParams& tp, const TraceEvents& ev = {});
+
+// The parabola nu = a + b mu + c mu^2 through three points: its vertex mu (the fold's estimate); NaN
+// where the points are collinear.
+double parabola_vertex(const double mu[3], const double nu[3]);
+
+}  // namespace hopf

@@ -1,0 +1,223 @@
+// Pseudo-arclength continuation of a Hopf curve (src/hopf/continuation.hpp) on a problem whose curve is
+// known in closed form and turns back on itself. The equilibrium moves with both parameters, so the
+// general system's every piece is used (R_mu, R_nu, the second derivative B):
+//   fluid: a distributed, damped chain of 256 cells of 4 unknowns (as test_hopf_toy.cpp) in which one
+//          unknown z (cell 0) obeys dz/dt = -2 z - z^3 + H(mu, nu), H = nu - F(mu), F(mu) = x^3 - 0.75 x,
+//          x = mu - 2, and the others dx/dt = L x + A_fs y;
+//   border: dy/dt = (z I + omega0 J) y, y = (y1, y2), J = [[0, -1], [1, 0]].
+// The equilibrium is z0 with z0^3 + 2 z0 = H, the rest 0; the border's eigenvalues are z0 +- i omega0,
+// so the Hopf curve is z0 = 0: nu = F(mu), omega = omega0. As a function of nu it is multivalued on
+// (-0.25, 0.25) with folds at mu = 1.5 (nu = 0.25, largest) and mu = 2.5 (nu = -0.25, smallest).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "src/hopf/continuation.hpp"
+
+using namespace hopf;
+
+namespace {
+
+const int kCells = 256;
+const double kOmega0 = 0.8;
+double F(double mu) { return std::pow(mu - 2, 3) - 0.75 * (mu - 2); }
+double dF(double mu) { return 3 * std::pow(mu - 2, 2) - 0.75; }
+
+class FoldToy : public EquilibriumProblem {
+ public:
+  explicit FoldToy(const Comm& comm) : comm_(comm) {
+    first_ = kCells * comm.rank() / comm.size();
+    const int n = kCells * (comm.rank() + 1) / comm.size() - first_;
+    std::vector<std::vector<std::pair<size_t, int>>> cols(n);
+    std::vector<size_t> slot(n);
+    for (int c = 0; c < n; ++c) {
+      slot[c] = size_t(c);
+      for (int d : {c - 1, c, c + 1})
+        if (d >= 0 && d < n) cols[c].push_back({size_t(d), d});
+    }
+    A_ = make_pattern<4>(cols, slot);
+    for (int r = 0; r < A_.rows; ++r)
+      for (int k = A_.row_ptr[r]; k < A_.row_ptr[r + 1]; ++k) {
+        const bool d = k == A_.diag[r];
+        A_.val[k] = (d ? -2.0 : A_.col_local[k] > r ? -0.1 : 0.05) * BlockMatrix<4>::Block::Identity();
+        if (!d && z_here() && (r == 0 || A_.col_local[k] == 0)) A_.val[k].row(0).setZero(), A_.val[k].col(0).setZero();
+      }
+    const int nf = fluid_size();
+    fs_.assign(2, VectorXd::Zero(nf));
+    sf_.assign(2, VectorXd::Zero(nf));
+    for (int c = 0; c < nf / 4; ++c) {
+      const double g = first_ + c;
+      fs_[0][4 * c + 1] = 0.3 * std::sin(0.1 * g), fs_[1][4 * c + 2] = 0.3 * std::cos(0.07 * g);
+    }
+    w0_ = VectorXd::Zero(a_size());
+    set_equilibrium(w0_);
+  }
+  bool z_here() const { return first_ == 0; }  // cell 0 is rank 0's
+  const Comm& comm() const override { return comm_; }
+  int fluid_size() const override { return 4 * A_.rows; }
+  int border_size() const override { return 2; }
+  int normalisation_index() const override { return 0; }
+  void apply_A(double mu, const VectorXd& x, VectorXd& y) override {
+    const int nf = fluid_size();
+    std::vector<double> xs(3, 0.0);  // the border's x and x_z, on every rank
+    if (comm_.root()) xs = {x[nf], x[nf + 1], x[0]};
+    comm_.broadcast(xs);
+    y.resize(x.size());
+    multiply(A_, x.data(), y.data());
+    y.head(nf) += xs[0] * fs_[0] + xs[1] * fs_[1];
+    if (comm_.root()) y.tail(2) = A_ss(mu) * Eigen::Vector2d(xs[0], xs[1]) + xs[2] * y0_;
+  }
+  void apply_Amu(double, const VectorXd& x, VectorXd& y) override { y = VectorXd::Zero(x.size()); }
+  const BlockMatrix<4>& Abar_ff() const override { return A_; }
+  const std::vector<VectorXd>& A_fs() const override { return fs_; }
+  const std::vector<VectorXd>& A_sf() const override { return sf_; }
+  Eigen::MatrixXd A_ss(double) const override {
+    Eigen::MatrixXd m(2, 2);
+    m << z0_, -kOmega0, kOmega0, z0_;
+    return m;
+  }
+  void apply_Abar_ff(const double* xf, double* yf) const override { multiply(A_, xf, yf); }
+
+  const VectorXd& equilibrium() const override { return w0_; }
+  void set_equilibrium(const VectorXd& w0) override {
+    w0_ = w0;
+    std::vector<double> v(3, 0.0);
+    if (comm_.root()) v = {w0[0], w0[fluid_size()], w0[fluid_size() + 1]};
+    comm_.broadcast(v);
+    z0_ = v[0], y0_ = Eigen::Vector2d(v[1], v[2]);
+    if (z_here()) {
+      A_.val[A_.diag[0]](0, 0) = -2.0 - 3 * z0_ * z0_;
+      sf_[0][0] = y0_[0], sf_[1][0] = y0_[1];
+    }
+  }
+  void residual(double mu, VectorXd& r) override {
+    apply_A(mu, w0_, r);  // the linear part; z's row: -2 z - z^3 + H, the border (z I + omega0 J) y
+    if (z_here()) r[0] = -2 * z0_ - z0_ * z0_ * z0_ + nu_ - F(mu);
+    if (comm_.root()) r.tail(2) = A_ss(mu) * y0_;
+  }
+  void apply_Rmu(double mu, VectorXd& y) override {
+    y = VectorXd::Zero(a_size());
+    if (z_here()) y[0] = -dF(mu);
+  }
+  void second_derivative(double, const VectorXd& x, const VectorXd& y, VectorXd& out) override {
+    out = VectorXd::Zero(x.size());
+    const int nf = fluid_size();
+    if (!comm_.root()) return;  // z and the border are rank 0's
+    out[0] = -6 * z0_ * x[0] * y[0];
+    out.tail(2) = x[0] * y.tail(2) + y[0] * x.tail(2);
+    (void)nf;
+  }
+  bool settle(double mu) override {  // the exact equilibrium at (mu, nu)
+    double z = 0;
+    for (int k = 0; k < 60; ++k) z -= (z * z * z + 2 * z - (nu_ - F(mu))) / (3 * z * z + 2);
+    VectorXd w = VectorXd::Zero(a_size());
+    if (z_here()) w[0] = z;
+    set_equilibrium(w);
+    ++settles;
+    return true;
+  }
+  bool has_nu() const override { return true; }
+  double nu() const override { return nu_; }
+  void set_nu(double nu) override { nu_ = nu; }
+  void apply_Rnu(double, VectorXd& y) override {
+    y = VectorXd::Zero(a_size());
+    if (z_here()) y[0] = 1.0;
+  }
+  int settles = 0;
+
+ private:
+  Comm comm_;
+  int first_ = 0;
+  BlockMatrix<4> A_;
+  std::vector<VectorXd> fs_, sf_;
+  VectorXd w0_;
+  double z0_ = 0, nu_ = 0;
+  Eigen::Vector2d y0_ = Eigen::Vector2d::Zero();
+};
+
+double mu_on_curve(double nu, double mu) {  // F(mu) = nu by Newton from mu
+  for (int k = 0; k < 60; ++k) mu -= (F(mu) - nu) / dF(mu);
+  return mu;
+}
+
+// The first point: the Hopf point at nu = -1 from a start off it (the eigenvector (i, 1) of the border).
+CurvePoint first_point(FoldToy& pb, const HopfParams& hp) {
+  CurvePoint c;
+  pb.set_nu(-1.0);
+  pb.settle(0.8);
+  HopfState& s = c.state;
+  s.nu = -1.0, s.mu = 0.8, s.omega = 0.7;
+  s.P1 = VectorXd::Zero(pb.a_size()), s.P2 = VectorXd::Zero(pb.a_size());
+  if (pb.comm().root()) s.P2[pb.fluid_size()] = 1.0, s.P1[pb.fluid_size() + 1] = -1.0;
+  c.newton = solve_hopf_on_line(pb, s, ParameterLine{-1.0, 0.8, 0.0, 1.0}, hp);
+  c.w0 = pb.equilibrium();
+  return c;
+}
+
+}  // namespace
+
+TEST(TraceToy, ParabolaVertex) {
+  const double mu[3] = {1.0, 1.3, 2.0};
+  double nu[3];
+  for (int i = 0; i < 3; ++i) nu[i] = 0.7 - 2.0 * (mu[i] - 1.45) * (mu[i] - 1.45);
+  EXPECT_NEAR(parabola_vertex(mu, nu), 1.45, 1e-13);
+  const double line[3] = {1.0, 2.0, 3.0}, x[3] = {1.0, 2.0, 3.0};
+  EXPECT_TRUE(std::isnan(parabola_vertex(x, line)));
+}
+
+// A fixed-nu solve is the closed-form point; the trace from nu = -1 to 1 passes both folds without a
+// jump (mu grows along the whole curve, no step longer than max_step), every point on nu = F(mu) to
+// round-off, the folds located to 1e-6 of (0.25, 1.5) and (-0.25, 2.5), the end at nu = 1 exactly.
+TEST(TraceToy, TheTracePassesBothFoldsOfAnSCurveAndLocatesThem) {
+  const Comm comm;
+  FoldToy pb(comm);
+  HopfParams hp;
+  hp.residual_drop = 10;
+  CurvePoint c0 = first_point(pb, hp);
+  ASSERT_TRUE(c0.newton.converged) << c0.newton.reason;
+  EXPECT_NEAR(c0.state.mu, mu_on_curve(-1.0, 0.8), 1e-10);
+  EXPECT_NEAR(c0.state.omega, kOmega0, 1e-10);
+  TraceParams tp;
+  tp.step = 0.05;
+  tp.max_step = 0.2;
+  tp.fold_tolerance = 1e-8;
+  std::vector<CurveFold> folds;
+  TraceEvents ev;
+  ev.on_fold = [&](const CurveFold& f) { folds.push_back(f); };
+  ev.say = [&](const std::string& s) {
+    if (comm.root()) std::printf("%s\n", s.c_str());
+  };
+  const TraceResult t = trace_hopf_curve(pb, {c0}, 1.0, hp, tp, ev);
+  ASSERT_TRUE(t.reached_end) << t.reason;
+  ASSERT_GE(t.points.size(), 10u);
+  double worst = 0;
+  for (size_t k = 0; k < t.points.size(); ++k) {
+    const CurvePoint& p = t.points[k];
+    EXPECT_TRUE(p.newton.converged) << "point " << k << ": " << p.newton.reason;
+    worst = std::max(worst, std::abs(p.state.nu - F(p.state.mu)));
+    EXPECT_NEAR(p.state.omega, kOmega0, 1e-9) << "point " << k;
+    if (k > 0) {
+      const CurvePoint& q = t.points[k - 1];
+      EXPECT_GT(p.state.mu, q.state.mu) << "point " << k << ": the trace went back along the curve";
+      EXPECT_LE(std::hypot(p.state.nu - q.state.nu, p.state.mu - q.state.mu), 1.25 * tp.max_step) << "a jump at point " << k;
+    }
+  }
+  if (comm.root()) std::printf("%zu points, largest |nu - F(mu)| %.3e\n", t.points.size(), worst);
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_NEAR(t.points.back().state.nu, 1.0, 1e-14);
+  EXPECT_NEAR(t.points.back().state.mu, mu_on_curve(1.0, 3.1), 1e-10);
+  ASSERT_EQ(t.folds.size(), 2u);
+  ASSERT_EQ(folds.size(), 2u);
+  const double want_mu[2] = {1.5, 2.5}, want_nu[2] = {0.25, -0.25};
+  for (int i = 0; i < 2; ++i) {
+    const CurveFold& f = t.folds[i];
+    if (comm.root())
+      std::printf("fold %d: nu %.12f mu %.12f omega %.12f, %d solves, %s\n", i + 1, f.nu, f.mu, f.omega, f.solves, f.reason.c_str());
+    EXPECT_TRUE(f.located) << f.reason;
+    EXPECT_EQ(f.maximum, i == 0);
+    EXPECT_NEAR(f.mu, want_mu[i], 1e-6);
+    EXPECT_NEAR(f.nu, want_nu[i], 1e-6);
+    EXPECT_NEAR(f.omega, kOmega0, 1e-9);
+  }
+}
