@@ -180,6 +180,9 @@ void check_case(const Case& c) {
   check(c.sweep);
   check(c.hopf);
   check(c.march);
+  check_keys(c.trace, "trace");
+  if (c.trace.min_step > c.trace.max_step)
+    throw Error("trace.min_step " + std::to_string(c.trace.min_step) + " is above trace.max_step " + std::to_string(c.trace.max_step));
 }
 
 void apply_overrides(Case& c, const Overrides& o, const std::string& where, const std::string& prefix) {

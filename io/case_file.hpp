@@ -8,6 +8,7 @@
 
 #include "blocks/cmesh.hpp"
 #include "blocks/partition.hpp"
+#include "src/hopf/continuation.hpp"
 #include "src/hopf/hopf_params.hpp"
 #include "src/flutter/model.hpp"
 #include "src/flutter/sweep_params.hpp"
@@ -34,6 +35,7 @@ struct Case {
   SweepParams sweep;                 // [sweep]
   HopfParams hopf;                   // [hopf]
   MarchParams march;                 // [march]
+  TraceParams trace;                 // [trace]: hopf trace's continuation
 
   std::string echo() const;  // the effective values, as TOML
 };
@@ -62,6 +64,8 @@ void visit_case(Case& c, V& v) {
   visit_keys(c.hopf, v);
   v.begin("march");
   visit_keys(c.march, v);
+  v.begin("trace");
+  visit_keys(c.trace, v);
 }
 
 // The keys as a Markdown table (key, default, allowed values, meaning): the README's table.

@@ -49,6 +49,10 @@ std::string checksum(const SweepPoint& p) {
     add(l.data(), l.size());
   }
   add(p.equilibrium.data(), p.equilibrium.size());  // at incidence
+  if (std::isfinite(p.arclength)) {                 // hopf trace
+    const double t[3] = {p.arclength, p.trace_next_step, p.trace_station ? 1.0 : 0.0};
+    add(t, 3);
+  }
   char out[17];
   std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
   return out;
@@ -68,6 +72,13 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
     {
       h5::Handle s(H5Gcreate2(file, "settings", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
       for (const auto& [k, v] : c.settings) h5::write_attr(s, k, v);
+    }
+    if (!c.folds.empty()) {
+      std::vector<double> f;
+      for (const CurveFold& x : c.folds)
+        f.insert(f.end(), {x.nu, x.mu, x.omega, x.located ? 1.0 : 0.0, double(x.solves), x.vertex_change, x.maximum ? 1.0 : 0.0,
+                           double(x.near_point)});
+      h5::write(file, "folds", f, {hsize_t(c.folds.size()), 8});
     }
     for (size_t n = 0; n < c.points.size(); ++n) {
       const SweepPoint& p = c.points[n];
@@ -93,6 +104,8 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
       if (p.has_lyapunov) h5::write(g, "lyapunov", lyapunov_numbers(p), {6});
       if (!p.equilibrium.empty()) h5::write(g, "equilibrium", p.equilibrium, {4});
       if (std::isfinite(p.static_margin)) h5::write(g, "static_margin", std::vector<double>{p.static_margin}, {1});
+      if (std::isfinite(p.arclength))
+        h5::write(g, "trace", std::vector<double>{p.arclength, p.trace_next_step, p.trace_station ? 1.0 : 0.0}, {3});
       if (!p.residual_history.empty()) h5::write(g, "residual_history", p.residual_history, {hsize_t(p.residual_history.size())});
       if (n + 1 == c.points.size()) maybe_die(count);
     }
@@ -122,6 +135,17 @@ Checkpoint read_checkpoint(const std::string& path) {
       char name[256];
       H5Aget_name_by_idx(s, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name, H5P_DEFAULT);
       c.settings[name] = h5::read_attr_string(s, name, path);
+    }
+  }
+  if (H5Lexists(file, "folds", H5P_DEFAULT) > 0) {
+    const std::vector<double> f = h5::read(file, "folds", path);
+    if (f.size() % 8 != 0) throw Error("checkpoint '" + path + "': 'folds' holds " + std::to_string(f.size()) + " numbers, not 8 per fold (corrupt)");
+    for (size_t k = 0; k < f.size(); k += 8) {
+      CurveFold x;
+      x.nu = f[k], x.mu = f[k + 1], x.omega = f[k + 2], x.located = f[k + 3] != 0, x.solves = int(f[k + 4]);
+      x.vertex_change = f[k + 5], x.maximum = f[k + 6] != 0, x.near_point = size_t(f[k + 7]);
+      x.reason = x.located ? "located" : "not located (from the checkpoint)";
+      c.folds.push_back(x);
     }
   }
   for (int k = 0; k < n; ++k) {
@@ -157,6 +181,12 @@ Checkpoint read_checkpoint(const std::string& path) {
       if (s.size() != 1) throw Error("checkpoint '" + path + "': point " + std::to_string(k) + ": 'static_margin' holds " +
                                      std::to_string(s.size()) + " numbers, not 1");
       p.static_margin = s[0];
+    }
+    if (H5Lexists(g, "trace", H5P_DEFAULT) > 0) {
+      const std::vector<double> t = h5::read(g, "trace", path);
+      if (t.size() != 3) throw Error("checkpoint '" + path + "': point " + std::to_string(k) + ": 'trace' holds " +
+                                     std::to_string(t.size()) + " numbers, not 3 (corrupt)");
+      p.arclength = t[0], p.trace_next_step = t[1], p.trace_station = t[2] != 0;
     }
     if (H5Lexists(g, "lyapunov", H5P_DEFAULT) > 0) {
       const std::vector<double> l = h5::read(g, "lyapunov", path);

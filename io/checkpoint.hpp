@@ -8,12 +8,14 @@
 #include <vector>
 
 #include "src/flutter/sweep.hpp"
+#include "src/hopf/continuation.hpp"
 
 namespace hopf {
 
 struct Checkpoint {
   std::map<std::string, std::string> settings;  // what a restart must match (grid, structure, ...)
   std::vector<SweepPoint> points;
+  std::vector<CurveFold> folds;  // hopf trace: the folds located so far (dataset "folds", 8 numbers each)
 };
 
 void write_checkpoint(const std::string& path, const Checkpoint& c);

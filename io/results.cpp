@@ -12,7 +12,8 @@ namespace hopf {
 
 void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsorted, const SweepInfo& info) {
   namespace fs = std::filesystem;
-  const std::vector<SweepPoint> pts = by_mach(unsorted);  // the step control finishes inserted points late
+  // the step control finishes inserted points late; a trace keeps its order along the curve
+  const std::vector<SweepPoint> pts = info.trace ? unsorted : by_mach(unsorted);
   bool with_l1 = false;  // sweep.lyapunov: the criticality columns, keys and plot panel
   bool with_eq = false;  // at incidence: the static equilibrium of each point
   for (const SweepPoint& p : pts) with_l1 = with_l1 || p.has_lyapunov, with_eq = with_eq || !p.equilibrium.empty();
@@ -21,6 +22,8 @@ void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsor
     f << "mach,ubar,omega,omega_over_omega_alpha,flutter_speed_index,newton_iterations,converged,seconds";
     if (with_l1) f << ",lyapunov_l1,criticality,dreal_dubar,lco_pitch_amplitude_coefficient,lco_plunge_amplitude_coefficient";
     if (with_eq) f << ",equilibrium_alpha_deg,equilibrium_h,equilibrium_static_margin";
+    f << ",plunge_pitch_ratio,plunge_phase_deg";
+    if (info.trace) f << ",arclength,station";
     f << "\n";
     for (const SweepPoint& p : pts) {
       f << p.mach << "," << p.ubar << "," << p.omega << "," << p.omega * p.ubar / 2 << "," << p.ubar / std::sqrt(info.mu_s)
@@ -33,6 +36,9 @@ void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsor
       if (with_eq && p.equilibrium.size() == 4)
         f << "," << p.equilibrium[2] * 180 / M_PI << "," << p.equilibrium[0] << "," << p.static_margin;
       else if (with_eq) f << ",nan,nan,nan";
+      const ModeMix mix = mode_mix(p);
+      f << "," << mix.plunge_pitch_ratio << "," << mix.plunge_phase_deg;
+      if (info.trace) f << "," << p.arclength << "," << (p.trace_station ? 1 : 0);
       f << "\n";
     }
   });
@@ -48,6 +54,11 @@ void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsor
   }
   std::vector<Series> top{u};
   if (!fail.x.empty()) top.push_back(fail);
+  if (!info.folds.empty()) {
+    Series folds{"folds (dMach/ds = 0)", {}, {}, "points pt 4 ps 2"};
+    for (const CurveFold& x : info.folds) folds.x.push_back(x.nu), folds.y.push_back(x.mu);
+    top.push_back(folds);
+  }
   std::vector<PlotSpec> panels{{"Flutter boundary: " + info.title, "Mach", "Ubar", top},
                                {"Flutter frequency", "Mach", "omega / omega_alpha", {w}}};
   if (with_l1) {  // l1 by criticality; the undetermined ones (step-sensitive) apart
@@ -70,6 +81,9 @@ void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsor
     nlohmann::json j = {{"mach", p.mach}, {"ubar", p.ubar}, {"omega", p.omega}, {"converged", p.converged},
                         {"newton_iterations", p.newton_iterations}, {"inserted", p.inserted}, {"reason", p.reason},
                         {"steady_wall_s", p.steady_wall_s}, {"hopf_wall_s", p.hopf_wall_s}, {"wall_s", p.wall_s}};
+    const ModeMix mix = mode_mix(p);
+    if (std::isfinite(mix.plunge_pitch_ratio)) j.update({{"plunge_pitch_ratio", mix.plunge_pitch_ratio}, {"plunge_phase_deg", mix.plunge_phase_deg}});
+    if (info.trace) j.update({{"arclength", p.arclength}, {"station", p.trace_station}});
     if (p.equilibrium.size() == 4)
       j.update({{"equilibrium_alpha_deg", p.equilibrium[2] * 180 / M_PI}, {"equilibrium_h", p.equilibrium[0]},
                 {"equilibrium_static_margin", std::isfinite(p.static_margin) ? nlohmann::json(p.static_margin) : nlohmann::json(nullptr)}});
@@ -78,9 +92,23 @@ void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsor
                                 p.lco_plunge_amplitude_coefficient, p.lyapunov_wall_s));
     list.push_back(j);
   }
-  write_json((fs::path(dir) / "summary.json").string(),
-             {{"command", "sweep"}, {"case", info.case_path}, {"level", info.level}, {"mu_s", info.mu_s},
-              {"ranks", info.ranks}, {"points", list}, {"wall_s", info.wall_s}});
+  nlohmann::json summary = {{"command", info.trace ? "trace" : "sweep"}, {"case", info.case_path}, {"level", info.level},
+                            {"mu_s", info.mu_s}, {"ranks", info.ranks}, {"points", list}, {"wall_s", info.wall_s}};
+  if (info.trace) {
+    nlohmann::json folds = nlohmann::json::array();
+    for (const CurveFold& x : info.folds)
+      folds.push_back({{"mach", x.nu}, {"ubar", x.mu}, {"omega", x.omega}, {"located", x.located}, {"solves", x.solves},
+                       {"ubar_change", x.vertex_change}, {"kind", x.maximum ? "turns back" : "turns forward"}, {"reason", x.reason}});
+    summary.update({{"folds", folds}, {"reached_end", info.reached_end}, {"stopped", info.reason}});
+    write_file_atomic((fs::path(dir) / "folds.csv").string(), [&](std::ostream& f) {
+      f.precision(15);
+      f << "mach,ubar,omega,omega_over_omega_alpha,kind,located,solves,ubar_change\n";
+      for (const CurveFold& x : info.folds)
+        f << x.nu << "," << x.mu << "," << x.omega << "," << x.omega * x.mu / 2 << "," << (x.maximum ? "turns_back" : "turns_forward")
+          << "," << (x.located ? 1 : 0) << "," << x.solves << "," << x.vertex_change << "\n";
+    });
+  }
+  write_json((fs::path(dir) / "summary.json").string(), summary);
 }
 
 nlohmann::json criticality_json(double l1, double step_sensitivity, double dreal_dubar, double pitch_coefficient,

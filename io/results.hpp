@@ -9,6 +9,7 @@
 #include "io/output.hpp"
 #include "src/flutter/response.hpp"
 #include "src/flutter/sweep.hpp"
+#include "src/hopf/continuation.hpp"
 #include "src/flutter/vg.hpp"
 
 namespace hopf {
@@ -20,6 +21,12 @@ struct SweepInfo {
   double mu_s = 0;
   int ranks = 1;
   double wall_s = 0;
+  // hopf trace: the points stay in trace order (the curve may turn back in Mach), boundary.csv gains the
+  // arclength, the plot and summary.json the folds; DIR/folds.csv is written beside them
+  bool trace = false;
+  std::vector<CurveFold> folds;
+  bool reached_end = false;
+  std::string reason;
 };
 void write_boundary(const std::string& dir, const std::vector<SweepPoint>& points, const SweepInfo& info);
 

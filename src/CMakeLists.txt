@@ -32,7 +32,7 @@ target_link_libraries(hopf_hopf PUBLIC hopf_linalg)
 
 add_library(hopf_flutter flutter/aeroelastic.cpp flutter/linear_theory.cpp flutter/model.cpp flutter/start.cpp flutter/spectrum.cpp flutter/point.cpp flutter/sweep.cpp
             flutter/sweep_params.cpp flutter/response.cpp flutter/vg.cpp flutter/arnoldi.cpp
-            flutter/lyapunov.cpp flutter/criticality.cpp flutter/statics.cpp flutter/equilibrium.cpp)
+            flutter/lyapunov.cpp flutter/criticality.cpp flutter/statics.cpp flutter/equilibrium.cpp flutter/trace.cpp)
 target_link_libraries(hopf_flutter PUBLIC hopf_hopf hopf_march hopf_solvers hopf_structure)
 
 # everything below the command line, for tests and benchmarks

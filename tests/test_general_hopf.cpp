@@ -153,3 +153,51 @@ TEST(GeneralHopf, MarchingFromTheDeflectedEquilibriumDecaysBelowAndGrowsAbove) {
     else EXPECT_GT(r.fit.growth_rate, 0.0);
   }
 }
+
+// The Mach number as the trace's second parameter: R_M against the independent route of the steady
+// solver (A dw0/dM + R_M = 0 along the equilibria of M -+ 1e-3, solved from scratch at a fixed Ubar), and
+// (dA/dM) x against central differences of the exact products of linearisations rebuilt at M -+ e.
+TEST(GeneralHopf, MachDerivativesMatchSteadyStatesAndRebuiltProducts) {
+  const Comm comm;
+  const auto layout = grid(comm, 8);
+  ModelParams p = light(1.0, 0.7);
+  p.solver.contact_band = 0.05;  // the flux smooth enough for second derivatives (docs/validation.md s10)
+  EquilibriumStart es;
+  es.ubar = 1.6;
+  auto model_at = [&](double mach) {
+    ModelParams q = p;
+    q.flow.mach = mach;
+    return build_model(q, layout, comm, false, nullptr, es);
+  };
+  CoupledModel m = model_at(0.7);
+  MovingEquilibrium eq(m);
+  ASSERT_TRUE(eq.has_nu());
+  EXPECT_EQ(eq.nu(), 0.7);
+  const VectorXd w0 = eq.equilibrium();
+  // R_M: the equilibria either side
+  const double d = 2e-4;
+  CoupledModel mp = model_at(0.7 + d), mm = model_at(0.7 - d);
+  const VectorXd dw = (MovingEquilibrium(mp).equilibrium() - MovingEquilibrium(mm).equilibrium()) / (2 * d);
+  VectorXd RM, Adw;
+  eq.apply_Rnu(1.6, RM);
+  eq.apply_A(1.6, dw, Adw);
+  const double err = max_norm(comm, Adw + RM) / max_norm(comm, RM);
+  if (comm.root()) std::printf("A dw0/dM + R_M: %.3e relative to |R_M| = %.4e (max norm)\n", err, max_norm(comm, RM));
+  EXPECT_GT(max_norm(comm, RM), 1e-2);
+  EXPECT_LT(err, 1e-3);
+  // A_M x along a direction with fluid and structure parts
+  VectorXd v = VectorXd::Zero(w0.size());
+  for (int c = 0; c < eq.fluid_size(); ++c) v[c] = std::cos(0.21 * c + comm.rank());
+  if (comm.root()) v.tail(4) << 0.3, -0.2, 0.5, 0.1;
+  VectorXd AM, yp, ym;
+  eq.apply_Anu(1.6, v, AM);
+  const double e = 1e-5;
+  eq.set_nu(0.7 + e), eq.set_equilibrium(w0), eq.apply_A(1.6, v, yp);
+  eq.set_nu(0.7 - e), eq.set_equilibrium(w0), eq.apply_A(1.6, v, ym);
+  eq.set_nu(0.7), eq.set_equilibrium(w0);
+  const VectorXd fd = (yp - ym) / (2 * e);
+  const double err2 = max_norm(comm, AM - fd) / max_norm(comm, fd);
+  if (comm.root()) std::printf("A_M x: %.3e relative (max norm) against the differences of rebuilt exact products\n", err2);
+  EXPECT_GT(max_norm(comm, fd), 1e-2);
+  EXPECT_LT(err2, 1e-4);
+}

@@ -179,6 +179,7 @@ TEST(TraceToy, TheTracePassesBothFoldsOfAnSCurveAndLocatesThem) {
   EXPECT_NEAR(c0.state.mu, mu_on_curve(-1.0, 0.8), 1e-10);
   EXPECT_NEAR(c0.state.omega, kOmega0, 1e-10);
   TraceParams tp;
+  tp.mu_scale = 1.0;
   tp.step = 0.05;
   tp.max_step = 0.2;
   tp.fold_tolerance = 1e-8;

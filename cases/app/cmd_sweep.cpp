@@ -15,10 +15,7 @@
 
 namespace hopf {
 
-namespace {
-
-// The points of the checkpoint at path, refused when it was made with other settings.
-std::vector<SweepPoint> resume_from(const std::string& path, const std::map<std::string, std::string>& settings) {
+Checkpoint resume_checkpoint(const std::string& path, const std::map<std::string, std::string>& settings) {
   const Checkpoint old = read_checkpoint(path);
   for (const auto& [k, v] : settings) {
     auto it = old.settings.find(k);
@@ -29,8 +26,10 @@ std::vector<SweepPoint> resume_from(const std::string& path, const std::map<std:
   for (const auto& [k, v] : old.settings)
     if (!settings.count(k))
       throw Error("checkpoint '" + path + "' was made with other settings: " + k + " there is '" + v + "', here (missing)");
-  return old.points;
+  return old;
 }
+
+namespace {
 
 // --vg LO:HI:N: a damping diagram at each converged point over N values from LO to HI times its Ubar,
 // the model rebuilt from the point's steady state: DIR/vg_M<mach>.csv, .png.
@@ -68,7 +67,7 @@ int run_sweep(const Options& o, const Comm& comm) {
   if (o.restart && !resume && comm.root())  // killed before its first point was finished
     std::printf("hopf sweep: --restart, but %s holds no checkpoint yet: starting from the first point\n", o.out.c_str());
   std::fflush(stdout);
-  if (resume) ck.points = resume_from(ckpath, ck.settings);
+  if (resume) ck.points = resume_checkpoint(ckpath, ck.settings).points;
   // every input is read (the grid too) before anything in the output folder is touched
   const auto layout = make_layout(case_grid(c), comm, c.partition);
   prepare_output(o, comm, o.restart);  // a folder with results only with --restart or --overwrite

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "io/case_file.hpp"
+#include "io/checkpoint.hpp"
 #include "mpi/comm.hpp"
 
 namespace hopf {
@@ -19,6 +20,7 @@ struct Options {
   std::optional<std::string> bracket, check, check_mach, ubar_range, vg;
   std::optional<int> modes;
   std::optional<double> margin;
+  std::optional<double> from, to;  // hopf trace
   bool restart = false, overwrite = false, lyapunov = false;
 };
 
@@ -44,5 +46,9 @@ int run_sweep(const Options& o, const Comm& comm);
 int run_march(const Options& o, const Comm& comm);
 int run_vg(const Options& o, const Comm& comm);
 int run_check(const Options& o, const Comm& comm, const Case& c);  // hopf march --check
+int run_trace(const Options& o, const Comm& comm);
+
+// The checkpoint at path, refused (hopf::Error naming the key) when it was made with other settings.
+Checkpoint resume_checkpoint(const std::string& path, const std::map<std::string, std::string>& settings);
 
 }  // namespace hopf

@@ -34,6 +34,9 @@ Case load_case(const Options& o) {
     throw Error("flow.alpha_deg = " + std::to_string(c.flow.alpha_deg) + ": hopf " + o.command + (o.lyapunov ? " --lyapunov" : "") +
                 (o.check ? " --check" : "") + (o.vg ? " --vg" : "") + (c.hopf.sequenced ? " with hopf.sequenced" : "") +
                 " at mean incidence is not available yet (static, point, sweep, march, spectrum and vg are)");
+  if (o.from) check_value("--from", *o.from, open(0.0, 1.0, "must be a Mach number in (0, 1)"), where);
+  if (o.to) check_value("--to", *o.to, open(0.0, 1.0, "must be a Mach number in (0, 1)"), where);
+  if (o.from && o.to && *o.from == *o.to) throw Error("command line: --from and --to are both " + std::to_string(*o.to) + ": nothing to trace");
   if (o.shift) check_value("--shift", *o.shift, positive("must be a positive number"), where);
   if (o.margin) check_value("--margin", *o.margin, open(0.0, 0.5), where);
   if (o.count) check_value("--count", *o.count, at_least(1), where);
@@ -89,6 +92,7 @@ const Command kCommands[] = {
     {"steady", "Steady Euler solution at one Mach number and incidence", nullptr},
     {"point", "Steady state, then the Hopf (flutter) point at one Mach number", nullptr},
     {"sweep", "Flutter boundary over a Mach list, with continuation and checkpoints", nullptr},
+    {"trace", "Flutter boundary followed by arclength in (Mach, Ubar): boundaries that turn back, their folds", nullptr},
     {"march", "Coupled time-marching response at a given Ubar (or a bisection on Ubar)", nullptr},
     {"spectrum", "Eigenvalues of the coupled Jacobian nearest the imaginary axis", nullptr},
     {"static", "The static aeroelastic equilibrium at a given Ubar: deflections, loads, aerodynamic stiffness", nullptr},
@@ -144,6 +148,10 @@ int main(int argc, char** argv) {
   sub["sweep"]->add_option("--vg", o.vg, "LO:HI:N: after the sweep, a damping diagram at each point over LO..HI times its Ubar");
   sub["sweep"]->add_option("--modes", o.modes, "with --vg: modes to follow (default 2)");
   sub["sweep"]->add_flag("--restart", o.restart, "continue after the last point of DIR/checkpoint.h5");
+  sub["trace"]->add_option("--from", o.from, "the Mach number to start at (default: the first of sweep.mach)");
+  sub["trace"]->add_option("--to", o.to, "the Mach number to end at (default: the last of sweep.mach)");
+  sub["trace"]->add_option("--alpha", o.alpha_deg, "mean incidence in degrees (default: the case file's flow.alpha_deg)");
+  sub["trace"]->add_flag("--restart", o.restart, "continue after the last point of DIR/checkpoint.h5");
   sub["march"]->add_option("--ubar", o.ubar, "reduced velocity Ubar (not with --bracket)");
   sub["march"]->add_option("--cycles", o.cycles, "cycles of 2 pi / march.period_omega to march (default march.cycles = 4)");
   sub["march"]->add_option("--dt", o.dt, "real time step in U t / c (default march.dt = 0.125)");
@@ -180,7 +188,7 @@ int main(int argc, char** argv) {
     if (o.command == c.name && c.issue) {
       if (comm.root())
         std::cerr << "hopf " << c.name << ": not built yet; it arrives with " << c.issue
-                  << ". Available now: hopf mesh, steady, static, point, sweep, march, spectrum, vg, export.\n";
+                  << ". Available now: hopf mesh, steady, static, point, sweep, trace, march, spectrum, vg, export.\n";
       return 3;
     }
   try {
@@ -191,6 +199,7 @@ int main(int argc, char** argv) {
     if (o.command == "static") return hopf::run_static(o, comm);
     if (o.command == "export") return hopf::run_export(o, comm);
     if (o.command == "sweep") return hopf::run_sweep(o, comm);
+    if (o.command == "trace") return hopf::run_trace(o, comm);
     if (o.command == "march") return hopf::run_march(o, comm);
     if (o.command == "vg") return hopf::run_vg(o, comm);
   } catch (const hopf::Error& e) {

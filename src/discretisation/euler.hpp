@@ -99,6 +99,12 @@ class Euler {
   void geometry_jvp(const Field& w, const std::vector<std::array<double, 3>>& rate, Field& out) const;
   // Far-field states for a circulation C_l (only with FlowConfig::farfield_vortex).
   void set_farfield_circulation(double CL);
+  // A new free stream (config().inf and every far-field face's reference state; the vortex correction,
+  // where on, is reset to none until the next set_farfield_circulation): a change of Mach number.
+  void set_freestream(const Prim<double>& inf) {
+    cfg_.inf = inf;
+    face_inf_.assign(faces_.size(), inf);
+  }
   // Local pseudo-time steps dt_i = cfl vol_i / sum_faces (|q| + a) S.
   void local_timestep(const Field& w, double cfl, std::vector<double>& dt) const;
 

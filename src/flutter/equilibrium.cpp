@@ -63,6 +63,39 @@ VectorXd MovingEquilibrium::residual_at(double mu, const VectorXd& d, double t) 
   return r;
 }
 
+void MovingEquilibrium::set_nu(double mach) {
+  if (m_.params.flow.farfield_vortex)
+    throw Error("flow.farfield_vortex = true: the far-field vortex is not followed in Mach (hopf trace needs it off)");
+  m_.params.flow.mach = mach;
+  m_.euler->set_freestream(flow_config(m_.params.flow, m_.params.solver).inf);
+}
+
+VectorXd MovingEquilibrium::residual_at_mach(double mu, const VectorXd& d, double t, double mach) {
+  const double here = nu();
+  set_nu(mach);
+  VectorXd r = residual_at(mu, d, t);
+  set_nu(here);
+  return r;
+}
+
+void MovingEquilibrium::apply_Rnu(double mu, VectorXd& y) {
+  const double M = nu(), h = kMachStep;
+  const VectorXd zero = VectorXd::Zero(w0_.size());
+  y = (residual_at_mach(mu, zero, 0.0, M + h) - residual_at_mach(mu, zero, 0.0, M - h)) / (2 * h);
+}
+
+void MovingEquilibrium::apply_Anu(double mu, const VectorXd& x, VectorXd& y) {
+  const double nx = max_norm(comm(), x);
+  if (nx == 0) {
+    y = VectorXd::Zero(x.size());
+    return;
+  }
+  const double M = nu(), h = kMachStep, e = kMachStateStep;
+  const VectorXd u = x / nx;
+  y = (residual_at_mach(mu, u, e, M + h) - residual_at_mach(mu, u, -e, M + h) - residual_at_mach(mu, u, e, M - h) +
+       residual_at_mach(mu, u, -e, M - h)) * (nx / (4 * e * h));
+}
+
 void MovingEquilibrium::residual(double mu, VectorXd& r) { r = residual_at(mu, VectorXd::Zero(w0_.size()), 0.0); }
 
 void MovingEquilibrium::apply_Rmu(double mu, VectorXd& y) {

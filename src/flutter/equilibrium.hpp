@@ -15,6 +15,12 @@
 namespace hopf {
 
 constexpr double kSecondDerivativeStep = 1e-4;  // state units (free-stream density 1), radians, chords
+// The Mach derivatives' difference steps, in M and (for A_M x) along x / |x|. The residual's dependence on
+// M is smooth but curves sharply (the limiter's epsilon scales with the free-stream pressure, and flat
+// regions feel it): the error of A_M x is 2e-5 at M step 1e-5, 1e-3 at 1e-4, 1e-1 at 1e-3 (vcoarse,
+// M 0.7, 1 deg; tests/test_general_hopf.cpp), while round-off stays below 1e-7.
+constexpr double kMachStep = 1e-5;
+constexpr double kMachStateStep = 1e-4;
 
 class MovingEquilibrium : public EquilibriumProblem {
  public:
@@ -38,12 +44,23 @@ class MovingEquilibrium : public EquilibriumProblem {
   void second_derivative(double mu, const VectorXd& x, const VectorXd& y, VectorXd& out) override;
   bool settle(double mu) override;  // solve_static at mu from the current equilibrium
 
+  // The Mach number as the second parameter (hopf trace): the free stream (rho 1, speed 1, pressure
+  // 1 / (gamma M^2)) moves with it; C_l, C_m do not at fixed state (the constant pressure's forces on the
+  // closed wall cancel). R_M and (dA/dM) x by central differences of the coupled residual in M (step
+  // kMachStep; along x with kMachStateStep for A_M x), second order.
+  bool has_nu() const override { return true; }
+  double nu() const override { return m_.params.flow.mach; }
+  void set_nu(double mach) override;  // throws hopf::Error with flow.farfield_vortex (not followed in M)
+  void apply_Rnu(double mu, VectorXd& y) override;
+  void apply_Anu(double mu, const VectorXd& x, VectorXd& y) override;
+
   double rebuild_wall_s() const { return rebuild_wall_s_; }  // in set_equilibrium, all calls
 
  private:
   AeroelasticProblem& pb() const { return *m_.problem; }
   // R(w0 + t d) in A layout (d in A layout; the structure part moves the grid).
   VectorXd residual_at(double mu, const VectorXd& d, double t);
+  VectorXd residual_at_mach(double mu, const VectorXd& d, double t, double mach);  // the same at another M
   CoupledModel& m_;
   VectorXd w0_;
   double rebuild_wall_s_ = 0;

@@ -5,6 +5,7 @@
 //   point.hpp     the Hopf point at one Mach number (Newton on R_A, eq. 26-28)
 //   spectrum.hpp  eigenvalues of the coupled Jacobian (dense, shift-invert Arnoldi)
 //   sweep.hpp     the flutter boundary over a Mach list (continuation, step control, check_lowest)
+//   trace.hpp     the flutter boundary followed by arclength in (Mach, Ubar): folds, boundaries that turn back
 //   response.hpp  time-marching responses, the bracket search on Ubar, the boundary check
 //   vg.hpp        damping diagrams: the aeroelastic modes followed along Ubar
 //   criticality.hpp  the first Lyapunov coefficient: super- or subcritical, limit-cycle amplitudes
@@ -15,4 +16,5 @@
 #include "src/flutter/spectrum.hpp"
 #include "src/flutter/start.hpp"
 #include "src/flutter/sweep.hpp"
+#include "src/flutter/trace.hpp"
 #include "src/flutter/vg.hpp"

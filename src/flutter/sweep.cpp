@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 
 #include "blocks/error.hpp"
@@ -63,6 +64,17 @@ void add_criticality(CoupledModel& m, SweepPoint& pt) {
 }
 
 }  // namespace
+
+ModeMix mode_mix(const SweepPoint& p) {
+  ModeMix m;
+  const size_t n = p.P1.size();
+  if (n < 4 || p.P2.size() != n) return m;
+  const std::complex<double> h(p.P1[n - 4], p.P2[n - 4]), alpha(p.P1[n - 2], p.P2[n - 2]);  // [h, hdot, alpha, alphadot]
+  if (std::abs(alpha) == 0) return m;
+  m.plunge_pitch_ratio = std::abs(h) / std::abs(alpha);
+  m.plunge_phase_deg = std::arg(h / alpha) * 180 / M_PI;
+  return m;
+}
 
 std::string SweepPoint::criticality() const {
   return has_lyapunov ? criticality_of(lyapunov_l1, lyapunov_step_sensitivity) : "";

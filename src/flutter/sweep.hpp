@@ -33,7 +33,19 @@ struct SweepPoint {
   double lyapunov_l1 = 0, lyapunov_step_sensitivity = 0, dreal_dubar = 0, lyapunov_wall_s = 0;
   double lco_pitch_amplitude_coefficient = 0, lco_plunge_amplitude_coefficient = 0;  // rad, chords per sqrt(Ubar - Ubar*)
   std::string criticality() const;  // "supercritical", "subcritical", "undetermined" or "" (no l1)
+  // hopf trace: the arclength from the first point (the (Mach, Ubar / trace.ubar_scale) plane) and the
+  // step of the next prediction (a restart goes on with it); NaN for a sweep's points
+  double arclength = NAN, trace_next_step = NAN;
+  bool trace_station = false;  // solved at one of the case's sweep.mach (the comparison with a sweep)
 };
+
+// The flutter mode's plunge against its pitch at a converged point, from the eigenvector's structural
+// part (P normalised to pitch = i): |h| / |alpha| (chords per radian) and the phase of h relative to alpha
+// (degrees, in (-180, 180]); NaN without an eigenvector.
+struct ModeMix {
+  double plunge_pitch_ratio = NAN, plunge_phase_deg = NAN;
+};
+ModeMix mode_mix(const SweepPoint& p);
 
 // One Mach number: steady state and Hopf point, from the last good point when there is one (else
 // from hopf_start). Never throws for a failed solve: the point says why. Collective.

@@ -38,6 +38,7 @@ class Tracer {
   bool place(double nu, double mu, const VectorXd& w0, const VectorXd& fallback) {
     pb_.set_nu(nu);
     pb_.set_equilibrium(w0);
+    if (!tp_.settle) return true;
     if (pb_.settle(mu)) return true;
     pb_.set_equilibrium(fallback);
     return pb_.settle(mu);
@@ -123,6 +124,17 @@ class Tracer {
     return f;
   }
 
+  // The stations strictly between nu0 and nu1 (either order), from nu0 towards nu1.
+  std::vector<double> stations_between(double nu0, double nu1) const {
+    std::vector<double> out;
+    const double lo = std::min(nu0, nu1), hi = std::max(nu0, nu1), tol = 1e-12;
+    for (double st : tp_.stations)
+      if (st > lo + tol && st < hi - tol) out.push_back(st);
+    std::sort(out.begin(), out.end());
+    if (nu1 < nu0) std::reverse(out.begin(), out.end());
+    return out;
+  }
+
   TraceResult run(std::vector<CurvePoint> pts, double nu_end) {
     TraceResult out;
     if (pts.empty()) throw std::invalid_argument("trace_hopf_curve: no start point");
@@ -133,7 +145,7 @@ class Tracer {
     auto publish = [&] {
       if (ev_.on_point) ev_.on_point(pts);
     };
-    double ds = tp_.step;
+    double ds = pts.back().next_step > 0 ? pts.back().next_step : tp_.step;  // a restart goes on with its step
     if (pts.size() == 1 && !beyond_end(pts[0].state.nu)) {  // the second point: a fixed-nu step towards nu_end
       CurvePoint b;
       const double nu1 = dir > 0 ? std::min(nu_first + ds, nu_end) : std::max(nu_first - ds, nu_end);
@@ -143,6 +155,7 @@ class Tracer {
         return out;
       }
       b.arclength = dist(b.state, pts[0].state);
+      b.next_step = ds;
       pts.push_back(b);
       publish();
     }
@@ -172,8 +185,26 @@ class Tracer {
       if (ok) {
         const double off = dist(s, predicted), e = dist(s, b.state);
         const double turn = std::acos(std::clamp(((s.nu - b.state.nu) * tn + (s.mu - b.state.mu) / tp_.mu_scale * tm) / e, -1.0, 1.0));
-        if (off > ds) ok = false, why = format("the corrector landed %.3g from the predictor (step %.3g)", off, ds);
-        else if (turn > kTraceMaxTurn) ok = false, why = format("the secant turned by %.3g rad", turn);
+        // at the smallest steps a sharper turn that persists is a corner of the discrete curve (a switch of
+        // the scheme as a shock crosses a cell): passed, and said
+        // (the corrector then lands up to ds tan(turn) from the predictor)
+        const bool small = ds <= kTraceCornerSteps * tp_.min_step;
+        const bool corner = small && turn > kTraceMaxTurn && turn < kTraceMaxCorner;
+        if (off > (small ? 2 * ds : ds)) ok = false, why = format("the corrector landed %.3g from the predictor (step %.3g)", off, ds);
+        else if (turn > kTraceMaxTurn && !corner) ok = false, why = format("the secant turned by %.3g rad", turn);
+        else if (corner) say(format("trace: a corner at nu = %.8f, mu = %.8f: the secant turns by %.3f rad at step %.3g (the discrete curve "
+                                    "is not smooth here)", b.state.nu, b.state.mu, turn, ds));
+      }
+      // at the smallest steps away from a fold (the curve not steep in nu) a natural step instead: a point at
+      // fixed nu a little further on, as a sweep takes it (where the discrete curve is rough: a corner, or
+      // the steady solver settling on a neighbouring branch)
+      if (!ok && ds <= kTraceCornerSteps * tp_.min_step && std::abs(tn) >= kTraceNaturalSlope) {
+        const double nu_n = b.state.nu + (tn > 0 ? 1.0 : -1.0) * kTraceCornerSteps * tp_.min_step;
+        CurvePoint nat;
+        if (!beyond_end(nu_n) && fixed_nu_point(nu_n, b, b, 0.0, nat)) {
+          say(format("trace: a natural step to nu = %.8f, mu = %.8f (", nu_n, nat.state.mu) + why + ")");
+          s = nat.state, r = nat.newton, ok = true;
+        }
       }
       if (!ok) {
         ds *= 0.5;
@@ -197,17 +228,40 @@ class Tracer {
           break;
         }
         e.arclength = b.arclength + dist(e.state, b.state);
+        e.step = ds, e.next_step = ds;
         pts.push_back(e);
         publish();
         out.reached_end = true;
         out.reason = "reached the end";
         break;
       }
+      const int n = r.iterations;
+      if (n <= tp_.newton_target - 2) ds = std::min(tp_.max_step, 2.0 * ds);
+      else if (n <= tp_.newton_target) ds = std::min(tp_.max_step, 1.25 * ds);
+      else if (n > tp_.newton_target + 2) ds = std::max(tp_.min_step, 0.6 * ds);
+      c.next_step = ds;
+      // the stations crossed between b and c: points at fixed nu there, in order along the curve
+      bool moved = false;  // a station solve leaves the problem at its point
+      for (double st : stations_between(b.state.nu, c.state.nu)) {
+        CurvePoint sp;
+        moved = true;
+        const CurvePoint& last = pts.back();
+        if (fixed_nu_point(st, last, c, (st - last.state.nu) / (c.state.nu - last.state.nu), sp)) {
+          sp.station = true, sp.step = ds, sp.next_step = ds;
+          sp.arclength = last.arclength + dist(sp.state, last.state);
+          pts.push_back(sp);
+          publish();
+        } else {
+          say(format("trace: the station at nu = %.8g did not converge; passed by", st));
+        }
+      }
+      if (moved) {  // c's own equilibrium back in the problem
+        pb_.set_nu(c.state.nu);
+        pb_.set_equilibrium(c.w0);
+      }
+      c.arclength = pts.back().arclength + dist(c.state, pts.back().state);
       pts.push_back(c);
       publish();
-      const int n = r.iterations;
-      if (n <= tp_.newton_target - 2) ds = std::min(tp_.max_step, 1.5 * ds);
-      else if (n > tp_.newton_target + 2) ds = std::max(tp_.min_step, 0.7 * ds);
       // a fold: the secant's nu changed sign at the point before this one
       const size_t k = pts.size() - 2;
       if (k >= 1) {

@@ -6,8 +6,8 @@
 //              P, omega, w0 extrapolated along the same secant, the equilibrium settled at (nu, mu)_p;
 //   corrector  the general Hopf system with the point on the line through (nu, mu)_p normal to t_k
 //              (solve_hopf_on_line): t_k . (x - x_p) = 0, the arclength equation;
-// lengths in the scaled plane (nu, mu / mu_scale). The step ds adapts to the corrector's Newton count
-// (newton_target); a corrector that fails, lands farther than ds from the predictor or turns the secant
+// lengths in the scaled plane (nu, mu / mu_scale). The step ds adapts to the corrector's Newton count n
+// (x2 for n <= newton_target - 2, x1.25 up to newton_target, x0.6 above newton_target + 2); a corrector that fails, lands farther than ds from the predictor or turns the secant
 // by more than kTraceMaxTurn is retried with half the step, down to min_step.
 // A fold, where dnu/ds changes sign between two secants, is located by the fixed-mu solves
 // (solve_hopf_on_line with nu free, which is regular there) at the vertex mu of the parabola nu(mu)
@@ -17,23 +17,48 @@
 #include <string>
 #include <vector>
 
+#include "blocks/keys.hpp"
 #include "src/hopf/hopf_solver.hpp"
 
 namespace hopf {
 
 struct TraceParams {
   double step = 0.01;        // the first arclength step (scaled plane)
-  double min_step = 1e-4;    // a step below which the trace gives up
+  double min_step = 1e-5;    // a step below which the trace gives up
   double max_step = 0.05;
-  double mu_scale = 1.0;     // mu's unit in the arclength (nu's is 1)
-  int newton_target = 6;     // the corrector's Newton steps aimed at: grow the step below it, cut it above
+  double mu_scale = 10.0;    // mu's unit in the arclength (nu's is 1): Ubar(Mach) rises by O(10) per Mach in the transonic range
+  int newton_target = 7;     // the corrector's Newton steps aimed at: grow the step at or below it, cut it above
   int max_points = 400;
   double fold_tolerance = 1e-8;  // the fold's vertex mu, relative to mu_scale, between two solves
   int max_fold_solves = 16;
+  bool settle = true;        // the predictor's equilibrium re-converged by the problem's own solver (settle)
+  // nu values where a point at fixed nu is solved whenever a step crosses one (hopf trace: the case's
+  // sweep.mach, so the trace can be compared with the sweep there); the continuation goes on through them
+  std::vector<double> stations;
 };
+
+template <class V>
+void visit_keys(TraceParams& p, V& v) {  // [trace]
+  v.real("step", p.step, "the first arclength step in the (Mach, Ubar / trace.ubar_scale) plane", positive(), kNoFingerprint);
+  v.real("min_step", p.min_step, "the trace gives up below this step", positive(), kNoFingerprint);
+  v.real("max_step", p.max_step, "the largest arclength step", positive(), kNoFingerprint);
+  v.real("ubar_scale", p.mu_scale, "Ubar's unit in the arclength (Mach's is 1)", positive(), kNoFingerprint);
+  v.integer("newton_target", p.newton_target, "corrector Newton steps aimed at: the step grows below, shrinks above", at_least(2), kNoFingerprint);
+  v.integer("max_points", p.max_points, "points at most", at_least(2), kNoFingerprint);
+  v.real("fold_tolerance", p.fold_tolerance, "a fold is located when its Ubar moves by less than this (relative to ubar_scale)", positive(), kNoFingerprint);
+  v.integer("max_fold_solves", p.max_fold_solves, "fixed-Ubar Hopf solves at most to locate one fold", at_least(1), kNoFingerprint);
+}
 
 // The most the secant may turn from one step to the next (radians): a sharper turn is a step too long.
 constexpr double kTraceMaxTurn = 0.5;
+// Below this many times min_step a turn up to pi / 2 is accepted as a corner of the curve (a discretised
+// flow's curve need not be smooth: coarse grid, light case, M 0.861, a turn of 0.75 rad persisting down to
+// steps of 2e-5).
+constexpr double kTraceCornerSteps = 16;
+constexpr double kTraceMaxCorner = 1.1;  // radians (the corrector's offset then up to 2 ds)
+// Where the arclength step fails at the smallest steps and the secant's nu part is at least this (no fold
+// near), a natural step: the point at fixed nu kTraceCornerSteps min_step further on.
+constexpr double kTraceNaturalSlope = 0.3;
 
 struct CurvePoint {
   HopfState state;  // nu, mu, omega and the eigenvector (A layout)
@@ -41,6 +66,8 @@ struct CurvePoint {
   HopfResult newton;
   double arclength = 0;  // from the first point, scaled plane
   double step = 0;       // the step ds that predicted it (0: a start or a fixed-nu point)
+  double next_step = 0;  // the step the next prediction takes (after the step control); 0: trace.step
+  bool station = false;  // solved at one of TraceParams::stations
 };
 
 struct CurveFold {
