@@ -42,6 +42,9 @@ add_test(NAME sweep_restart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_
 set_tests_properties(sweep_restart PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=${MPIEXEC_EXE}" TIMEOUT 900)
 add_test(NAME bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input.sh $<TARGET_FILE:hopf> ${PROJECT_SOURCE_DIR})
 set_tests_properties(bad_input PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=${MPIEXEC_EXE}" TIMEOUT 1200)
+# hopf trace: the continuation in (Mach, Ubar) against the sweep, restart, ranks, bad input.
+add_test(NAME trace COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_trace.sh $<TARGET_FILE:hopf> ${PROJECT_SOURCE_DIR})
+set_tests_properties(trace PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=${MPIEXEC_EXE}" TIMEOUT 600)
 # Damping diagrams (hopf vg): the crossing at the Hopf point, damping and frequency against time marching.
 add_test(NAME vg COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_vg.sh $<TARGET_FILE:hopf> ${PROJECT_SOURCE_DIR})
 set_tests_properties(vg PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=${MPIEXEC_EXE}" TIMEOUT 900)

@@ -249,8 +249,7 @@ class Tracer {
         if (fixed_nu_point(st, last, c, (st - last.state.nu) / (c.state.nu - last.state.nu), sp)) {
           sp.station = true, sp.step = ds, sp.next_step = ds;
           sp.arclength = last.arclength + dist(sp.state, last.state);
-          pts.push_back(sp);
-          publish();
+          pts.push_back(sp);  // published with c: a restart goes on from c, as the run itself does
         } else {
           say(format("trace: the station at nu = %.8g did not converge; passed by", st));
         }
