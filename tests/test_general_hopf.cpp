@@ -181,9 +181,9 @@ TEST(GeneralHopf, MachDerivativesMatchSteadyStatesAndRebuiltProducts) {
   VectorXd RM, Adw;
   eq.apply_Rnu(1.6, RM);
   eq.apply_A(1.6, dw, Adw);
-  const double err = max_norm(comm, Adw + RM) / max_norm(comm, RM);
-  if (comm.root()) std::printf("A dw0/dM + R_M: %.3e relative to |R_M| = %.4e (max norm)\n", err, max_norm(comm, RM));
-  EXPECT_GT(max_norm(comm, RM), 1e-2);
+  const double nRM = max_norm(comm, RM), err = max_norm(comm, Adw + RM) / nRM;
+  if (comm.root()) std::printf("A dw0/dM + R_M: %.3e relative to |R_M| = %.4e (max norm)\n", err, nRM);
+  EXPECT_GT(nRM, 1e-2);
   EXPECT_LT(err, 1e-3);
   // A_M x along a direction with fluid and structure parts
   VectorXd v = VectorXd::Zero(w0.size());
@@ -196,8 +196,8 @@ TEST(GeneralHopf, MachDerivativesMatchSteadyStatesAndRebuiltProducts) {
   eq.set_nu(0.7 - e), eq.set_equilibrium(w0), eq.apply_A(1.6, v, ym);
   eq.set_nu(0.7), eq.set_equilibrium(w0);
   const VectorXd fd = (yp - ym) / (2 * e);
-  const double err2 = max_norm(comm, AM - fd) / max_norm(comm, fd);
+  const double nfd = max_norm(comm, fd), err2 = max_norm(comm, AM - fd) / nfd;
   if (comm.root()) std::printf("A_M x: %.3e relative (max norm) against the differences of rebuilt exact products\n", err2);
-  EXPECT_GT(max_norm(comm, fd), 1e-2);
+  EXPECT_GT(nfd, 1e-2);
   EXPECT_LT(err2, 1e-4);
 }
