@@ -78,6 +78,11 @@ try:
     raise SystemExit("ubar '1:2' accepted")
 except hopf.Error as e:
     assert "LO:HI:N" in str(e), e
+t = hopf.trace("$case", 0.5, 0.6, level="vcoarse")  # arclength continuation: its station equals the sweep there
+sw = hopf.sweep("$case", level="vcoarse", mach=[0.5, 0.55])
+assert t["reached_end"] and list(t["mach"][t["station"]]) == [0.55] and t["mach"][-1] == 0.6, t
+assert abs(t["ubar"][t["station"]][0] / sw["ubar"][1] - 1) < 1e-8, (t["ubar"], sw["ubar"])
+assert np.all(np.diff(t["arclength"]) > 0) and t["folds"] == [], t["arclength"]
 print("api ok")
 PY
 finish

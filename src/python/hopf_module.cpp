@@ -265,6 +265,33 @@ py::dict sweep(const std::string& path, std::optional<std::string> level, py::ob
                   py::arg("converged") = py::module_::import("numpy").attr("array")(converged, "bool"), py::arg("points") = list);
 }
 
+py::dict trace(const std::string& path, double mach_from, double mach_to, std::optional<std::string> level,
+               std::optional<double> alpha, bool progress) {
+  Overrides o;
+  o.level = level, o.alpha_deg = alpha;
+  const Case c = load(path, o);
+  check_value("mach_from", mach_from, open(0.0, 1.0, "must be a Mach number in (0, 1)"));
+  check_value("mach_to", mach_to, open(0.0, 1.0, "must be a Mach number in (0, 1)"));
+  if (mach_from == mach_to) throw Error("mach_from and mach_to are both " + std::to_string(mach_to) + ": nothing to trace");
+  const Comm comm;
+  TraceParams tp = c.trace;
+  tp.stations = c.sweep.mach;
+  const FlutterTrace t = run_trace(model_params(c), tp, mach_from, mach_to, make_layout(case_grid(c), comm, c.partition), comm,
+                                   {}, {}, progress);
+  std::vector<double> M, U, W, S;
+  std::vector<bool> station;
+  for (const SweepPoint& p : t.points)
+    M.push_back(p.mach), U.push_back(p.ubar), W.push_back(p.omega), S.push_back(p.arclength), station.push_back(p.trace_station);
+  py::list folds;
+  for (const CurveFold& f : t.folds)
+    folds.append(py::dict(py::arg("mach") = f.nu, py::arg("ubar") = f.mu, py::arg("omega") = f.omega,
+                          py::arg("located") = f.located, py::arg("turns_back") = f.maximum, py::arg("solves") = f.solves));
+  return py::dict(py::arg("level") = c.level, py::arg("mach") = array(M), py::arg("ubar") = array(U), py::arg("omega") = array(W),
+                  py::arg("arclength") = array(S), py::arg("station") = py::module_::import("numpy").attr("array")(station, "bool"),
+                  py::arg("folds") = folds, py::arg("reached_end") = t.reached_end, py::arg("reason") = t.reason,
+                  py::arg("wall_s") = t.wall_s);
+}
+
 py::dict march(const std::string& path, double ubar, std::optional<std::string> level, std::optional<double> mach,
                std::optional<double> alpha, std::optional<int> cycles, std::optional<double> dt, bool progress) {
   Overrides o;
@@ -328,6 +355,9 @@ PYBIND11_MODULE(hopf, mod) {
   mod.def("sweep", &sweep, "the flutter boundary over a Mach list (a list or '0.5:0.95:0.05'; default the case's)",
           py::arg("case"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("alpha") = py::none(),
           py::arg("lyapunov") = false);
+  mod.def("trace", &trace, "the flutter boundary followed by arclength in (Mach, Ubar) from mach_from to mach_to: points in "
+          "trace order (station: at a sweep.mach number), folds", py::arg("case"), py::arg("mach_from"), py::arg("mach_to"),
+          py::arg("level") = py::none(), py::arg("alpha") = py::none(), py::arg("progress") = false);
   mod.def("march", &march, "a coupled time-marching response at Ubar: growth rate, frequency, histories", py::arg("case"),
           py::arg("ubar"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("alpha") = py::none(),
           py::arg("cycles") = py::none(),
