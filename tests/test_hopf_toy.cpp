@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "src/hopf/hopf_solver.hpp"
+#include "tests/toy_chain.hpp"
 
 using namespace hopf;
 
@@ -20,28 +21,13 @@ const int kCells = 256;
 class Toy : public HopfProblem {
  public:
   Toy(const Comm& comm, double coupling, double mismatch) : comm_(comm) {
-    // this rank's cells of the chain: global ids [first, first + n); each couples to its neighbours
-    // on the same rank (block Jacobi across ranks, as the grid's BILU(0) is)
-    const int first = kCells * comm.rank() / comm.size(), n = kCells * (comm.rank() + 1) / comm.size() - first;
-    std::vector<std::vector<std::pair<size_t, int>>> cols(n);
-    std::vector<size_t> slot(n);
-    for (int c = 0; c < n; ++c) {
-      slot[c] = size_t(c);
-      for (int d : {c - 1, c, c + 1})
-        if (d >= 0 && d < n) cols[c].push_back({size_t(d), d});
-    }
-    Abar_ = make_pattern<4>(cols, slot);
+    int first = 0;
+    Abar_ = toy_chain(comm, kCells, &first);  // tests/toy_chain.hpp
     A_ = Abar_;
-    // a damped, nonsymmetric fluid: -2 I on the diagonal, -0.1 / +0.05 I to the neighbours; the
-    // "exact" A differs from Abar by `mismatch` on the off-diagonal blocks
-    for (int r = 0; r < Abar_.rows; ++r)
-      for (int k = Abar_.row_ptr[r]; k < Abar_.row_ptr[r + 1]; ++k) {
-        const bool d = k == Abar_.diag[r];
-        const double off = Abar_.col_local[k] > r ? -0.1 : 0.05;
-        Abar_.val[k] = (d ? -2.0 : off) * BlockMatrix<4>::Block::Identity();
-        A_.val[k] = Abar_.val[k];
-        if (!d) A_.val[k](0, 1) += mismatch;
-      }
+    // the "exact" A differs from Abar by `mismatch` on the off-diagonal blocks
+    for (int r = 0; r < A_.rows; ++r)
+      for (int k = A_.row_ptr[r]; k < A_.row_ptr[r + 1]; ++k)
+        if (k != A_.diag[r]) A_.val[k](0, 1) += mismatch;
     const int nf = fluid_size();
     fs_.assign(2, VectorXd::Zero(nf));
     sf_.assign(2, VectorXd::Zero(nf));

@@ -14,6 +14,7 @@
 #include <cstdio>
 
 #include "src/hopf/continuation.hpp"
+#include "tests/toy_chain.hpp"
 
 using namespace hopf;
 
@@ -27,22 +28,11 @@ double dF(double mu) { return 3 * std::pow(mu - 2, 2) - 0.75; }
 class FoldToy : public EquilibriumProblem {
  public:
   explicit FoldToy(const Comm& comm) : comm_(comm) {
-    first_ = kCells * comm.rank() / comm.size();
-    const int n = kCells * (comm.rank() + 1) / comm.size() - first_;
-    std::vector<std::vector<std::pair<size_t, int>>> cols(n);
-    std::vector<size_t> slot(n);
-    for (int c = 0; c < n; ++c) {
-      slot[c] = size_t(c);
-      for (int d : {c - 1, c, c + 1})
-        if (d >= 0 && d < n) cols[c].push_back({size_t(d), d});
-    }
-    A_ = make_pattern<4>(cols, slot);
-    for (int r = 0; r < A_.rows; ++r)
-      for (int k = A_.row_ptr[r]; k < A_.row_ptr[r + 1]; ++k) {
-        const bool d = k == A_.diag[r];
-        A_.val[k] = (d ? -2.0 : A_.col_local[k] > r ? -0.1 : 0.05) * BlockMatrix<4>::Block::Identity();
-        if (!d && z_here() && (r == 0 || A_.col_local[k] == 0)) A_.val[k].row(0).setZero(), A_.val[k].col(0).setZero();
-      }
+    A_ = toy_chain(comm, kCells, &first_);  // tests/toy_chain.hpp
+    if (z_here())  // z couples to no other cell: its row and column off the diagonal are zero
+      for (int r = 0; r < A_.rows; ++r)
+        for (int k = A_.row_ptr[r]; k < A_.row_ptr[r + 1]; ++k)
+          if (k != A_.diag[r] && (r == 0 || A_.col_local[k] == 0)) A_.val[k].row(0).setZero(), A_.val[k].col(0).setZero();
     const int nf = fluid_size();
     fs_.assign(2, VectorXd::Zero(nf));
     sf_.assign(2, VectorXd::Zero(nf));

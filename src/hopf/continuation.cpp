@@ -33,20 +33,29 @@ class Tracer {
   }
   double dist(const HopfState& a, const HopfState& b) const { return std::hypot(a.nu - b.nu, (a.mu - b.mu) / tp_.mu_scale); }
 
-  // The problem at (nu, mu) with the equilibrium w0 settled there (false where the settle fails twice:
-  // from w0 and from `fallback`).
-  bool place(double nu, double mu, const VectorXd& w0, const VectorXd& fallback) {
+  // The Hopf point on `line` from s, the problem at nu: first with the equilibrium w0 as given (Newton then
+  // keeps to its branch: the steady solver can settle a transonic flow on a neighbouring one), then, where
+  // that fails and trace.settle, with w0 (or `fallback`) settled at s.mu by the problem's own solver.
+  bool solve_at(HopfState& s, const ParameterLine& line, double nu, const VectorXd& w0, const VectorXd& fallback, HopfResult& r) {
+    const HopfState s0 = s;
     pb_.set_nu(nu);
     pb_.set_equilibrium(w0);
-    if (!tp_.settle) return true;
-    if (pb_.settle(mu)) return true;
-    pb_.set_equilibrium(fallback);
-    return pb_.settle(mu);
+    HopfParams quick = hp_;  // the first try gives up early
+    quick.max_iterations = std::min(hp_.max_iterations, 3 * tp_.newton_target);
+    if (correct(s, line, r, quick)) return true;
+    if (!tp_.settle) return false;
+    s = s0;
+    pb_.set_equilibrium(w0);
+    if (!pb_.settle(s.mu)) {
+      pb_.set_equilibrium(fallback);
+      if (!pb_.settle(s.mu)) return false;
+    }
+    return correct(s, line, r, hp_);
   }
 
   // The Hopf point on `line` from state s (the problem already placed there); converged with omega > 0.
-  bool correct(HopfState& s, const ParameterLine& line, HopfResult& r) {
-    r = solve_hopf_on_line(pb_, s, line, hp_);
+  bool correct(HopfState& s, const ParameterLine& line, HopfResult& r, const HopfParams& hp) {
+    r = solve_hopf_on_line(pb_, s, line, hp);
     return r.converged && s.omega > 0 && s.mu > 0;
   }
 
@@ -58,9 +67,8 @@ class Tracer {
     s.mu += f * (b.state.mu - a.state.mu);
     s.nu = nu;
     const VectorXd w0 = a.w0 + f * (b.w0 - a.w0);
-    if (!place(nu, s.mu, w0, a.w0)) return false;
     HopfResult r;
-    if (!correct(s, ParameterLine{nu, s.mu, 0.0, 1.0}, r)) return false;
+    if (!solve_at(s, ParameterLine{nu, s.mu, 0.0, 1.0}, nu, w0, a.w0, r)) return false;
     out.state = s, out.w0 = pb_.equilibrium(), out.newton = r;
     return true;
   }
@@ -100,11 +108,18 @@ class Tracer {
       CurvePoint c = three[near];
       c.state.nu = nu_v, c.state.mu = v;
       HopfResult r;
-      if (!place(nu_v, v, three[near].w0, three[near].w0) || !correct(c.state, ParameterLine{nu_v, v, 1.0, 0.0}, r)) {
+      if (!solve_at(c.state, ParameterLine{nu_v, v, 1.0, 0.0}, nu_v, three[near].w0, three[near].w0, r)) {
         f.reason = format("the fixed-Ubar solve at mu = %.10g did not converge", v) + (r.reason.empty() ? "" : ": " + r.reason);
         break;
       }
       ++f.solves;
+      // a solve far off the parabola's vertex has left the curve (another branch at this Ubar)
+      const double spread = std::max({nu[0], nu[1], nu[2]}) - std::min({nu[0], nu[1], nu[2]});
+      if (std::abs(c.state.nu - nu_v) > 2 * spread + 1e-12) {
+        f.reason = format("the fixed-Ubar solve at mu = %.10g landed at nu = %.10g, off the curve (the parabola's %.10g)", v,
+                          c.state.nu, nu_v);
+        break;
+      }
       c.w0 = pb_.equilibrium(), c.newton = r;
       f.nu = c.state.nu, f.mu = c.state.mu, f.omega = c.state.omega;
       say(format("trace: fold solve %.0f at mu = %.12f: nu = %.12f (omega %.8f)", double(f.solves), v, c.state.nu, c.state.omega));
@@ -175,13 +190,9 @@ class Tracer {
       s.omega += f * (b.state.omega - a.state.omega);
       const HopfState predicted = s;
       HopfResult r;
-      bool ok = place(s.nu, s.mu, VectorXd(b.w0 + f * (b.w0 - a.w0)), b.w0);
-      std::string why = ok ? "" : "the equilibrium at the predictor did not settle";
       // corrector: on the line through the predictor normal to the secant (scaled plane)
-      if (ok) {
-        ok = correct(s, ParameterLine{s.nu, s.mu, -tm, tn * tp_.mu_scale}, r);
-        if (!ok) why = "the corrector did not converge (" + r.reason + ")";
-      }
+      bool ok = solve_at(s, ParameterLine{s.nu, s.mu, -tm, tn * tp_.mu_scale}, s.nu, VectorXd(b.w0 + f * (b.w0 - a.w0)), b.w0, r);
+      std::string why = ok ? "" : "the corrector did not converge (" + r.reason + ")";
       if (ok) {
         const double off = dist(s, predicted), e = dist(s, b.state);
         const double turn = std::acos(std::clamp(((s.nu - b.state.nu) * tn + (s.mu - b.state.mu) / tp_.mu_scale * tm) / e, -1.0, 1.0));

@@ -3,12 +3,15 @@
 // Ubar(Mach) with Mach = nu, Ubar = mu) by pseudo-arclength continuation, so that a curve turning back
 // on itself (several flutter speeds at one Mach number) is followed rather than jumped:
 //   predictor  (nu, mu)_p = x_k + ds t_k,   t_k = (x_k - x_{k-1}) / |x_k - x_{k-1}|  (the secant),
-//              P, omega, w0 extrapolated along the same secant, the equilibrium settled at (nu, mu)_p;
+//              P, omega, w0 extrapolated along the same secant;
 //   corrector  the general Hopf system with the point on the line through (nu, mu)_p normal to t_k
-//              (solve_hopf_on_line): t_k . (x - x_p) = 0, the arclength equation;
+//              (solve_hopf_on_line): t_k . (x - x_p) = 0, the arclength equation; first from the extrapolated
+//              equilibrium (Newton keeps to its branch), where that fails from it settled by the problem's
+//              own solver (EquilibriumProblem::settle: robust, but it may land on a neighbouring branch);
 // lengths in the scaled plane (nu, mu / mu_scale). The step ds adapts to the corrector's Newton count n
-// (x2 for n <= newton_target - 2, x1.25 up to newton_target, x0.6 above newton_target + 2); a corrector that fails, lands farther than ds from the predictor or turns the secant
-// by more than kTraceMaxTurn is retried with half the step, down to min_step.
+// (x2 for n <= newton_target - 2, x1.25 up to newton_target, x0.6 above newton_target + 2); a corrector
+// that fails, lands farther than ds from the predictor or turns the secant by more than kTraceMaxTurn is
+// retried with half the step, down to min_step (corners and natural steps: kTraceCornerSteps).
 // A fold, where dnu/ds changes sign between two secants, is located by the fixed-mu solves
 // (solve_hopf_on_line with nu free, which is regular there) at the vertex mu of the parabola nu(mu)
 // through the three points nearest it, the farthest replaced by each new one, until the vertex moves
@@ -31,7 +34,7 @@ struct TraceParams {
   int max_points = 400;
   double fold_tolerance = 1e-8;  // the fold's vertex mu, relative to mu_scale, between two solves
   int max_fold_solves = 16;
-  bool settle = true;        // the predictor's equilibrium re-converged by the problem's own solver (settle)
+  bool settle = true;        // where Newton fails from the extrapolated equilibrium: again from it settled (settle)
   // nu values where a point at fixed nu is solved whenever a step crosses one (hopf trace: the case's
   // sweep.mach, so the trace can be compared with the sweep there); the continuation goes on through them
   std::vector<double> stations;
