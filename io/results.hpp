@@ -24,9 +24,9 @@ struct SweepInfo {
   // hopf trace: the points stay in trace order (the curve may turn back in Mach), boundary.csv gains the
   // arclength, the plot and summary.json the folds; DIR/folds.csv is written beside them
   bool trace = false;
-  std::vector<CurveFold> folds;
+  std::vector<CurveFold> folds{};
   bool reached_end = false;
-  std::string reason;
+  std::string reason{};
 };
 void write_boundary(const std::string& dir, const std::vector<SweepPoint>& points, const SweepInfo& info);
 

@@ -150,11 +150,11 @@ class Tracer {
     return out;
   }
 
-  TraceResult run(std::vector<CurvePoint> pts, double nu_end) {
+  TraceResult run(std::vector<CurvePoint> pts, double nu_end, double nu_begin) {
     TraceResult out;
     if (pts.empty()) throw std::invalid_argument("trace_hopf_curve: no start point");
     if (!pb_.has_nu()) throw std::invalid_argument("trace_hopf_curve: the problem has no second parameter");
-    const double nu_first = pts.front().state.nu;
+    const double nu_first = std::isfinite(nu_begin) ? nu_begin : pts.front().state.nu;
     const double dir = nu_end >= nu_first ? 1.0 : -1.0;
     auto beyond_end = [&](double nu) { return (nu - nu_end) * dir > -1e-12; };
     auto publish = [&] {
@@ -163,7 +163,7 @@ class Tracer {
     double ds = pts.back().next_step > 0 ? pts.back().next_step : tp_.step;  // a restart goes on with its step
     if (pts.size() == 1 && !beyond_end(pts[0].state.nu)) {  // the second point: a fixed-nu step towards nu_end
       CurvePoint b;
-      const double nu1 = dir > 0 ? std::min(nu_first + ds, nu_end) : std::max(nu_first - ds, nu_end);
+      const double nu0 = pts[0].state.nu, nu1 = dir > 0 ? std::min(nu0 + ds, nu_end) : std::max(nu0 - ds, nu_end);
       if (!fixed_nu_point(nu1, pts[0], pts[0], 0.0, b)) {
         out.reason = format("the second point, at fixed nu = %.8g, did not converge", nu1);
         out.points = pts;
@@ -309,9 +309,9 @@ class Tracer {
 }  // namespace
 
 TraceResult trace_hopf_curve(EquilibriumProblem& pb, std::vector<CurvePoint> start, double nu_end, const HopfParams& hp,
-                             const TraceParams& tp, const TraceEvents& ev) {
+                             const TraceParams& tp, const TraceEvents& ev, double nu_begin) {
   Tracer t(pb, hp, tp, ev);
-  return t.run(std::move(start), nu_end);
+  return t.run(std::move(start), nu_end, nu_begin);
 }
 
 }  // namespace hopf

@@ -16,6 +16,7 @@
 // (solve_hopf_on_line with nu free, which is regular there) at the vertex mu of the parabola nu(mu)
 // through the three points nearest it, the farthest replaced by each new one, until the vertex moves
 // by less than fold_tolerance (relative to mu_scale).
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -99,10 +100,10 @@ struct TraceResult {
 // From the converged points `start` (one or more, in trace order; the problem at the last one's nu and
 // equilibrium), on towards nu_end; with one start point the second is a fixed-nu point one step towards
 // nu_end. The trace stops at nu_end (its last point solved there at fixed nu), when it leaves the range
-// back past the first point's nu, after max_points, or when the step falls below min_step. The problem is
-// left at the last point. Collective.
+// back past nu_begin (NaN: the first start point's nu; a restart passes the whole trace's), after
+// max_points, or when the step falls below min_step. The problem is left at the last point. Collective.
 TraceResult trace_hopf_curve(EquilibriumProblem& pb, std::vector<CurvePoint> start, double nu_end, const HopfParams& hp,
-                             const TraceParams& tp, const TraceEvents& ev = {});
+                             const TraceParams& tp, const TraceEvents& ev = {}, double nu_begin = NAN);
 
 // The parabola nu = a + b mu + c mu^2 through three points: its vertex mu (the fold's estimate); NaN
 // where the points are collinear.
