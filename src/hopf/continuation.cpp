@@ -217,6 +217,18 @@ class Tracer {
           s = nat.state, r = nat.newton, ok = true;
         }
       }
+      // the last resort before giving up, whatever the slope: the natural step in nu's direction of travel, kept
+      // where it lands within kTraceCornerReach of b (a V-shaped corner: the boundary falls steeply to a minimum
+      // and rises steeply from it at the same Mach, coarse light M 0.897767; no point lies beyond a fold)
+      if (!ok && 0.5 * ds < tp_.min_step && tn != 0) {
+        const double nu_n = b.state.nu + (tn > 0 ? 1.0 : -1.0) * kTraceCornerSteps * tp_.min_step;
+        CurvePoint nat;
+        if (!beyond_end(nu_n) && fixed_nu_point(nu_n, b, b, 0.0, nat) && dist(nat.state, b.state) <= kTraceCornerReach) {
+          say(format("trace: a V-shaped corner at nu = %.8f, mu = %.8f: a natural step to nu = %.8f, mu = %.8f (", b.state.nu,
+                     b.state.mu, nu_n, nat.state.mu) + why + ")");
+          s = nat.state, r = nat.newton, ok = true;
+        }
+      }
       if (!ok) {
         ds *= 0.5;
         if (ds < tp_.min_step) {

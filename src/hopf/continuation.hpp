@@ -63,6 +63,9 @@ constexpr double kTraceMaxCorner = 1.1;  // radians (the corrector's offset then
 // Where the arclength step fails at the smallest steps and the secant's nu part is at least this (no fold
 // near), a natural step: the point at fixed nu kTraceCornerSteps min_step further on.
 constexpr double kTraceNaturalSlope = 0.3;
+// Before giving up (the step below 2 min_step) the natural step is tried whatever the slope, and kept
+// where it lands within this (scaled) distance: a V-shaped corner.
+constexpr double kTraceCornerReach = 0.01;
 
 struct CurvePoint {
   HopfState state;  // nu, mu, omega and the eigenvector (A layout)
