@@ -163,7 +163,9 @@ class Tracer {
     double ds = pts.back().next_step > 0 ? pts.back().next_step : tp_.step;  // a restart goes on with its step
     if (pts.size() == 1 && !beyond_end(pts[0].state.nu)) {  // the second point: a fixed-nu step towards nu_end
       CurvePoint b;
-      const double nu0 = pts[0].state.nu, nu1 = dir > 0 ? std::min(nu0 + ds, nu_end) : std::max(nu0 - ds, nu_end);
+      // (at most a tenth of the range: a fixed-nu step jumps whatever the curve does in between)
+      const double nu0 = pts[0].state.nu, h = std::min(ds, 0.1 * std::abs(nu_end - nu0));
+      const double nu1 = dir > 0 ? std::min(nu0 + h, nu_end) : std::max(nu0 - h, nu_end);
       if (!fixed_nu_point(nu1, pts[0], pts[0], 0.0, b)) {
         out.reason = format("the second point, at fixed nu = %.8g, did not converge", nu1);
         out.points = pts;

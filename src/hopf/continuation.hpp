@@ -101,8 +101,8 @@ struct TraceResult {
 };
 
 // From the converged points `start` (one or more, in trace order; the problem at the last one's nu and
-// equilibrium), on towards nu_end; with one start point the second is a fixed-nu point one step towards
-// nu_end. The trace stops at nu_end (its last point solved there at fixed nu), when it leaves the range
+// equilibrium), on towards nu_end; with one start point the second is a fixed-nu point one step (at most a
+// tenth of the range) towards nu_end. The trace stops at nu_end (its last point solved there at fixed nu), when it leaves the range
 // back past nu_begin (NaN: the first start point's nu; a restart passes the whole trace's), after
 // max_points, or when the step falls below min_step. The problem is left at the last point. Collective.
 TraceResult trace_hopf_curve(EquilibriumProblem& pb, std::vector<CurvePoint> start, double nu_end, const HopfParams& hp,
