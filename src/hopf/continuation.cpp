@@ -4,13 +4,25 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 namespace hopf {
 
-double parabola_vertex(const double mu[3], const double nu[3]) {
-  // nu = nu0 + f01 (mu - mu0) + f012 (mu - mu0)(mu - mu1): dnu/dmu = 0 at (mu0 + mu1) / 2 - f01 / (2 f012)
+namespace {
+// The divided differences of the parabola through three points: nu = nu0 + f01 (mu - mu0) + f012 (mu - mu0)(mu - mu1).
+std::pair<double, double> divided_differences(const double mu[3], const double nu[3]) {
   const double f01 = (nu[1] - nu[0]) / (mu[1] - mu[0]), f12 = (nu[2] - nu[1]) / (mu[2] - mu[1]);
-  const double f012 = (f12 - f01) / (mu[2] - mu[0]);
+  return {f01, (f12 - f01) / (mu[2] - mu[0])};
+}
+double parabola_at(const double mu[3], const double nu[3], double x) {
+  const auto [f01, f012] = divided_differences(mu, nu);
+  return nu[0] + f01 * (x - mu[0]) + f012 * (x - mu[0]) * (x - mu[1]);
+}
+}  // namespace
+
+double parabola_vertex(const double mu[3], const double nu[3]) {
+  // dnu/dmu = 0 at (mu0 + mu1) / 2 - f01 / (2 f012)
+  const auto [f01, f012] = divided_differences(mu, nu);
   if (!(std::abs(f012) > 0) || !std::isfinite(f012)) return NAN;
   return 0.5 * (mu[0] + mu[1]) - f01 / (2 * f012);
 }
@@ -100,8 +112,7 @@ class Tracer {
         }
       }
       // the parabola's nu at v, the start from the point nearest v in mu
-      const double f01 = (nu[1] - nu[0]) / (mu[1] - mu[0]), f12 = (nu[2] - nu[1]) / (mu[2] - mu[1]);
-      const double nu_v = nu[0] + f01 * (v - mu[0]) + (f12 - f01) / (mu[2] - mu[0]) * (v - mu[0]) * (v - mu[1]);
+      const double nu_v = parabola_at(mu, nu, v);
       int near = 0;
       for (int i = 1; i < 3; ++i)
         if (std::abs(mu[i] - v) < std::abs(mu[near] - v)) near = i;
@@ -208,26 +219,21 @@ class Tracer {
         else if (corner) say(format("trace: a corner at nu = %.8f, mu = %.8f: the secant turns by %.3f rad at step %.3g (the discrete curve "
                                     "is not smooth here)", b.state.nu, b.state.mu, turn, ds));
       }
-      // at the smallest steps away from a fold (the curve not steep in nu) a natural step instead: a point at
-      // fixed nu a little further on, as a sweep takes it (where the discrete curve is rough: a corner, or
-      // the steady solver settling on a neighbouring branch)
-      if (!ok && ds <= kTraceCornerSteps * tp_.min_step && std::abs(tn) >= kTraceNaturalSlope) {
+      // at the smallest steps a natural step instead: the point at fixed nu a little further on, as a sweep
+      // takes it. Away from a fold (the curve not steep in nu) it is kept (the discrete curve rough: a corner,
+      // or the steady solver settling on a neighbouring branch); as the last resort before giving up, whatever
+      // the slope, it is kept where it lands within kTraceCornerReach of b (a V-shaped corner: the boundary
+      // falls steeply to a minimum and rises steeply from it at the same Mach, coarse light M 0.897767; no
+      // point lies beyond a fold). One solve either way.
+      const bool gentle = std::abs(tn) >= kTraceNaturalSlope, last_resort = 0.5 * ds < tp_.min_step && tn != 0;
+      if (!ok && ds <= kTraceCornerSteps * tp_.min_step && (gentle || last_resort)) {
         const double nu_n = b.state.nu + (tn > 0 ? 1.0 : -1.0) * kTraceCornerSteps * tp_.min_step;
         CurvePoint nat;
-        if (!beyond_end(nu_n) && fixed_nu_point(nu_n, b, b, 0.0, nat)) {
-          say(format("trace: a natural step to nu = %.8f, mu = %.8f (", nu_n, nat.state.mu) + why + ")");
-          s = nat.state, r = nat.newton, ok = true;
-        }
-      }
-      // the last resort before giving up, whatever the slope: the natural step in nu's direction of travel, kept
-      // where it lands within kTraceCornerReach of b (a V-shaped corner: the boundary falls steeply to a minimum
-      // and rises steeply from it at the same Mach, coarse light M 0.897767; no point lies beyond a fold)
-      if (!ok && 0.5 * ds < tp_.min_step && tn != 0) {
-        const double nu_n = b.state.nu + (tn > 0 ? 1.0 : -1.0) * kTraceCornerSteps * tp_.min_step;
-        CurvePoint nat;
-        if (!beyond_end(nu_n) && fixed_nu_point(nu_n, b, b, 0.0, nat) && dist(nat.state, b.state) <= kTraceCornerReach) {
-          say(format("trace: a V-shaped corner at nu = %.8f, mu = %.8f: a natural step to nu = %.8f, mu = %.8f (", b.state.nu,
-                     b.state.mu, nu_n, nat.state.mu) + why + ")");
+        if (!beyond_end(nu_n) && fixed_nu_point(nu_n, b, b, 0.0, nat) &&
+            (gentle || dist(nat.state, b.state) <= kTraceCornerReach)) {
+          say(format(gentle ? "trace: a natural step at nu = %.8f, mu = %.8f to nu = %.8f, mu = %.8f ("
+                            : "trace: a V-shaped corner at nu = %.8f, mu = %.8f: a natural step to nu = %.8f, mu = %.8f (",
+                     b.state.nu, b.state.mu, nu_n, nat.state.mu) + why + ")");
           s = nat.state, r = nat.newton, ok = true;
         }
       }
