@@ -25,9 +25,14 @@ const double kOmega0 = 0.8;
 double F(double mu) { return std::pow(mu - 2, 3) - 0.75 * (mu - 2); }
 double dF(double mu) { return 3 * std::pow(mu - 2, 2) - 0.75; }
 
+const double kRadius = 0.5;
+// The Hopf curve H(mu, nu) = 0: the S-curve nu = F(mu), or the circle nu^2 + (mu - 2)^2 = kRadius^2 (a
+// closed curve, folds at (-0.5, 2) and (0.5, 2)).
+enum class Shape { S, Circle };
+
 class FoldToy : public EquilibriumProblem {
  public:
-  explicit FoldToy(const Comm& comm) : comm_(comm) {
+  explicit FoldToy(const Comm& comm, Shape shape = Shape::S) : comm_(comm), shape_(shape) {
     A_ = toy_chain(comm, kCells, &first_);  // tests/toy_chain.hpp
     if (z_here())  // z couples to no other cell: its row and column off the diagonal are zero
       for (int r = 0; r < A_.rows; ++r)
@@ -83,12 +88,12 @@ class FoldToy : public EquilibriumProblem {
   }
   void residual(double mu, VectorXd& r) override {
     apply_A(mu, w0_, r);  // the linear part; z's row: -2 z - z^3 + H, the border (z I + omega0 J) y
-    if (z_here()) r[0] = -2 * z0_ - z0_ * z0_ * z0_ + nu_ - F(mu);
+    if (z_here()) r[0] = -2 * z0_ - z0_ * z0_ * z0_ + H(mu);
     if (comm_.root()) r.tail(2) = A_ss(mu) * y0_;
   }
   void apply_Rmu(double mu, VectorXd& y) override {
     y = VectorXd::Zero(a_size());
-    if (z_here()) y[0] = -dF(mu);
+    if (z_here()) y[0] = shape_ == Shape::S ? -dF(mu) : 2 * (mu - 2);
   }
   void second_derivative(double, const VectorXd& x, const VectorXd& y, VectorXd& out) override {
     out = VectorXd::Zero(x.size());
@@ -100,7 +105,7 @@ class FoldToy : public EquilibriumProblem {
   }
   bool settle(double mu) override {  // the exact equilibrium at (mu, nu)
     double z = 0;
-    for (int k = 0; k < 60; ++k) z -= (z * z * z + 2 * z - (nu_ - F(mu))) / (3 * z * z + 2);
+    for (int k = 0; k < 60; ++k) z -= (z * z * z + 2 * z - H(mu)) / (3 * z * z + 2);
     VectorXd w = VectorXd::Zero(a_size());
     if (z_here()) w[0] = z;
     set_equilibrium(w);
@@ -112,12 +117,14 @@ class FoldToy : public EquilibriumProblem {
   void set_nu(double nu) override { nu_ = nu; }
   void apply_Rnu(double, VectorXd& y) override {
     y = VectorXd::Zero(a_size());
-    if (z_here()) y[0] = 1.0;
+    if (z_here()) y[0] = shape_ == Shape::S ? 1.0 : 2 * nu_;
   }
+  double H(double mu) const { return shape_ == Shape::S ? nu_ - F(mu) : nu_ * nu_ + (mu - 2) * (mu - 2) - kRadius * kRadius; }
   int settles = 0;
 
  private:
   Comm comm_;
+  Shape shape_;
   int first_ = 0;
   BlockMatrix<4> A_;
   std::vector<VectorXd> fs_, sf_;
@@ -132,15 +139,15 @@ double mu_on_curve(double nu, double mu) {  // F(mu) = nu by Newton from mu
 }
 
 // The first point: the Hopf point at nu = -1 from a start off it (the eigenvector (i, 1) of the border).
-CurvePoint first_point(FoldToy& pb, const HopfParams& hp) {
+CurvePoint first_point(FoldToy& pb, const HopfParams& hp, double nu = -1.0, double mu = 0.8) {
   CurvePoint c;
-  pb.set_nu(-1.0);
-  pb.settle(0.8);
+  pb.set_nu(nu);
+  pb.settle(mu);
   HopfState& s = c.state;
-  s.nu = -1.0, s.mu = 0.8, s.omega = 0.7;
+  s.nu = nu, s.mu = mu, s.omega = 0.7;
   s.P1 = VectorXd::Zero(pb.a_size()), s.P2 = VectorXd::Zero(pb.a_size());
   if (pb.comm().root()) s.P2[pb.fluid_size()] = 1.0, s.P1[pb.fluid_size() + 1] = -1.0;
-  c.newton = solve_hopf_on_line(pb, s, ParameterLine{-1.0, 0.8, 0.0, 1.0}, hp);
+  c.newton = solve_hopf_on_line(pb, s, ParameterLine{nu, mu, 0.0, 1.0}, hp);
   c.w0 = pb.equilibrium();
   return c;
 }
@@ -211,4 +218,79 @@ TEST(TraceToy, TheTracePassesBothFoldsOfAnSCurveAndLocatesThem) {
     EXPECT_NEAR(f.nu, want_nu[i], 1e-6);
     EXPECT_NEAR(f.omega, kOmega0, 1e-9);
   }
+}
+
+TraceParams circle_params() {
+  TraceParams tp;
+  tp.mu_scale = 1.0;
+  tp.step = 0.05;
+  tp.max_step = 0.1;
+  tp.fold_tolerance = 1e-8;
+  return tp;
+}
+
+TraceEvents printing(const Comm& comm) {
+  TraceEvents ev;
+  ev.say = [&comm](const std::string& s) {
+    if (comm.root()) std::printf("%s\n", s.c_str());
+  };
+  return ev;
+}
+
+// A closed Hopf curve (the circle) inside the range: the trace goes round once, locates both folds, and
+// stops where it locates the first again (a trace that ran on would go round until max_points).
+TEST(TraceToy, TheTraceStopsWhereItComesBackToAFoldOfAClosedCurve) {
+  const Comm comm;
+  FoldToy pb(comm, Shape::Circle);
+  HopfParams hp;
+  hp.residual_drop = 10;
+  CurvePoint c0 = first_point(pb, hp, 0.0, 2.45);
+  ASSERT_TRUE(c0.newton.converged) << c0.newton.reason;
+  EXPECT_NEAR(c0.state.mu, 2.5, 1e-10);
+  const TraceParams tp = circle_params();
+  const TraceResult t = trace_hopf_curve(pb, {c0}, 1.0, hp, tp, printing(comm), -1.0);
+  EXPECT_FALSE(t.reached_end);
+  EXPECT_NE(t.reason.find("came back to fold 1"), std::string::npos) << t.reason;
+  ASSERT_EQ(t.folds.size(), 3u);
+  const double want_nu[3] = {kRadius, -kRadius, kRadius};
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_TRUE(t.folds[i].located) << t.folds[i].reason;
+    EXPECT_NEAR(t.folds[i].nu, want_nu[i], 1e-6);
+    EXPECT_NEAR(t.folds[i].mu, 2.0, 1e-6);
+  }
+  double worst = 0;
+  for (const CurvePoint& p : t.points) {
+    EXPECT_TRUE(p.newton.converged) << p.newton.reason;
+    worst = std::max(worst, std::abs(std::hypot(p.state.nu, p.state.mu - 2) - kRadius));
+  }
+  EXPECT_LT(worst, 1e-10);
+  // once round and on to the first fold again: about 1.25 circumferences
+  const double length = t.points.back().arclength;
+  if (comm.root()) std::printf("%zu points, arclength %.4f, largest distance from the circle %.3e\n", t.points.size(), length, worst);
+  EXPECT_GT(length, 2 * M_PI * kRadius);
+  EXPECT_LT(length, 1.5 * 2 * M_PI * kRadius);
+}
+
+// From a point next to a fold, towards the side where the curve does not go: no Hopf point at the next nu,
+// so the second point is a fixed-mu step; the trace then turns at the fold and leaves the range.
+TEST(TraceToy, ASecondPointPastAFoldIsTakenAtFixedMu) {
+  const Comm comm;
+  FoldToy pb(comm, Shape::Circle);
+  HopfParams hp;
+  hp.residual_drop = 10;
+  const double nu0 = -0.49;
+  CurvePoint c0 = first_point(pb, hp, nu0, 2.1);
+  ASSERT_TRUE(c0.newton.converged) << c0.newton.reason;
+  EXPECT_NEAR(c0.state.mu, 2 + std::sqrt(kRadius * kRadius - nu0 * nu0), 1e-10);
+  const TraceResult t = trace_hopf_curve(pb, {c0}, -1.0, hp, circle_params(), printing(comm));
+  ASSERT_GE(t.points.size(), 3u) << t.reason;
+  EXPECT_LT(t.points[1].state.nu, nu0);  // towards nu_end
+  EXPECT_LT(t.points[1].state.mu, c0.state.mu);
+  EXPECT_NE(t.reason.find("left the range"), std::string::npos) << t.reason;
+  ASSERT_EQ(t.folds.size(), 1u);
+  EXPECT_TRUE(t.folds[0].located) << t.folds[0].reason;
+  EXPECT_FALSE(t.folds[0].maximum);
+  EXPECT_NEAR(t.folds[0].nu, -kRadius, 1e-6);
+  EXPECT_NEAR(t.folds[0].mu, 2.0, 1e-6);
+  for (const CurvePoint& p : t.points) EXPECT_NEAR(std::hypot(p.state.nu, p.state.mu - 2), kRadius, 1e-10);
 }

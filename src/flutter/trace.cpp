@@ -115,7 +115,8 @@ FlutterTrace run_trace(const ModelParams& base, const TraceParams& tp, double ma
     out.wall_s = elapsed();
     if (on_change) on_change(out);
   };
-  const TraceResult r = trace_hopf_curve(eq, start, mach_to, p.hopf, tp, ev, out.points.front().mach);
+  const std::vector<CurveFold> earlier = out.folds;  // a restart's
+  const TraceResult r = trace_hopf_curve(eq, start, mach_to, p.hopf, tp, ev, out.points.front().mach, earlier);
   out.reached_end = r.reached_end;
   out.reason = r.reason;
   out.wall_s = elapsed();

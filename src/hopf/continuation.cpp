@@ -37,8 +37,8 @@ std::string format(const char* fmt, double a, double b = 0, double c = 0, double
 
 class Tracer {
  public:
-  Tracer(EquilibriumProblem& pb, const HopfParams& hp, const TraceParams& tp, const TraceEvents& ev)
-      : pb_(pb), hp_(hp), tp_(tp), ev_(ev) {}
+  Tracer(EquilibriumProblem& pb, const HopfParams& hp, const TraceParams& tp, const TraceEvents& ev, std::vector<CurveFold> earlier)
+      : pb_(pb), hp_(hp), tp_(tp), ev_(ev), folds_(std::move(earlier)) {}
 
   void say(const std::string& s) const {
     if (ev_.say) ev_.say(s);
@@ -84,6 +84,53 @@ class Tracer {
     if (!solve_at(s, ParameterLine{nu, s.mu, 0.0, 1.0}, nu, w0, a.w0, r)) return false;
     out.state = s, out.w0 = pb_.equilibrium(), out.newton = r;
     return true;
+  }
+
+  // A fixed-mu point at mu from a (nu free: regular where the curve is steep in nu, as near a fold).
+  bool fixed_mu_point(double mu, const CurvePoint& a, CurvePoint& out) {
+    HopfState s = a.state;
+    s.mu = mu;
+    HopfResult r;
+    if (!solve_at(s, ParameterLine{s.nu, mu, 1.0, 0.0}, s.nu, a.w0, a.w0, r)) return false;
+    out.state = s, out.w0 = pb_.equilibrium(), out.newton = r;
+    return true;
+  }
+
+  // The second point from the first, one step h (scaled) on: at fixed nu towards nu_end, as a sweep steps;
+  // where that fails (the first point near a fold: no Hopf point at the next nu on this branch), at fixed mu
+  // h below and h above, the one taking nu further towards nu_end kept; each with h, then h / 4, h / 16.
+  bool second_point(const CurvePoint& a, double nu_end, double dir, double h, CurvePoint& out) {
+    for (int k = 0; k < 3; ++k, h *= 0.25) {
+      const double nu1 = dir > 0 ? std::min(a.state.nu + h, nu_end) : std::max(a.state.nu - h, nu_end);
+      if (fixed_nu_point(nu1, a, a, 0.0, out)) return true;
+      CurvePoint best;
+      bool any = false;
+      for (double sign : {-1.0, 1.0}) {
+        CurvePoint c;
+        if (!fixed_mu_point(a.state.mu + sign * h * tp_.mu_scale, a, c)) continue;
+        if (!any || (c.state.nu - best.state.nu) * dir > 0) best = c, any = true;
+      }
+      if (any) {
+        say(format("trace: no Hopf point at fixed nu = %.8f from nu = %.8f; the second point at fixed mu = %.8f (nu = %.8f)", nu1, a.state.nu,
+                   best.state.mu, best.state.nu));
+        out = best;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // A located fold at the place of an earlier located one of the same kind: the trace has come back to it
+  // (the curve closes on itself, or it turned at a hairpin narrower than the step and runs back along itself:
+  // Isogai medium, the fold at M 0.898050837 reached a second time from above). Its index, or -1.
+  int earlier_fold_at(const CurveFold& f) const {
+    if (!f.located) return -1;
+    for (size_t i = 0; i + 1 < folds_.size(); ++i) {
+      const CurveFold& g = folds_[i];
+      if (g.located && g.maximum == f.maximum && std::hypot(f.nu - g.nu, (f.mu - g.mu) / tp_.mu_scale) <= kTraceSameFold * tp_.fold_tolerance)
+        return int(i);
+    }
+    return -1;
   }
 
   // The fold near points[k] (the secant's nu changes sign there): successive parabolic interpolation of
@@ -186,13 +233,12 @@ class Tracer {
       if (ev_.on_point) ev_.on_point(pts);
     };
     double ds = pts.back().next_step > 0 ? pts.back().next_step : tp_.step;  // a restart goes on with its step
-    if (pts.size() == 1 && !beyond_end(pts[0].state.nu)) {  // the second point: a fixed-nu step towards nu_end
+    if (pts.size() == 1 && !beyond_end(pts[0].state.nu)) {  // the second point, a step towards nu_end
       CurvePoint b;
       // (at most a tenth of the range: a fixed-nu step jumps whatever the curve does in between)
-      const double nu0 = pts[0].state.nu, h = std::min(ds, 0.1 * std::abs(nu_end - nu0));
-      const double nu1 = dir > 0 ? std::min(nu0 + h, nu_end) : std::max(nu0 - h, nu_end);
-      if (!fixed_nu_point(nu1, pts[0], pts[0], 0.0, b)) {
-        out.reason = format("the second point, at fixed nu = %.8g, did not converge", nu1);
+      const double h = std::min(ds, 0.1 * std::abs(nu_end - pts[0].state.nu));
+      if (!second_point(pts[0], nu_end, dir, h, b)) {
+        out.reason = format("the second point, a step of %.3g from nu = %.8g at fixed nu or fixed mu, did not converge", h, pts[0].state.nu);
         out.points = pts;
         return out;
       }
@@ -362,11 +408,18 @@ class Tracer {
           say(format("trace: a fold near nu = %.8f, mu = %.8f: locating it", pts[k].state.nu, pts[k].state.mu));
           CurveFold fold = locate_fold(pts, k);
           out.folds.push_back(fold);
+          folds_.push_back(fold);
           say(format("trace: fold at nu = %.12f, mu = %.12f, omega = %.10f", fold.nu, fold.mu, fold.omega) +
               (fold.maximum ? " (nu largest: the curve turns back)" : " (nu smallest: the curve turns forward)") + ", " + fold.reason);
           if (ev_.on_fold) ev_.on_fold(fold);
           pb_.set_nu(pts.back().state.nu);
           pb_.set_equilibrium(pts.back().w0);
+          const int again = earlier_fold_at(fold);
+          if (again >= 0) {
+            out.reason = format("the trace came back to fold %.0f (nu = %.10f, mu = %.10f): the curve closes on itself or runs back along itself",
+                                double(again + 1), folds_[again].nu, folds_[again].mu);
+            break;
+          }
         }
       }
       if ((pts.back().state.nu - nu_first) * dir < 0) {
@@ -386,13 +439,14 @@ class Tracer {
   const HopfParams& hp_;
   const TraceParams& tp_;
   const TraceEvents& ev_;
+  std::vector<CurveFold> folds_;  // before a restart, then this run's
 };
 
 }  // namespace
 
 TraceResult trace_hopf_curve(EquilibriumProblem& pb, std::vector<CurvePoint> start, double nu_end, const HopfParams& hp,
-                             const TraceParams& tp, const TraceEvents& ev, double nu_begin) {
-  Tracer t(pb, hp, tp, ev);
+                             const TraceParams& tp, const TraceEvents& ev, double nu_begin, const std::vector<CurveFold>& earlier_folds) {
+  Tracer t(pb, hp, tp, ev, earlier_folds);
   return t.run(std::move(start), nu_end, nu_begin);
 }
 

@@ -75,6 +75,10 @@ constexpr double kTraceStationReach = 1.5;
 // near M 0.8130 lie 0.2 steps apart).
 constexpr double kTraceRetrace = 0.02;
 
+// A located fold within this many fold_tolerance (scaled) of an earlier located fold of the same kind is
+// the same fold reached again: the trace stops there.
+constexpr double kTraceSameFold = 1e3;
+
 struct CurvePoint {
   HopfState state;  // nu, mu, omega and the eigenvector (A layout)
   VectorXd w0;      // the equilibrium (A layout)
@@ -112,9 +116,11 @@ struct TraceResult {
 // equilibrium), on towards nu_end; with one start point the second is a fixed-nu point one step (at most a
 // tenth of the range) towards nu_end. The trace stops at nu_end (its last point solved there at fixed nu), when it leaves the range
 // back past nu_begin (NaN: the first start point's nu; a restart passes the whole trace's), after
-// max_points, or when the step falls below min_step. The problem is left at the last point. Collective.
+// max_points, when the step falls below min_step, or when it locates a fold it had located before
+// (earlier_folds: a restart's). The problem is left at the last point. Collective.
 TraceResult trace_hopf_curve(EquilibriumProblem& pb, std::vector<CurvePoint> start, double nu_end, const HopfParams& hp,
-                             const TraceParams& tp, const TraceEvents& ev = {}, double nu_begin = NAN);
+                             const TraceParams& tp, const TraceEvents& ev = {}, double nu_begin = NAN,
+                             const std::vector<CurveFold>& earlier_folds = {});
 
 // The parabola nu = a + b mu + c mu^2 through three points: its vertex mu (the fold's estimate); NaN
 // where the points are collinear.
