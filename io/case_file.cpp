@@ -214,6 +214,7 @@ void apply_overrides(Case& c, const Overrides& o, const std::string& where, cons
   }
   if (o.cycles) apply("cycles", std::to_string(*o.cycles), [&] { c.march.cycles = *o.cycles; });
   if (o.dt) apply("dt", text(*o.dt), [&] { c.march.dt = *o.dt; });
+  if (o.period_omega) apply("omega", text(*o.period_omega), [&] { c.march.period_omega = *o.period_omega; });
 }
 
 void check_value(const std::string& name, double v, const Range& r, const std::string& where) {

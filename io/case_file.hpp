@@ -82,7 +82,7 @@ void check_case(const Case& c);
 // `where` (e.g. "command line: ").
 struct Overrides {
   std::optional<std::string> level, mach_list;
-  std::optional<double> mach, alpha_deg, dt;
+  std::optional<double> mach, alpha_deg, dt, period_omega;
   std::optional<int> cycles;
 };
 void apply_overrides(Case& c, const Overrides& o, const std::string& where = "", const std::string& prefix = "");

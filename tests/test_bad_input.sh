@@ -131,6 +131,7 @@ for v in inf 0; do expect_option spectrum --shift $v --ubar 1.6; done
 for v in nan 0; do expect_option spectrum --count $v --ubar 1.6; done
 for v in nan -inf 0; do expect_option march --dt $v --ubar 1.6; done
 for v in nan 1 2.5; do expect_option march --cycles $v --ubar 1.6; done
+for v in nan -1; do expect_option march --omega $v --ubar 1.6; done
 for v in nan 0.5; do expect_option march --margin $v --check "$res/boundary.csv"; done
 for v in inf 0.5,nan 0.5:inf:0.1; do expect_option sweep --mach $v; done
 

@@ -294,3 +294,41 @@ TEST(TraceToy, ASecondPointPastAFoldIsTakenAtFixedMu) {
   EXPECT_NEAR(t.folds[0].mu, 2.0, 1e-6);
   for (const CurvePoint& p : t.points) EXPECT_NEAR(std::hypot(p.state.nu, p.state.mu - 2), kRadius, 1e-10);
 }
+
+// A trace stopped after its first fold and restarted from its last three points with what it knew
+// (TraceHistory: the fold, the curve before them) ends as the uninterrupted trace does: the same points,
+// stopped at the first fold's second location (without the history it would go round again).
+TEST(TraceToy, ARestartedTraceKnowsItsEarlierFoldsAndCurve) {
+  const Comm comm;
+  FoldToy pb(comm, Shape::Circle);
+  HopfParams hp;
+  hp.residual_drop = 10;
+  const CurvePoint c0 = first_point(pb, hp, 0.0, 2.45);
+  ASSERT_TRUE(c0.newton.converged) << c0.newton.reason;
+  TraceParams tp = circle_params();
+  const TraceResult whole = trace_hopf_curve(pb, {c0}, 1.0, hp, tp, {}, -1.0);
+  ASSERT_EQ(whole.folds.size(), 3u);
+  // the first part: up to a few points past the first fold
+  tp.max_points = int(whole.folds[0].near_point) + 5;
+  pb.set_nu(c0.state.nu);
+  pb.set_equilibrium(c0.w0);
+  const TraceResult first = trace_hopf_curve(pb, {c0}, 1.0, hp, tp, {}, -1.0);
+  ASSERT_EQ(first.reason, "max_points reached");
+  ASSERT_EQ(first.folds.size(), 1u);
+  const size_t n = first.points.size();
+  std::vector<CurvePoint> start(first.points.end() - 3, first.points.end());
+  TraceHistory earlier;
+  earlier.folds = first.folds;
+  for (size_t k = 0; k + 3 < n; ++k) earlier.curve.emplace_back(first.points[k].state.nu, first.points[k].state.mu);
+  tp.max_points = circle_params().max_points;
+  pb.set_nu(start.back().state.nu);
+  pb.set_equilibrium(start.back().w0);
+  const TraceResult rest = trace_hopf_curve(pb, start, 1.0, hp, tp, {}, -1.0, earlier);
+  EXPECT_EQ(rest.reason, whole.reason);
+  ASSERT_EQ(rest.folds.size(), 2u);  // this run's: the second fold and the first again
+  ASSERT_EQ(rest.points.size() + n - 3, whole.points.size());
+  for (size_t k = 0; k < rest.points.size(); ++k) {
+    EXPECT_NEAR(rest.points[k].state.nu, whole.points[n - 3 + k].state.nu, 1e-12) << "point " << n - 3 + k;
+    EXPECT_NEAR(rest.points[k].state.mu, whole.points[n - 3 + k].state.mu, 1e-12) << "point " << n - 3 + k;
+  }
+}

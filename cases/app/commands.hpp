@@ -15,7 +15,7 @@ namespace hopf {
 struct Options {
   std::string command, case_path, out;
   std::optional<std::string> level, mach_list;
-  std::optional<double> mach, alpha_deg, ubar, shift, dt;
+  std::optional<double> mach, alpha_deg, ubar, shift, dt, period_omega;
   std::optional<int> cycles, count;
   std::optional<std::string> bracket, check, check_mach, ubar_range, vg;
   std::optional<int> modes;

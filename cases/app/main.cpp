@@ -24,7 +24,7 @@ namespace hopf {
 
 Case load_case(const Options& o) {
   Case c = read_case(o.case_path);
-  apply_overrides(c, Overrides{o.level, o.mach_list, o.mach, o.alpha_deg, o.dt, o.cycles}, "command line: ", "--");
+  apply_overrides(c, Overrides{o.level, o.mach_list, o.mach, o.alpha_deg, o.dt, o.period_omega, o.cycles}, "command line: ", "--");
   const std::string where = "command line: ";
   if (o.vg) parse_range(*o.vg, "command line: --vg");  // before any work
   if (o.lyapunov && o.command == "sweep") c.sweep.lyapunov = true;
@@ -155,6 +155,8 @@ int main(int argc, char** argv) {
   sub["march"]->add_option("--ubar", o.ubar, "reduced velocity Ubar (not with --bracket)");
   sub["march"]->add_option("--cycles", o.cycles, "cycles of 2 pi / march.period_omega to march (default march.cycles = 4)");
   sub["march"]->add_option("--dt", o.dt, "real time step in U t / c (default march.dt = 0.125)");
+  sub["march"]->add_option("--omega", o.period_omega, "the frequency whose cycle sets --cycles' length (default march.period_omega, "
+                                                      "0: hopf.omega_start; --check: each point's Hopf frequency)");
   sub["march"]->add_option("--bracket", o.bracket, "LO,HI: bisect on Ubar for the flutter speed");
   sub["march"]->add_option("--check", o.check, "BOUNDARY.csv of hopf sweep: responses either side of it (Figs. 9, 11)");
   sub["march"]->add_option("--check-mach", o.check_mach, "with --check: the Mach numbers (default: 5 of the boundary's points)");

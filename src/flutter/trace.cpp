@@ -115,7 +115,9 @@ FlutterTrace run_trace(const ModelParams& base, const TraceParams& tp, double ma
     out.wall_s = elapsed();
     if (on_change) on_change(out);
   };
-  const std::vector<CurveFold> earlier = out.folds;  // a restart's
+  TraceHistory earlier;  // a restart's: its folds, and its curve before the start points
+  earlier.folds = out.folds;
+  for (size_t k = 0; k + start.size() < out.points.size(); ++k) earlier.curve.emplace_back(out.points[k].mach, out.points[k].ubar);
   const TraceResult r = trace_hopf_curve(eq, start, mach_to, p.hopf, tp, ev, out.points.front().mach, earlier);
   out.reached_end = r.reached_end;
   out.reason = r.reason;

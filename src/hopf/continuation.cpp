@@ -37,8 +37,8 @@ std::string format(const char* fmt, double a, double b = 0, double c = 0, double
 
 class Tracer {
  public:
-  Tracer(EquilibriumProblem& pb, const HopfParams& hp, const TraceParams& tp, const TraceEvents& ev, std::vector<CurveFold> earlier)
-      : pb_(pb), hp_(hp), tp_(tp), ev_(ev), folds_(std::move(earlier)) {}
+  Tracer(EquilibriumProblem& pb, const HopfParams& hp, const TraceParams& tp, const TraceEvents& ev, const TraceHistory& earlier)
+      : pb_(pb), hp_(hp), tp_(tp), ev_(ev), folds_(earlier.folds), curve_(earlier.curve) {}
 
   void say(const std::string& s) const {
     if (ev_.say) ev_.say(s);
@@ -198,13 +198,16 @@ class Tracer {
     return f;
   }
 
-  // The scaled distance from s to the polyline of pts without its last segment (the one s continues).
+  // The scaled distance from s to the curve traced so far (a restart's earlier curve, then pts) without its
+  // last segment (the one s continues).
   double distance_to_traced(const std::vector<CurvePoint>& pts, const HopfState& s) const {
+    std::vector<std::pair<double, double>> c = curve_;
+    for (const CurvePoint& p : pts) c.emplace_back(p.state.nu, p.state.mu);
     double best = INFINITY;
     const double x = s.nu, y = s.mu / tp_.mu_scale;
-    for (size_t i = 0; i + 2 < pts.size(); ++i) {
-      const double x0 = pts[i].state.nu, y0 = pts[i].state.mu / tp_.mu_scale;
-      const double dx = pts[i + 1].state.nu - x0, dy = pts[i + 1].state.mu / tp_.mu_scale - y0, l2 = dx * dx + dy * dy;
+    for (size_t i = 0; i + 2 < c.size(); ++i) {
+      const double x0 = c[i].first, y0 = c[i].second / tp_.mu_scale;
+      const double dx = c[i + 1].first - x0, dy = c[i + 1].second / tp_.mu_scale - y0, l2 = dx * dx + dy * dy;
       const double t = l2 > 0 ? std::clamp(((x - x0) * dx + (y - y0) * dy) / l2, 0.0, 1.0) : 0.0;
       best = std::min(best, std::hypot(x - x0 - t * dx, y - y0 - t * dy));
     }
@@ -440,13 +443,14 @@ class Tracer {
   const TraceParams& tp_;
   const TraceEvents& ev_;
   std::vector<CurveFold> folds_;  // before a restart, then this run's
+  const std::vector<std::pair<double, double>> curve_;  // before a restart's start points
 };
 
 }  // namespace
 
 TraceResult trace_hopf_curve(EquilibriumProblem& pb, std::vector<CurvePoint> start, double nu_end, const HopfParams& hp,
-                             const TraceParams& tp, const TraceEvents& ev, double nu_begin, const std::vector<CurveFold>& earlier_folds) {
-  Tracer t(pb, hp, tp, ev, earlier_folds);
+                             const TraceParams& tp, const TraceEvents& ev, double nu_begin, const TraceHistory& earlier) {
+  Tracer t(pb, hp, tp, ev, earlier);
   return t.run(std::move(start), nu_end, nu_begin);
 }
 

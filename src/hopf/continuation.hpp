@@ -20,6 +20,7 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "blocks/keys.hpp"
@@ -112,15 +113,23 @@ struct TraceResult {
   std::string reason;        // why the trace stopped
 };
 
+// What a restarted trace knows of the run before it: the folds it located and the curve it traced up to
+// the restart's start points ((nu, mu) in trace order), so that its fold and reversal tests see what an
+// uninterrupted run sees.
+struct TraceHistory {
+  std::vector<CurveFold> folds;
+  std::vector<std::pair<double, double>> curve;
+};
+
 // From the converged points `start` (one or more, in trace order; the problem at the last one's nu and
 // equilibrium), on towards nu_end; with one start point the second is a fixed-nu point one step (at most a
 // tenth of the range) towards nu_end. The trace stops at nu_end (its last point solved there at fixed nu), when it leaves the range
 // back past nu_begin (NaN: the first start point's nu; a restart passes the whole trace's), after
 // max_points, when the step falls below min_step, or when it locates a fold it had located before
-// (earlier_folds: a restart's). The problem is left at the last point. Collective.
+// (a restart's `earlier` included). The problem is left at the last point. Collective.
 TraceResult trace_hopf_curve(EquilibriumProblem& pb, std::vector<CurvePoint> start, double nu_end, const HopfParams& hp,
                              const TraceParams& tp, const TraceEvents& ev = {}, double nu_begin = NAN,
-                             const std::vector<CurveFold>& earlier_folds = {});
+                             const TraceHistory& earlier = {});
 
 // The parabola nu = a + b mu + c mu^2 through three points: its vertex mu (the fold's estimate); NaN
 // where the points are collinear.
