@@ -309,8 +309,12 @@ class Tracer {
         }
       }
       const bool last_resort = 0.5 * ds < tp_.min_step && tn != 0;
-      if (!ok && small_step && (gentle || last_resort)) {
-        const double nu_n = b.state.nu + (tn > 0 ? 1.0 : -1.0) * kTraceCornerSteps * tp_.min_step;
+      // (the last resort towards nu_end first: at the bottom of a V whose falling side leans back, coarse
+      // light M 0.897767, the secant points back up that side, and a step along it retraces the curve)
+      std::vector<double> sides = {tn > 0 ? 1.0 : -1.0};
+      if (!gentle && sides[0] != dir) sides.insert(sides.begin(), dir);
+      for (size_t i = 0; i < sides.size() && !ok && small_step && (gentle || last_resort); ++i) {
+        const double nu_n = b.state.nu + sides[i] * kTraceCornerSteps * tp_.min_step;
         CurvePoint nat;
         if (!beyond_end(nu_n) && fixed_nu_point(nu_n, b, b, 0.0, nat) &&
             (gentle || dist(nat.state, b.state) <= kTraceCornerReach)) {
