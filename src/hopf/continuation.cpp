@@ -201,13 +201,17 @@ class Tracer {
   // The scaled distance from s to the curve traced so far (a restart's earlier curve, then pts) without its
   // last segment (the one s continues).
   double distance_to_traced(const std::vector<CurvePoint>& pts, const HopfState& s) const {
-    std::vector<std::pair<double, double>> c = curve_;
-    for (const CurvePoint& p : pts) c.emplace_back(p.state.nu, p.state.mu);
+    const size_t n = curve_.size() + pts.size();
+    auto at = [&](size_t i) {  // the i-th point of the whole curve, scaled
+      return i < curve_.size() ? std::make_pair(curve_[i].first, curve_[i].second / tp_.mu_scale)
+                               : std::make_pair(pts[i - curve_.size()].state.nu, pts[i - curve_.size()].state.mu / tp_.mu_scale);
+    };
     double best = INFINITY;
     const double x = s.nu, y = s.mu / tp_.mu_scale;
-    for (size_t i = 0; i + 2 < c.size(); ++i) {
-      const double x0 = c[i].first, y0 = c[i].second / tp_.mu_scale;
-      const double dx = c[i + 1].first - x0, dy = c[i + 1].second / tp_.mu_scale - y0, l2 = dx * dx + dy * dy;
+    for (size_t i = 0; i + 2 < n; ++i) {
+      const auto [x0, y0] = at(i);
+      const auto [x1, y1] = at(i + 1);
+      const double dx = x1 - x0, dy = y1 - y0, l2 = dx * dx + dy * dy;
       const double t = l2 > 0 ? std::clamp(((x - x0) * dx + (y - y0) * dy) / l2, 0.0, 1.0) : 0.0;
       best = std::min(best, std::hypot(x - x0 - t * dx, y - y0 - t * dy));
     }

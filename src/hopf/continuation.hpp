@@ -123,7 +123,7 @@ struct TraceHistory {
 
 // From the converged points `start` (one or more, in trace order; the problem at the last one's nu and
 // equilibrium), on towards nu_end; with one start point the second is a fixed-nu point one step (at most a
-// tenth of the range) towards nu_end. The trace stops at nu_end (its last point solved there at fixed nu), when it leaves the range
+// tenth of the range) towards nu_end, or where none converges there a fixed-mu point one step either side. The trace stops at nu_end (its last point solved there at fixed nu), when it leaves the range
 // back past nu_begin (NaN: the first start point's nu; a restart passes the whole trace's), after
 // max_points, when the step falls below min_step, or when it locates a fold it had located before
 // (a restart's `earlier` included). The problem is left at the last point. Collective.
