@@ -45,6 +45,9 @@ set_tests_properties(bad_input PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=$
 # hopf trace: the continuation in (Mach, Ubar) against the sweep, restart, ranks, bad input.
 add_test(NAME trace COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_trace.sh $<TARGET_FILE:hopf> ${PROJECT_SOURCE_DIR})
 set_tests_properties(trace PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=${MPIEXEC_EXE}" TIMEOUT 600)
+# hopf trace through a change of the flutter mode (coarse heavy, M 0.825-0.83): continuous, against hopf point.
+add_test(NAME trace_modes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_trace_modes.sh $<TARGET_FILE:hopf> ${PROJECT_SOURCE_DIR})
+set_tests_properties(trace_modes PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=${MPIEXEC_EXE}" TIMEOUT 600)
 # Damping diagrams (hopf vg): the crossing at the Hopf point, damping and frequency against time marching.
 add_test(NAME vg COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_vg.sh $<TARGET_FILE:hopf> ${PROJECT_SOURCE_DIR})
 set_tests_properties(vg PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=${MPIEXEC_EXE}" TIMEOUT 900)

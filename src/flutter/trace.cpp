@@ -90,6 +90,7 @@ FlutterTrace run_trace(const ModelParams& base, const TraceParams& tp, double ma
   eq.set_nu(start.back().state.nu);
   eq.set_equilibrium(start.back().w0);
   size_t emitted = start.size();
+  const size_t points_before = out.points.size() - start.size(), folds_before = out.folds.size();  // a restart's
   TraceEvents ev;
   ev.say = [&](const std::string& s) {
     if (say) std::printf("%s\n", s.c_str()), std::fflush(stdout);
@@ -113,6 +114,12 @@ FlutterTrace run_trace(const ModelParams& base, const TraceParams& tp, double ma
   ev.on_fold = [&](const CurveFold& f) {
     out.folds.push_back(f);
     out.wall_s = elapsed();
+    if (on_change) on_change(out);
+  };
+  ev.on_drop = [&](size_t points, size_t folds) {
+    out.points.resize(points_before + points);
+    out.folds.resize(folds_before + folds);
+    emitted = points;
     if (on_change) on_change(out);
   };
   TraceHistory earlier;  // a restart's: its folds, and its curve before the start points

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <stdexcept>
 #include <utility>
@@ -70,6 +71,32 @@ class Tracer {
   bool correct(HopfState& s, const ParameterLine& line, HopfResult& r, const HopfParams& hp) {
     r = solve_hopf_on_line(pb_, s, line, hp);
     return r.converged && s.omega > 0 && s.mu > 0;
+  }
+
+  // The modal assurance criterion of the border (structural) parts of a's and b's eigenvectors P1 + i P2:
+  // |x^H y|^2 / (|x|^2 |y|^2), 1 for the same mode shape, 0 for orthogonal ones; 1 without a border. Collective
+  // (the border lives on rank 0).
+  double mode_likeness(const HopfState& a, const HopfState& b) const {
+    double m = 1.0;
+    const int n = pb_.border_size(), f = pb_.fluid_size();
+    if (pb_.comm().root() && n > 0 && a.P1.size() >= f + n && b.P1.size() >= f + n) {
+      std::complex<double> xy = 0;
+      double xx = 0, yy = 0;
+      for (int i = f; i < f + n; ++i) {
+        const std::complex<double> x(a.P1[i], a.P2[i]), y(b.P1[i], b.P2[i]);
+        xy += std::conj(x) * y, xx += std::norm(x), yy += std::norm(y);
+      }
+      m = xx > 0 && yy > 0 ? std::norm(xy) / (xx * yy) : 1.0;
+    }
+    return pb_.comm().sum(pb_.comm().root() ? m : 0.0);
+  }
+
+  // Why s is not on b's mode (its structural mode shape differs: kTraceSameMode), or "".
+  std::string other_mode(const HopfState& s, const HopfState& b) const {
+    const double m = mode_likeness(s, b);
+    if (m >= kTraceSameMode) return "";
+    return format("the point found (nu = %.8f, mu = %.8f, omega = %.6g) is another mode: its structural mode shape's MAC with the last "
+                  "point's is %.3f", s.nu, s.mu, s.omega, m);
   }
 
   // A fixed-nu point at nu from the state interpolated between a and b (fraction f from a).
@@ -143,6 +170,7 @@ class Tracer {
     auto by_mu = [](const CurvePoint& a, const CurvePoint& b) { return a.state.mu < b.state.mu; };
     std::sort(three.begin(), three.end(), by_mu);
     double vprev = NAN;
+    int clamps = 0;
     for (int n = 0; n < tp_.max_fold_solves; ++n) {
       double mu[3], nu[3];
       for (int i = 0; i < 3; ++i) mu[i] = three[i].state.mu, nu[i] = three[i].state.nu;
@@ -151,8 +179,20 @@ class Tracer {
         f.reason = "the three points nearest the fold are collinear";
         break;
       }
+      // a vertex outside the triple (clamped to its end), or a parabola curved the wrong way (its vertex a
+      // minimum of nu at a fold where nu is largest), twice: nu still grows past the triple, the extremum is
+      // not bracketed (the trace turned at a corner of the discrete curve, coarse heavy M 0.87940: 16
+      // fixed-Ubar solves had nu rising steadily along the part the trace had turned away from)
+      const double curvature = divided_differences(mu, nu).second;
+      const bool clamped = v <= mu[0] || v >= mu[2] || (f.maximum ? curvature > 0 : curvature < 0);
       v = std::clamp(v, mu[0], mu[2]);
-      if (n > 0) {
+      if (clamped && ++clamps >= 2) {
+        f.bracketed = false;
+        f.reason = format("no fold: nu still grows past the turn (nu = %.10g at mu = %.10g; a corner of the discrete curve)",
+                          f.solves > 0 ? f.nu : pts[k].state.nu, f.solves > 0 ? f.mu : pts[k].state.mu);
+        break;
+      }
+      if (n > 0 && !clamped) {
         f.vertex_change = std::abs(v - vprev) / tp_.mu_scale;
         if (f.vertex_change <= tp_.fold_tolerance) {
           f.located = true;
@@ -179,6 +219,10 @@ class Tracer {
                           c.state.nu, nu_v);
         break;
       }
+      if (const std::string m = other_mode(c.state, three[near].state); !m.empty()) {
+        f.reason = format("the fixed-Ubar solve at mu = %.10g: ", v) + m;
+        break;
+      }
       c.w0 = pb_.equilibrium(), c.newton = r;
       f.nu = c.state.nu, f.mu = c.state.mu, f.omega = c.state.omega;
       say(format("trace: fold solve %.0f at mu = %.12f: nu = %.12f (omega %.8f)", double(f.solves), v, c.state.nu, c.state.omega));
@@ -199,21 +243,26 @@ class Tracer {
   }
 
   // The scaled distance from s to the curve traced so far (a restart's earlier curve, then pts) without its
-  // last segment (the one s continues).
-  double distance_to_traced(const std::vector<CurvePoint>& pts, const HopfState& s) const {
+  // last segment (the one s continues), and the nearest segment (index into the whole curve: curve_, then pts).
+  struct Nearest {
+    double distance = INFINITY;
+    size_t segment = 0;
+  };
+  Nearest distance_to_traced(const std::vector<CurvePoint>& pts, const HopfState& s) const {
     const size_t n = curve_.size() + pts.size();
     auto at = [&](size_t i) {  // the i-th point of the whole curve, scaled
       return i < curve_.size() ? std::make_pair(curve_[i].first, curve_[i].second / tp_.mu_scale)
                                : std::make_pair(pts[i - curve_.size()].state.nu, pts[i - curve_.size()].state.mu / tp_.mu_scale);
     };
-    double best = INFINITY;
+    Nearest best;
     const double x = s.nu, y = s.mu / tp_.mu_scale;
     for (size_t i = 0; i + 2 < n; ++i) {
       const auto [x0, y0] = at(i);
       const auto [x1, y1] = at(i + 1);
       const double dx = x1 - x0, dy = y1 - y0, l2 = dx * dx + dy * dy;
       const double t = l2 > 0 ? std::clamp(((x - x0) * dx + (y - y0) * dy) / l2, 0.0, 1.0) : 0.0;
-      best = std::min(best, std::hypot(x - x0 - t * dx, y - y0 - t * dy));
+      const double d = std::hypot(x - x0 - t * dx, y - y0 - t * dy);
+      if (d < best.distance) best.distance = d, best.segment = i;
     }
     return best;
   }
@@ -240,6 +289,8 @@ class Tracer {
       if (ev_.on_point) ev_.on_point(pts);
     };
     double ds = pts.back().next_step > 0 ? pts.back().next_step : tp_.step;  // a restart goes on with its step
+    int retakes = 0;              // loops taken again (below)
+    size_t no_natural_until = 0;  // after a loop: no natural step before the curve has this many points
     if (pts.size() == 1 && !beyond_end(pts[0].state.nu)) {  // the second point, a step towards nu_end
       CurvePoint b;
       // (at most a tenth of the range: a fixed-nu step jumps whatever the curve does in between)
@@ -270,6 +321,7 @@ class Tracer {
       s.omega += f * (b.state.omega - a.state.omega);
       const HopfState predicted = s;
       HopfResult r;
+      bool natural = false;  // the point is a natural step's
       // while the step is not yet small a failed corrector is followed by a natural step (below) rather than
       // by settling the equilibrium (a static solve, then Newton again: minutes a step on the medium grid)
       const bool gentle = std::abs(tn) >= kTraceNaturalSlope, small_step = ds <= kTraceCornerSteps * tp_.min_step;
@@ -303,13 +355,14 @@ class Tracer {
       // 0.8036, |R_A| ~ 1e2, with the equilibrium settled at every step too), while at fixed Mach (as a
       // sweep solves) Newton converges. Kept where it lands within 2 ds of the predictor (near a fold, where
       // the curve is steep in nu, the fixed-nu solve fails or lands farther, and the step is halved).
-      if (!ok && !small_step && tn != 0) {
+      if (!ok && !small_step && tn != 0 && pts.size() >= no_natural_until) {
         const double nu_n = dir > 0 ? std::min(predicted.nu, nu_end) : std::max(predicted.nu, nu_end);
         CurvePoint nat;
-        if (fixed_nu_point(nu_n, b, b, 0.0, nat) && dist(nat.state, predicted) <= 2 * ds) {
+        if (fixed_nu_point(nu_n, b, b, 0.0, nat) && dist(nat.state, predicted) <= 2 * ds &&
+            mode_likeness(nat.state, b.state) >= kTraceNaturalMode) {
           say(format("trace: a natural step at nu = %.8f, mu = %.8f to nu = %.8f, mu = %.8f (", b.state.nu, b.state.mu, nu_n,
                      nat.state.mu) + why + ")");
-          s = nat.state, r = nat.newton, ok = true;
+          s = nat.state, r = nat.newton, ok = true, natural = true;
         }
       }
       const bool last_resort = 0.5 * ds < tp_.min_step && tn != 0;
@@ -321,19 +374,63 @@ class Tracer {
         const double nu_n = b.state.nu + sides[i] * kTraceCornerSteps * tp_.min_step;
         CurvePoint nat;
         if (!beyond_end(nu_n) && fixed_nu_point(nu_n, b, b, 0.0, nat) &&
-            (gentle || dist(nat.state, b.state) <= kTraceCornerReach)) {
+            (gentle || dist(nat.state, b.state) <= kTraceCornerReach) && mode_likeness(nat.state, b.state) >= kTraceNaturalMode) {
           say(format(gentle ? "trace: a natural step at nu = %.8f, mu = %.8f to nu = %.8f, mu = %.8f ("
                             : "trace: a V-shaped corner at nu = %.8f, mu = %.8f: a natural step to nu = %.8f, mu = %.8f (",
                      b.state.nu, b.state.mu, nu_n, nat.state.mu) + why + ")");
-          s = nat.state, r = nat.newton, ok = true;
+          s = nat.state, r = nat.newton, ok = true, natural = true;
         }
       }
-      // a point on the part of the curve already traced (within kTraceRetrace ds) is a reversal (at a V-shaped minimum the corrector's
-      // line crosses the branch that came down as well as the one going up: Isogai medium M 0.8175)
+      // a point on the part of the curve already traced (within kTraceRetrace ds, its omega within the nearest
+      // segment's: kTraceSameOmega) is a reversal (at a V-shaped minimum the corrector's line crosses the
+      // branch that came down as well as the one going up: Isogai medium M 0.8175); one as near with another
+      // omega is another part of the curve passing close (the far side of a peak narrower than the step:
+      // coarse heavy M 0.8271, the sides 1.6e-4 apart in Mach, omega 0.20 and 0.25), kept. A point whose
+      // structural mode shape differs from b's lies on another mode's curve (coarse heavy M 0.82692: a natural
+      // step from the plunge-like mode, omega 0.196, to a pitch-like one, omega 0.276, MAC 0.62)
+      // A reversal onto a segment of this run's curve that the trace runs back along (the secant against the
+      // segment's direction), the segment followed by a natural step, is a loop: the trace has gone round a
+      // closed part of the curve and come back to where a natural step left it (coarse light M 0.89074: a
+      // natural step there, then 40 points round a loop of the curve through M 0.8942 and back). The loop's
+      // points are dropped and the step is taken again from where the loop began, a quarter as long, with no
+      // natural step for kTraceRetakePoints points; kTraceMaxRetakes times at most in a run.
+      size_t retake_from = 0;
       if (ok) {
-        const double back = distance_to_traced(pts, s);
-        if (back < kTraceRetrace * ds)
-          ok = false, why = format("the point found (nu = %.8f, mu = %.8f) lies %.3g from the curve already traced: a reversal", s.nu, s.mu, back);
+        const Nearest back = distance_to_traced(pts, s);
+        bool same_part = true;
+        if (back.segment >= curve_.size()) {  // (a restart's earlier curve has no omega: taken as the same)
+          const size_t i = back.segment - curve_.size();
+          const double w0 = pts[i].state.omega, w1 = pts[i + 1].state.omega;
+          same_part = s.omega >= std::min(w0, w1) - kTraceSameOmega * s.omega && s.omega <= std::max(w0, w1) + kTraceSameOmega * s.omega;
+        }
+        if (back.distance < kTraceRetrace * ds && same_part) {
+          ok = false, why = format("the point found (nu = %.8f, mu = %.8f) lies %.3g from the curve already traced: a reversal", s.nu, s.mu,
+                                   back.distance);
+          if (back.segment >= curve_.size() && retakes < kTraceMaxRetakes) {
+            const size_t i = back.segment - curve_.size();
+            const HopfState &p0 = pts[i].state, &p1 = pts[i + 1].state;
+            const double along = ((p1.nu - p0.nu) * tn + (p1.mu - p0.mu) / tp_.mu_scale * tm) / dist(p1, p0);
+            if (along < -0.5 && i + 3 < pts.size() && pts[i + 2].natural) retake_from = i + 1;
+          }
+        } else if (const std::string m = other_mode(s, b.state); !m.empty()) {
+          ok = false, why = m;
+        }
+      }
+      if (retake_from > 0) {
+        const size_t j = retake_from;
+        say(format("trace: a loop: the trace runs back along its curve to nu = %.8f, mu = %.8f; its %.0f points after point %.0f dropped, "
+                   "the step taken again from there",
+                   pts[j].state.nu, pts[j].state.mu, double(pts.size() - j - 1), double(j + 1)) + " (" + why + ")");
+        ds = std::max(tp_.min_step, 0.25 * dist(pts[j + 1].state, pts[j].state));
+        pts.resize(j + 1);
+        while (!out.folds.empty() && out.folds.back().near_point >= j) out.folds.pop_back(), folds_.pop_back();
+        pts.back().next_step = ds;
+        no_natural_until = pts.size() + kTraceRetakePoints;
+        ++retakes;
+        pb_.set_nu(pts.back().state.nu);
+        pb_.set_equilibrium(pts.back().w0);
+        if (ev_.on_drop) ev_.on_drop(pts.size(), out.folds.size());
+        continue;
       }
       if (!ok) {
         ds *= 0.5;
@@ -345,7 +442,7 @@ class Tracer {
         continue;
       }
       CurvePoint c;
-      c.state = s, c.w0 = pb_.equilibrium(), c.newton = r, c.step = ds;
+      c.state = s, c.w0 = pb_.equilibrium(), c.newton = r, c.step = ds, c.natural = natural;
       c.arclength = b.arclength + dist(s, b.state);
       if (beyond_end(s.nu)) {  // past the end: the last point at nu_end exactly
         const double th = (nu_end - b.state.nu) / (s.nu - b.state.nu);
@@ -380,6 +477,8 @@ class Tracer {
           station_why = format("the station at nu = %.8g did not converge", st);
         } else if (dist(sp.state, last.state) + dist(sp.state, c.state) > kTraceStationReach * chord) {
           station_why = format("the station at nu = %.8g landed off the step, at mu = %.8g", st, sp.state.mu);
+        } else if (const std::string m = other_mode(sp.state, last.state); !m.empty()) {
+          station_why = format("the station at nu = %.8g: ", st) + m;
         } else {
           sp.station = true, sp.step = ds;
           found.push_back(sp);
@@ -418,20 +517,30 @@ class Tracer {
         if (d1 * d2 < 0) {
           say(format("trace: a fold near nu = %.8f, mu = %.8f: locating it", pts[k].state.nu, pts[k].state.mu));
           CurveFold fold = locate_fold(pts, k);
-          out.folds.push_back(fold);
-          folds_.push_back(fold);
-          say(format("trace: fold at nu = %.12f, mu = %.12f, omega = %.10f", fold.nu, fold.mu, fold.omega) +
-              (fold.maximum ? " (nu largest: the curve turns back)" : " (nu smallest: the curve turns forward)") + ", " + fold.reason);
-          if (ev_.on_fold) ev_.on_fold(fold);
           pb_.set_nu(pts.back().state.nu);
           pb_.set_equilibrium(pts.back().w0);
-          const int again = earlier_fold_at(fold);
+          int again = -1;
+          if (!fold.bracketed) {
+            say(format("trace: no fold near nu = %.8f, mu = %.8f: ", pts[k].state.nu, pts[k].state.mu) + fold.reason);
+          } else {
+            out.folds.push_back(fold);
+            folds_.push_back(fold);
+            say(format("trace: fold at nu = %.12f, mu = %.12f, omega = %.10f", fold.nu, fold.mu, fold.omega) +
+                (fold.maximum ? " (nu largest: the curve turns back)" : " (nu smallest: the curve turns forward)") + ", " + fold.reason);
+            if (ev_.on_fold) ev_.on_fold(fold);
+            again = earlier_fold_at(fold);
+          }
           if (again >= 0) {
             out.reason = format("the trace came back to fold %.0f (nu = %.10f, mu = %.10f): the curve closes on itself or runs back along itself",
                                 double(again + 1), folds_[again].nu, folds_[again].mu);
             break;
           }
         }
+      }
+      if (tp_.max_mu > 0 && pts.back().state.mu > tp_.max_mu) {
+        out.reason = format("the curve rose past trace.max_ubar = %.6g (mu = %.8g at nu = %.8g)", tp_.max_mu, pts.back().state.mu,
+                            pts.back().state.nu);
+        break;
       }
       if ((pts.back().state.nu - nu_first) * dir < 0) {
         out.reason = format("the curve turned back and left the range at nu = %.8g", pts.back().state.nu);

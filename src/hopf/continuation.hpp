@@ -35,6 +35,7 @@ struct TraceParams {
   double mu_scale = 10.0;    // mu's unit in the arclength (nu's is 1): Ubar(Mach) rises by O(10) per Mach in the transonic range
   int newton_target = 7;     // the corrector's Newton steps aimed at: grow the step at or below it, cut it above
   int max_points = 400;
+  double max_mu = 0;         // the trace stops past this mu (0: no limit): the part of the curve of interest lies below
   double fold_tolerance = 1e-8;  // the fold's vertex mu, relative to mu_scale, between two solves
   int max_fold_solves = 16;
   bool settle = true;        // where Newton fails from the extrapolated equilibrium: again from it settled (settle)
@@ -51,6 +52,7 @@ void visit_keys(TraceParams& p, V& v) {  // [trace]
   v.real("ubar_scale", p.mu_scale, "Ubar's unit in the arclength (Mach's is 1)", positive(), kNoFingerprint);
   v.integer("newton_target", p.newton_target, "corrector Newton steps aimed at: the step grows below, shrinks above", at_least(2), kNoFingerprint);
   v.integer("max_points", p.max_points, "points at most", at_least(2), kNoFingerprint);
+  v.real("max_ubar", p.max_mu, "the trace stops at the first point above this Ubar (0: no limit)", at_least(0), kNoFingerprint);
   v.real("fold_tolerance", p.fold_tolerance, "a fold is located when its Ubar moves by less than this (relative to ubar_scale)", positive(), kNoFingerprint);
   v.integer("max_fold_solves", p.max_fold_solves, "fixed-Ubar Hopf solves at most to locate one fold", at_least(1), kNoFingerprint);
 }
@@ -75,6 +77,25 @@ constexpr double kTraceStationReach = 1.5;
 // reversal onto it, refused (Isogai medium, M 0.8166: 2e-4 steps from it; the two sides of a sharp peak
 // near M 0.8130 lie 0.2 steps apart).
 constexpr double kTraceRetrace = 0.02;
+// ... and only where its omega lies within the nearest segment's omega range widened by this (relative).
+constexpr double kTraceSameOmega = 0.02;
+
+// A point whose structural mode shape (the border part of P) has a modal assurance criterion below this
+// with the last point's lies on another mode's Hopf curve: refused (coarse heavy M 0.82692: 0.62 where a
+// natural step jumped from the plunge-like mode to a pitch-like one; along a curve, every trace of the
+// NACA0012 and Isogai cases: 0.94 and above).
+constexpr double kTraceSameMode = 0.8;
+// A natural step (fixed nu, no arclength equation) may land anywhere on the curve's part that crosses its
+// line, past a peak the arclength step would go round: kept only where its mode shape's MAC with the last
+// point's is at least this (coarse heavy M 0.82700: 0.90 to the far side of a peak of width 2e-4 in Mach,
+// where the mode turns from plunge-like to pitch-like; every natural step the NACA0012 and Isogai traces
+// kept: 0.987 and above).
+constexpr double kTraceNaturalMode = 0.95;
+
+// A loop (the trace runs back along its own curve to where a natural step left it) is taken again from
+// there at most this many times in a run, with no natural step for the next kTraceRetakePoints points.
+constexpr int kTraceMaxRetakes = 4;
+constexpr size_t kTraceRetakePoints = 8;
 
 // A located fold within this many fold_tolerance (scaled) of an earlier located fold of the same kind is
 // the same fold reached again: the trace stops there.
@@ -88,11 +109,13 @@ struct CurvePoint {
   double step = 0;       // the step ds that predicted it (0: a start or a fixed-nu point)
   double next_step = 0;  // the step the next prediction takes (after the step control); 0: trace.step
   bool station = false;  // solved at one of TraceParams::stations
+  bool natural = false;  // a natural step's (fixed nu; not kept in a checkpoint)
 };
 
 struct CurveFold {
   double nu = 0, mu = 0, omega = 0;
   bool located = false;    // the vertex settled to fold_tolerance
+  bool bracketed = true;   // false: nu grew past the turn's triple (no fold there: not reported)
   int solves = 0;          // fixed-mu Hopf solves spent locating it
   double vertex_change = 0;  // the vertex's last move (scaled)
   bool maximum = true;     // nu is largest at the fold (the curve turns back towards smaller nu)
@@ -103,6 +126,8 @@ struct CurveFold {
 struct TraceEvents {
   std::function<void(const std::vector<CurvePoint>&)> on_point;  // after each new point (all so far)
   std::function<void(const CurveFold&)> on_fold;
+  // after a loop is dropped (run()): this run keeps its first `points` points and its first `folds` folds
+  std::function<void(size_t points, size_t folds)> on_drop;
   std::function<void(const std::string&)> say;                   // progress lines (every rank calls)
 };
 
@@ -125,7 +150,7 @@ struct TraceHistory {
 // equilibrium), on towards nu_end; with one start point the second is a fixed-nu point one step (at most a
 // tenth of the range) towards nu_end, or where none converges there a fixed-mu point one step either side. The trace stops at nu_end (its last point solved there at fixed nu), when it leaves the range
 // back past nu_begin (NaN: the first start point's nu; a restart passes the whole trace's), after
-// max_points, when the step falls below min_step, or when it locates a fold it had located before
+// max_points, past max_mu, when the step falls below min_step, or when it locates a fold it had located before
 // (a restart's `earlier` included). The problem is left at the last point. Collective.
 TraceResult trace_hopf_curve(EquilibriumProblem& pb, std::vector<CurvePoint> start, double nu_end, const HopfParams& hp,
                              const TraceParams& tp, const TraceEvents& ev = {}, double nu_begin = NAN,
