@@ -12,7 +12,9 @@
 // (x2 for n <= newton_target - 2, x1.25 up to newton_target, x0.6 above newton_target + 2); a corrector
 // that fails, needs more than 2 newton_target steps, lands farther than ds from the predictor, turns the
 // secant by more than kTraceMaxTurn, or puts a station crossed off the step (kTraceStationReach) is
-// retried with half the step, down to min_step (corners and natural steps: kTraceCornerSteps).
+// retried with half the step, down to min_step (corners and natural steps: kTraceCornerSteps). A point on
+// another mode (kTraceSameMode) or a reversal onto the curve already traced (kTraceRetrace) is refused
+// too; a reversal that runs back to where a natural step left the curve is a loop, taken again from there.
 // A fold, where dnu/ds changes sign between two secants, is located by the fixed-mu solves
 // (solve_hopf_on_line with nu free, which is regular there) at the vertex mu of the parabola nu(mu)
 // through the three points nearest it, the farthest replaced by each new one, until the vertex moves
