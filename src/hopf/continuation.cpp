@@ -91,6 +91,9 @@ class Tracer {
     return pb_.comm().sum(pb_.comm().root() ? m : 0.0);
   }
 
+  // A natural step's point keeps b's mode closely enough (kTraceNaturalMode). Collective.
+  bool natural_keeps_mode(const HopfState& s, const HopfState& b) const { return mode_likeness(s, b) >= kTraceNaturalMode; }
+
   // Why s is not on b's mode (its structural mode shape differs: kTraceSameMode), or "".
   std::string other_mode(const HopfState& s, const HopfState& b) const {
     const double m = mode_likeness(s, b);
@@ -359,7 +362,7 @@ class Tracer {
         const double nu_n = dir > 0 ? std::min(predicted.nu, nu_end) : std::max(predicted.nu, nu_end);
         CurvePoint nat;
         if (fixed_nu_point(nu_n, b, b, 0.0, nat) && dist(nat.state, predicted) <= 2 * ds &&
-            mode_likeness(nat.state, b.state) >= kTraceNaturalMode) {
+            natural_keeps_mode(nat.state, b.state)) {
           say(format("trace: a natural step at nu = %.8f, mu = %.8f to nu = %.8f, mu = %.8f (", b.state.nu, b.state.mu, nu_n,
                      nat.state.mu) + why + ")");
           s = nat.state, r = nat.newton, ok = true, natural = true;
@@ -374,7 +377,7 @@ class Tracer {
         const double nu_n = b.state.nu + sides[i] * kTraceCornerSteps * tp_.min_step;
         CurvePoint nat;
         if (!beyond_end(nu_n) && fixed_nu_point(nu_n, b, b, 0.0, nat) &&
-            (gentle || dist(nat.state, b.state) <= kTraceCornerReach) && mode_likeness(nat.state, b.state) >= kTraceNaturalMode) {
+            (gentle || dist(nat.state, b.state) <= kTraceCornerReach) && natural_keeps_mode(nat.state, b.state)) {
           say(format(gentle ? "trace: a natural step at nu = %.8f, mu = %.8f to nu = %.8f, mu = %.8f ("
                             : "trace: a V-shaped corner at nu = %.8f, mu = %.8f: a natural step to nu = %.8f, mu = %.8f (",
                      b.state.nu, b.state.mu, nu_n, nat.state.mu) + why + ")");
@@ -397,17 +400,19 @@ class Tracer {
       size_t retake_from = 0;
       if (ok) {
         const Nearest back = distance_to_traced(pts, s);
+        // the nearest segment in this run's points (pts[i], pts[i + 1]); a restart's earlier curve has no
+        // omega and no natural-step marks: taken as the same part, never as a loop
+        const bool own = back.segment >= curve_.size();
+        const size_t i = own ? back.segment - curve_.size() : 0;
         bool same_part = true;
-        if (back.segment >= curve_.size()) {  // (a restart's earlier curve has no omega: taken as the same)
-          const size_t i = back.segment - curve_.size();
+        if (own) {
           const double w0 = pts[i].state.omega, w1 = pts[i + 1].state.omega;
           same_part = s.omega >= std::min(w0, w1) - kTraceSameOmega * s.omega && s.omega <= std::max(w0, w1) + kTraceSameOmega * s.omega;
         }
         if (back.distance < kTraceRetrace * ds && same_part) {
           ok = false, why = format("the point found (nu = %.8f, mu = %.8f) lies %.3g from the curve already traced: a reversal", s.nu, s.mu,
                                    back.distance);
-          if (back.segment >= curve_.size() && retakes < kTraceMaxRetakes) {
-            const size_t i = back.segment - curve_.size();
+          if (own && retakes < kTraceMaxRetakes) {
             const HopfState &p0 = pts[i].state, &p1 = pts[i + 1].state;
             const double along = ((p1.nu - p0.nu) * tn + (p1.mu - p0.mu) / tp_.mu_scale * tm) / dist(p1, p0);
             if (along < -0.5 && i + 3 < pts.size() && pts[i + 2].natural) retake_from = i + 1;
