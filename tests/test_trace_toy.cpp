@@ -4,9 +4,10 @@
 //   fluid: a distributed, damped chain of 256 cells of 4 unknowns (as test_hopf_toy.cpp) in which one
 //          unknown z (cell 0) obeys dz/dt = -2 z - z^3 + H(mu, nu), H = nu - F(mu), F(mu) = x^3 - 0.75 x,
 //          x = mu - 2, and the others dx/dt = L x + A_fs y;
-//   border: dy/dt = (z I + omega0 J) y, y = (y1, y2), J = [[0, -1], [1, 0]].
-// The equilibrium is z0 with z0^3 + 2 z0 = H, the rest 0; the border's eigenvalues are z0 +- i omega0,
-// so the Hopf curve is z0 = 0: nu = F(mu), omega = omega0. As a function of nu it is multivalued on
+//   border: dy/dt = (z I + omega(mu) J) y, y = (y1, y2), J = [[0, -1], [1, 0]], omega(mu) = omega0
+//           exp(slope (mu - 2)) (slope 0 but in the test of omega in the arclength).
+// The equilibrium is z0 with z0^3 + 2 z0 = H, the rest 0; the border's eigenvalues are z0 +- i omega(mu),
+// so the Hopf curve is z0 = 0: nu = F(mu), omega = omega(mu). As a function of nu it is multivalued on
 // (-0.25, 0.25) with folds at mu = 1.5 (nu = 0.25, largest) and mu = 2.5 (nu = -0.25, smallest).
 #include <gtest/gtest.h>
 
@@ -32,7 +33,8 @@ enum class Shape { S, Circle };
 
 class FoldToy : public EquilibriumProblem {
  public:
-  explicit FoldToy(const Comm& comm, Shape shape = Shape::S) : comm_(comm), shape_(shape) {
+  explicit FoldToy(const Comm& comm, Shape shape = Shape::S, double omega_slope = 0.0)
+      : comm_(comm), shape_(shape), omega_slope_(omega_slope) {
     A_ = toy_chain(comm, kCells, &first_);  // tests/toy_chain.hpp
     if (z_here())  // z couples to no other cell: its row and column off the diagonal are zero
       for (int r = 0; r < A_.rows; ++r)
@@ -63,13 +65,21 @@ class FoldToy : public EquilibriumProblem {
     y.head(nf) += xs[0] * fs_[0] + xs[1] * fs_[1];
     if (comm_.root()) y.tail(2) = A_ss(mu) * Eigen::Vector2d(xs[0], xs[1]) + xs[2] * y0_;
   }
-  void apply_Amu(double, const VectorXd& x, VectorXd& y) override { y = VectorXd::Zero(x.size()); }
+  void apply_Amu(double mu, const VectorXd& x, VectorXd& y) override {  // the border's omega'(mu) J
+    std::vector<double> xs(2, 0.0);
+    if (comm_.root()) xs = {x[fluid_size()], x[fluid_size() + 1]};
+    comm_.broadcast(xs);
+    y = VectorXd::Zero(x.size());
+    if (comm_.root()) y.tail(2) = omega_slope_ * omega_at(mu) * Eigen::Vector2d(-xs[1], xs[0]);
+  }
+  double omega_at(double mu) const { return kOmega0 * std::exp(omega_slope_ * (mu - 2)); }
   const BlockMatrix<4>& Abar_ff() const override { return A_; }
   const std::vector<VectorXd>& A_fs() const override { return fs_; }
   const std::vector<VectorXd>& A_sf() const override { return sf_; }
-  Eigen::MatrixXd A_ss(double) const override {
+  Eigen::MatrixXd A_ss(double mu) const override {
     Eigen::MatrixXd m(2, 2);
-    m << z0_, -kOmega0, kOmega0, z0_;
+    const double w = omega_at(mu);
+    m << z0_, -w, w, z0_;
     return m;
   }
   void apply_Abar_ff(const double* xf, double* yf) const override { multiply(A_, xf, yf); }
@@ -94,6 +104,7 @@ class FoldToy : public EquilibriumProblem {
   void apply_Rmu(double mu, VectorXd& y) override {
     y = VectorXd::Zero(a_size());
     if (z_here()) y[0] = shape_ == Shape::S ? -dF(mu) : 2 * (mu - 2);
+    if (comm_.root()) y.tail(2) = omega_slope_ * omega_at(mu) * Eigen::Vector2d(-y0_[1], y0_[0]);
   }
   void second_derivative(double, const VectorXd& x, const VectorXd& y, VectorXd& out) override {
     out = VectorXd::Zero(x.size());
@@ -125,6 +136,7 @@ class FoldToy : public EquilibriumProblem {
  private:
   Comm comm_;
   Shape shape_;
+  double omega_slope_;
   int first_ = 0;
   BlockMatrix<4> A_;
   std::vector<VectorXd> fs_, sf_;
@@ -139,12 +151,12 @@ double mu_on_curve(double nu, double mu) {  // F(mu) = nu by Newton from mu
 }
 
 // The first point: the Hopf point at nu = -1 from a start off it (the eigenvector (i, 1) of the border).
-CurvePoint first_point(FoldToy& pb, const HopfParams& hp, double nu = -1.0, double mu = 0.8) {
+CurvePoint first_point(FoldToy& pb, const HopfParams& hp, double nu = -1.0, double mu = 0.8, double omega = 0.7) {
   CurvePoint c;
   pb.set_nu(nu);
   pb.settle(mu);
   HopfState& s = c.state;
-  s.nu = nu, s.mu = mu, s.omega = 0.7;
+  s.nu = nu, s.mu = mu, s.omega = omega;
   s.P1 = VectorXd::Zero(pb.a_size()), s.P2 = VectorXd::Zero(pb.a_size());
   if (pb.comm().root()) s.P2[pb.fluid_size()] = 1.0, s.P1[pb.fluid_size() + 1] = -1.0;
   c.newton = solve_hopf_on_line(pb, s, ParameterLine{nu, mu, 0.0, 1.0}, hp);
@@ -237,6 +249,61 @@ TraceEvents printing(const Comm& comm) {
   return ev;
 }
 
+// With omega in the arclength (trace.omega_scale; the corrector on a plane through (nu, mu, omega)) on a
+// curve whose frequency changes with mu, omega(mu) = 0.8 exp(1.5 (mu - 2)): the same S-curve traced,
+// every point on nu = F(mu) and at omega(mu) to round-off in at most 6 Newton steps, both folds located to
+// 1e-6 (the first, omega' = 0.57, at fixed mu; the second, omega' = 2.5, at fixed omega), the arclength
+// the length of the points' polyline in (nu, mu, omega); on 1, 2 and 3 ranks.
+TEST(TraceToy, WithOmegaInTheArclengthTheTraceFollowsACurveWhoseFrequencyChanges) {
+  const Comm comm;
+  const double slope = 1.5;
+  FoldToy pb(comm, Shape::S, slope);
+  HopfParams hp;
+  hp.residual_drop = 10;
+  CurvePoint c0 = first_point(pb, hp, -1.0, 0.8, 0.12);
+  ASSERT_TRUE(c0.newton.converged) << c0.newton.reason;
+  EXPECT_NEAR(c0.state.omega, pb.omega_at(c0.state.mu), 1e-10);
+  TraceParams tp;
+  tp.mu_scale = 1.0;
+  tp.omega_scale = 1.0;
+  tp.step = 0.05;
+  tp.max_step = 0.2;
+  tp.fold_tolerance = 1e-8;
+  const TraceResult t = trace_hopf_curve(pb, {c0}, 1.0, hp, tp, printing(comm));
+  ASSERT_TRUE(t.reached_end) << t.reason;
+  ASSERT_GE(t.points.size(), 10u);
+  double worst = 0, worst_w = 0, length = 0;
+  int most = 0;  // Newton steps of a point
+  for (size_t k = 0; k < t.points.size(); ++k) {
+    const HopfState& p = t.points[k].state;
+    EXPECT_TRUE(t.points[k].newton.converged) << "point " << k << ": " << t.points[k].newton.reason;
+    worst = std::max(worst, std::abs(p.nu - F(p.mu)));
+    worst_w = std::max(worst_w, std::abs(p.omega - pb.omega_at(p.mu)));
+    most = std::max(most, t.points[k].newton.iterations);
+    if (k > 0) {
+      const HopfState& q = t.points[k - 1].state;
+      EXPECT_GT(p.mu, q.mu) << "point " << k << ": the trace went back along the curve";
+      length += std::hypot(p.nu - q.nu, p.mu - q.mu, p.omega - q.omega);
+    }
+  }
+  if (comm.root())
+    std::printf("%zu points, largest |nu - F(mu)| %.3e, |omega - omega(mu)| %.3e, arclength %.6f, Newton steps at most %d\n",
+                t.points.size(), worst, worst_w, t.points.back().arclength, most);
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_LT(worst_w, 1e-10);
+  EXPECT_LE(most, 6);  // Newton converges quadratically on the plane (its tau column exact): 3e-3, 3e-6, 2e-12
+  EXPECT_NEAR(t.points.back().arclength, length, 1e-12 * length);
+  EXPECT_NEAR(t.points.back().state.nu, 1.0, 1e-14);
+  ASSERT_EQ(t.folds.size(), 2u);
+  const double want_mu[2] = {1.5, 2.5}, want_nu[2] = {0.25, -0.25};
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_TRUE(t.folds[i].located) << t.folds[i].reason;
+    EXPECT_NEAR(t.folds[i].mu, want_mu[i], 1e-6);
+    EXPECT_NEAR(t.folds[i].nu, want_nu[i], 1e-6);
+    EXPECT_NEAR(t.folds[i].omega, pb.omega_at(want_mu[i]), 1e-6);
+  }
+}
+
 // A closed Hopf curve (the circle) inside the range: the trace goes round once, locates both folds, and
 // stops where it locates the first again (a trace that ran on would go round until max_points).
 TEST(TraceToy, TheTraceStopsWhereItComesBackToAFoldOfAClosedCurve) {
@@ -319,7 +386,7 @@ TEST(TraceToy, ARestartedTraceKnowsItsEarlierFoldsAndCurve) {
   std::vector<CurvePoint> start(first.points.end() - 3, first.points.end());
   TraceHistory earlier;
   earlier.folds = first.folds;
-  for (size_t k = 0; k + 3 < n; ++k) earlier.curve.emplace_back(first.points[k].state.nu, first.points[k].state.mu);
+  for (size_t k = 0; k + 3 < n; ++k) earlier.curve.push_back({first.points[k].state.nu, first.points[k].state.mu, first.points[k].state.omega});
   tp.max_points = circle_params().max_points;
   pb.set_nu(start.back().state.nu);
   pb.set_equilibrium(start.back().w0);

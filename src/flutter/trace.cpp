@@ -124,7 +124,7 @@ FlutterTrace run_trace(const ModelParams& base, const TraceParams& tp, double ma
   };
   TraceHistory earlier;  // a restart's: its folds, and its curve before the start points
   earlier.folds = out.folds;
-  for (size_t k = 0; k + start.size() < out.points.size(); ++k) earlier.curve.emplace_back(out.points[k].mach, out.points[k].ubar);
+  for (size_t k = 0; k + start.size() < out.points.size(); ++k) earlier.curve.push_back({out.points[k].mach, out.points[k].ubar, out.points[k].omega});
   const TraceResult r = trace_hopf_curve(eq, start, mach_to, p.hopf, tp, ev, out.points.front().mach, earlier);
   out.reached_end = r.reached_end;
   out.reason = r.reason;

@@ -27,6 +27,11 @@ BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const V
     pb.apply_Amu(mu, P1_, AmuP1_);
     pb.apply_Amu(mu, P2_, AmuP2_);
   }
+  if (opt.with_parameters && opt.omega_column1) {
+    W1_ = *opt.omega_column1, W2_ = *opt.omega_column2;
+  } else if (opt.with_parameters) {
+    W1_ = P2_, W2_ = -P1_;
+  }
   // C_ff: 8x8 blocks [[A_ij, wu I d_ij], [-wl I d_ij, A_ij]] on Abar_ff's pattern, every block dense
   const BlockMatrix<4>& A = pb.Abar_ff();
   C_ = A.same_pattern<8>();
@@ -73,8 +78,8 @@ BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const V
       for (int i = 0; i < ns_; ++i) {
         Cbb_(i, 2 * ns_) = AmuP1_[nf_ + i];
         Cbb_(ns_ + i, 2 * ns_) = AmuP2_[nf_ + i];
-        Cbb_(i, 2 * ns_ + 1) = P2_[nf_ + i];
-        Cbb_(ns_ + i, 2 * ns_ + 1) = -P1_[nf_ + i];
+        Cbb_(i, 2 * ns_ + 1) = W1_[nf_ + i];
+        Cbb_(ns_ + i, 2 * ns_ + 1) = W2_[nf_ + i];
       }
       Cbb_(2 * ns_, pb.normalisation_index()) = 1.0;             // S^T dP1
       Cbb_(2 * ns_ + 1, ns_ + pb.normalisation_index()) = 1.0;   // S^T dP2
@@ -93,7 +98,7 @@ VectorXd BorderedSystem::column(int k) const {
       if (k < ns_) a = Afs[k][4 * cell + v];
       else if (k < 2 * ns_) b = Afs[k - ns_][4 * cell + v];
       else if (k == 2 * ns_) a = AmuP1_[4 * cell + v], b = AmuP2_[4 * cell + v];
-      else a = P2_[4 * cell + v], b = -P1_[4 * cell + v];
+      else a = W1_[4 * cell + v], b = W2_[4 * cell + v];
       c[8 * cell + v] = a, c[8 * cell + 4 + v] = b;
     }
   return c;
@@ -151,8 +156,8 @@ void BorderedSystem::apply(const VectorXd& z, VectorXd& y) const {
   const double wu = opt_.omit_upper ? 0.0 : omega_, wl = opt_.omit_lower ? 0.0 : omega_;
   VectorXd y1 = a1 + wu * d2, y2 = a2 - wl * d1;  // eq. 27, first two block rows
   if (opt_.with_parameters) {
-    y1 += dmu * AmuP1_ + dw * P2_;
-    y2 += dmu * AmuP2_ - dw * P1_;
+    y1 += dmu * AmuP1_ + dw * W1_;
+    y2 += dmu * AmuP2_ + dw * W2_;
   }
   y = join(y1, y2, 0.0, 0.0);
   if (root_ && opt_.with_parameters) {  // S^T dP1, S^T dP2

@@ -29,6 +29,10 @@ struct BorderedOptions {
   // A_mu P + B(P, dw0/dmu)); null: A_mu P from the problem.
   const VectorXd* mu_column1 = nullptr;
   const VectorXd* mu_column2 = nullptr;
+  // The w columns in place of P2, -P1 (A layout; the trace's corrector on a plane through (nu, mu, w):
+  // its second unknown moves nu and mu as well as w); null: P2, -P1.
+  const VectorXd* omega_column1 = nullptr;
+  const VectorXd* omega_column2 = nullptr;
   // The preconditioner's fluid matrix from Abar - shift I instead of Abar (the operator unchanged): at
   // omega = 0 (the equilibrium's solves) BILU(0) of Abar itself can meet a singular pivot block in
   // transonic flow (light case, 1 deg, M = 0.7, coarse, rank 1 of 2).
@@ -62,7 +66,7 @@ class BorderedSystem {
 
   HopfProblem& pb_;
   double mu_, omega_;
-  VectorXd P1_, P2_, AmuP1_, AmuP2_;
+  VectorXd P1_, P2_, AmuP1_, AmuP2_, W1_, W2_;  // W: the w columns
   BorderedOptions opt_;
   bool root_;
   int ns_, nf_, nf8_, nb_;

@@ -1,6 +1,7 @@
 #include "src/hopf/continuation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -44,7 +45,11 @@ class Tracer {
   void say(const std::string& s) const {
     if (ev_.say) ev_.say(s);
   }
-  double dist(const HopfState& a, const HopfState& b) const { return std::hypot(a.nu - b.nu, (a.mu - b.mu) / tp_.mu_scale); }
+  // omega's weight in the arclength (0: the (nu, mu) plane)
+  double omega_weight() const { return tp_.omega_scale > 0 ? 1.0 / tp_.omega_scale : 0.0; }
+  double dist(const HopfState& a, const HopfState& b) const {
+    return std::hypot(a.nu - b.nu, (a.mu - b.mu) / tp_.mu_scale, (a.omega - b.omega) * omega_weight());
+  }
 
   // The Hopf point on `line` from s, the problem at nu: first with the equilibrium w0 as given (Newton then
   // keeps to its branch: the steady solver can settle a transonic flow on a neighbouring one), then, where
@@ -164,20 +169,34 @@ class Tracer {
   }
 
   // The fold near points[k] (the secant's nu changes sign there): successive parabolic interpolation of
-  // nu(mu) on a triple that brackets the extremum (its middle point has the extremal nu).
+  // nu(q) on a triple that brackets the extremum (its middle point has the extremal nu), q = mu, solved at
+  // fixed mu (nu free), or, with omega in the arclength and omega spreading more than mu (scaled) over the
+  // triple, q = omega, solved at fixed omega (nu and mu free: ParameterLine's plane with tw = 0). Where the
+  // mode changes character mu can be extremal at the fold too (medium heavy M 0.82674: the peak of Ubar
+  // and the largest Mach in one place, omega moving fast): the fixed-mu system is singular there.
   CurveFold locate_fold(const std::vector<CurvePoint>& pts, size_t k) {
     CurveFold f;
     f.near_point = k;
     f.maximum = pts[k].state.nu > pts[k - 1].state.nu;
     std::vector<CurvePoint> three = {pts[k - 1], pts[k], pts[k + 1]};
-    auto by_mu = [](const CurvePoint& a, const CurvePoint& b) { return a.state.mu < b.state.mu; };
-    std::sort(three.begin(), three.end(), by_mu);
+    auto spread = [&](auto get) {
+      const double x0 = get(three[0].state), x1 = get(three[1].state), x2 = get(three[2].state);
+      return std::max({x0, x1, x2}) - std::min({x0, x1, x2});
+    };
+    const bool by_omega = omega_weight() > 0 && spread([](const HopfState& x) { return x.omega; }) * omega_weight() >
+                                                    spread([](const HopfState& x) { return x.mu; }) / tp_.mu_scale;
+    const double q_scale = by_omega ? tp_.omega_scale : tp_.mu_scale;
+    const char* q_name = by_omega ? "omega" : "mu";
+    const std::string at = by_omega ? "the fixed-omega solve at omega" : "the fixed-Ubar solve at mu";  // for the reasons
+    auto q_of = [by_omega](const HopfState& x) { return by_omega ? x.omega : x.mu; };
+    auto by_q = [&](const CurvePoint& a, const CurvePoint& b) { return q_of(a.state) < q_of(b.state); };
+    std::sort(three.begin(), three.end(), by_q);
     double vprev = NAN;
     int clamps = 0;
     for (int n = 0; n < tp_.max_fold_solves; ++n) {
-      double mu[3], nu[3];
-      for (int i = 0; i < 3; ++i) mu[i] = three[i].state.mu, nu[i] = three[i].state.nu;
-      double v = parabola_vertex(mu, nu);
+      double q[3], nu[3], mu[3];
+      for (int i = 0; i < 3; ++i) q[i] = q_of(three[i].state), nu[i] = three[i].state.nu, mu[i] = three[i].state.mu;
+      double v = parabola_vertex(q, nu);
       if (!std::isfinite(v)) {
         f.reason = "the three points nearest the fold are collinear";
         break;
@@ -186,9 +205,9 @@ class Tracer {
       // minimum of nu at a fold where nu is largest), twice: nu still grows past the triple, the extremum is
       // not bracketed (the trace turned at a corner of the discrete curve, coarse heavy M 0.87940: 16
       // fixed-Ubar solves had nu rising steadily along the part the trace had turned away from)
-      const double curvature = divided_differences(mu, nu).second;
-      const bool clamped = v <= mu[0] || v >= mu[2] || (f.maximum ? curvature > 0 : curvature < 0);
-      v = std::clamp(v, mu[0], mu[2]);
+      const double curvature = divided_differences(q, nu).second;
+      const bool clamped = v <= q[0] || v >= q[2] || (f.maximum ? curvature > 0 : curvature < 0);
+      v = std::clamp(v, q[0], q[2]);
       if (clamped && ++clamps >= 2) {
         f.bracketed = false;
         f.reason = format("no fold: nu still grows past the turn (nu = %.10g at mu = %.10g; a corner of the discrete curve)",
@@ -196,43 +215,50 @@ class Tracer {
         break;
       }
       if (n > 0 && !clamped) {
-        f.vertex_change = std::abs(v - vprev) / tp_.mu_scale;
+        f.vertex_change = std::abs(v - vprev) / q_scale;
         if (f.vertex_change <= tp_.fold_tolerance) {
           f.located = true;
           break;
         }
       }
-      // the parabola's nu at v, the start from the point nearest v in mu
-      const double nu_v = parabola_at(mu, nu, v);
+      // the parabola's nu (and mu) at v, the start from the point nearest v in q
+      const double nu_v = parabola_at(q, nu, v);
       int near = 0;
       for (int i = 1; i < 3; ++i)
-        if (std::abs(mu[i] - v) < std::abs(mu[near] - v)) near = i;
+        if (std::abs(q[i] - v) < std::abs(q[near] - v)) near = i;
       CurvePoint c = three[near];
-      c.state.nu = nu_v, c.state.mu = v;
       HopfResult r;
-      if (!solve_at(c.state, ParameterLine{nu_v, v, 1.0, 0.0}, nu_v, three[near].w0, three[near].w0, r)) {
-        f.reason = format("the fixed-Ubar solve at mu = %.10g did not converge", v) + (r.reason.empty() ? "" : ": " + r.reason);
+      ParameterLine line{nu_v, v, 1.0, 0.0};
+      c.state.nu = nu_v;
+      if (by_omega) {  // sigma moves nu, tau moves mu, omega stays at v
+        c.state.mu = parabola_at(q, mu, v), c.state.omega = v;
+        line.mu0 = c.state.mu, line.tnu = 0.0, line.tmu = 1.0, line.tw = 0.0;
+      } else {
+        c.state.mu = v;
+      }
+      if (!solve_at(c.state, line, nu_v, three[near].w0, three[near].w0, r)) {
+        f.reason = at + format(" = %.10g did not converge", v) + (r.reason.empty() ? "" : ": " + r.reason);
         break;
       }
       ++f.solves;
       // a solve far off the parabola's vertex has left the curve (another branch at this Ubar)
-      const double spread = std::max({nu[0], nu[1], nu[2]}) - std::min({nu[0], nu[1], nu[2]});
-      if (std::abs(c.state.nu - nu_v) > 2 * spread + 1e-12) {
-        f.reason = format("the fixed-Ubar solve at mu = %.10g landed at nu = %.10g, off the curve (the parabola's %.10g)", v,
-                          c.state.nu, nu_v);
+      const double nu_spread = std::max({nu[0], nu[1], nu[2]}) - std::min({nu[0], nu[1], nu[2]});
+      if (std::abs(c.state.nu - nu_v) > 2 * nu_spread + 1e-12) {
+        f.reason = at + format(" = %.10g landed at nu = %.10g, off the curve (the parabola's %.10g)", v, c.state.nu, nu_v);
         break;
       }
       if (const std::string m = other_mode(c.state, three[near].state); !m.empty()) {
-        f.reason = format("the fixed-Ubar solve at mu = %.10g: ", v) + m;
+        f.reason = at + format(" = %.10g: ", v) + m;
         break;
       }
       c.w0 = pb_.equilibrium(), c.newton = r;
       f.nu = c.state.nu, f.mu = c.state.mu, f.omega = c.state.omega;
-      say(format("trace: fold solve %.0f at mu = %.12f: nu = %.12f (omega %.8f)", double(f.solves), v, c.state.nu, c.state.omega));
-      // the new triple: of the four points, the one with the extremal nu and its neighbours in mu
+      say(format("trace: fold solve %.0f at ", double(f.solves)) + q_name + format(" = %.12f: nu = %.12f, mu = %.12f (omega %.8f)", v, c.state.nu,
+                 c.state.mu, c.state.omega));
+      // the new triple: of the four points, the one with the extremal nu and its neighbours in q
       std::vector<CurvePoint> four = three;
       four.push_back(c);
-      std::sort(four.begin(), four.end(), by_mu);
+      std::sort(four.begin(), four.end(), by_q);
       int ext = 0;
       for (int i = 1; i < 4; ++i)
         if (f.maximum ? four[i].state.nu > four[ext].state.nu : four[i].state.nu < four[ext].state.nu) ext = i;
@@ -253,18 +279,21 @@ class Tracer {
   };
   Nearest distance_to_traced(const std::vector<CurvePoint>& pts, const HopfState& s) const {
     const size_t n = curve_.size() + pts.size();
+    const double wz = omega_weight();
     auto at = [&](size_t i) {  // the i-th point of the whole curve, scaled
-      return i < curve_.size() ? std::make_pair(curve_[i].first, curve_[i].second / tp_.mu_scale)
-                               : std::make_pair(pts[i - curve_.size()].state.nu, pts[i - curve_.size()].state.mu / tp_.mu_scale);
+      const TracedPoint p = i < curve_.size() ? curve_[i]
+                                              : TracedPoint{pts[i - curve_.size()].state.nu, pts[i - curve_.size()].state.mu,
+                                                            pts[i - curve_.size()].state.omega};
+      return std::array<double, 3>{p.nu, p.mu / tp_.mu_scale, p.omega * wz};
     };
     Nearest best;
-    const double x = s.nu, y = s.mu / tp_.mu_scale;
+    const double x = s.nu, y = s.mu / tp_.mu_scale, z = s.omega * wz;
     for (size_t i = 0; i + 2 < n; ++i) {
-      const auto [x0, y0] = at(i);
-      const auto [x1, y1] = at(i + 1);
-      const double dx = x1 - x0, dy = y1 - y0, l2 = dx * dx + dy * dy;
-      const double t = l2 > 0 ? std::clamp(((x - x0) * dx + (y - y0) * dy) / l2, 0.0, 1.0) : 0.0;
-      const double d = std::hypot(x - x0 - t * dx, y - y0 - t * dy);
+      const auto [x0, y0, z0] = at(i);
+      const auto [x1, y1, z1] = at(i + 1);
+      const double dx = x1 - x0, dy = y1 - y0, dz = z1 - z0, l2 = dx * dx + dy * dy + dz * dz;
+      const double t = l2 > 0 ? std::clamp(((x - x0) * dx + (y - y0) * dy + (z - z0) * dz) / l2, 0.0, 1.0) : 0.0;
+      const double d = std::hypot(x - x0 - t * dx, y - y0 - t * dy, z - z0 - t * dz);
       if (d < best.distance) best.distance = d, best.segment = i;
     }
     return best;
@@ -316,6 +345,7 @@ class Tracer {
       const CurvePoint &a = pts[pts.size() - 2], &b = pts.back();
       const double d = dist(b.state, a.state);
       const double tn = (b.state.nu - a.state.nu) / d, tm = (b.state.mu - a.state.mu) / tp_.mu_scale / d;
+      const double tw = (b.state.omega - a.state.omega) * omega_weight() / d;  // 0 without omega in the arclength
       // predictor: along the secant, the vectors extrapolated with it
       const double f = ds / d;
       HopfState s = b.state;
@@ -328,13 +358,20 @@ class Tracer {
       // while the step is not yet small a failed corrector is followed by a natural step (below) rather than
       // by settling the equilibrium (a static solve, then Newton again: minutes a step on the medium grid)
       const bool gentle = std::abs(tn) >= kTraceNaturalSlope, small_step = ds <= kTraceCornerSteps * tp_.min_step;
-      // corrector: on the line through the predictor normal to the secant (scaled plane)
-      bool ok = solve_at(s, ParameterLine{s.nu, s.mu, -tm, tn * tp_.mu_scale}, s.nu, VectorXd(b.w0 + f * (b.w0 - a.w0)), b.w0, r,
-                         small_step);
+      // corrector: on the line through the predictor normal to the secant (scaled plane); with omega in the
+      // arclength on the plane normal to it through (nu, mu, omega), spanned by that line's direction
+      // e1 = (-tm, tn, 0) / h and e2 = t x e1 = (-tw tn / h, -tw tm / h, h), h = |(tn, tm)|
+      ParameterLine line{s.nu, s.mu, -tm, tn * tp_.mu_scale};
+      if (const double h = std::hypot(tn, tm); tw != 0 && h > 0) {
+        line.tnu = -tw * tn / h, line.tmu = -tw * tm / h * tp_.mu_scale, line.tw = h * tp_.omega_scale;
+      }
+      bool ok = solve_at(s, line, s.nu, VectorXd(b.w0 + f * (b.w0 - a.w0)), b.w0, r, small_step);
       std::string why = ok ? "" : "the corrector did not converge (" + r.reason + ")";
       if (ok) {
         const double off = dist(s, predicted), e = dist(s, b.state);
-        const double turn = std::acos(std::clamp(((s.nu - b.state.nu) * tn + (s.mu - b.state.mu) / tp_.mu_scale * tm) / e, -1.0, 1.0));
+        const double turn = std::acos(std::clamp(
+            ((s.nu - b.state.nu) * tn + (s.mu - b.state.mu) / tp_.mu_scale * tm + (s.omega - b.state.omega) * omega_weight() * tw) / e, -1.0,
+            1.0));
         // at the smallest steps a sharper turn that persists is a corner of the discrete curve (a switch of
         // the scheme as a shock crosses a cell): passed, and said
         // (the corrector then lands up to ds tan(turn) from the predictor)
@@ -414,7 +451,8 @@ class Tracer {
                                    back.distance);
           if (own && retakes < kTraceMaxRetakes) {
             const HopfState &p0 = pts[i].state, &p1 = pts[i + 1].state;
-            const double along = ((p1.nu - p0.nu) * tn + (p1.mu - p0.mu) / tp_.mu_scale * tm) / dist(p1, p0);
+            const double along =
+                ((p1.nu - p0.nu) * tn + (p1.mu - p0.mu) / tp_.mu_scale * tm + (p1.omega - p0.omega) * omega_weight() * tw) / dist(p1, p0);
             if (along < -0.5 && i + 3 < pts.size() && pts[i + 2].natural) retake_from = i + 1;
           }
         } else if (const std::string m = other_mode(s, b.state); !m.empty()) {
@@ -565,7 +603,7 @@ class Tracer {
   const TraceParams& tp_;
   const TraceEvents& ev_;
   std::vector<CurveFold> folds_;  // before a restart, then this run's
-  const std::vector<std::pair<double, double>> curve_;  // before a restart's start points
+  const std::vector<TracedPoint> curve_;  // before a restart's start points
 };
 
 }  // namespace

@@ -35,6 +35,12 @@ struct TraceParams {
   double min_step = 1e-5;    // a step below which the trace gives up
   double max_step = 0.05;
   double mu_scale = 10.0;    // mu's unit in the arclength (nu's is 1): Ubar(Mach) rises by O(10) per Mach in the transonic range
+  // omega's unit in the arclength (0: omega not in it, the arclength in the (nu, mu) plane). Where the
+  // flutter mode changes its character along the curve omega can change quickly while (nu, mu) hardly
+  // move (medium heavy M 0.8267: d omega / ds ~ 50 in the plane): the corrector's line system is
+  // nearly singular there, and with omega in the arclength the corrector solves on a plane through
+  // (nu, mu, omega) instead (solve_hopf_on_line, ParameterLine::plane)
+  double omega_scale = 0.0;
   int newton_target = 7;     // the corrector's Newton steps aimed at: grow the step at or below it, cut it above
   int max_points = 400;
   double max_mu = 0;         // the trace stops past this mu (0: no limit): the part of the curve of interest lies below
@@ -52,6 +58,8 @@ void visit_keys(TraceParams& p, V& v) {  // [trace]
   v.real("min_step", p.min_step, "the trace gives up below this step", positive(), kNoFingerprint);
   v.real("max_step", p.max_step, "the largest arclength step", positive(), kNoFingerprint);
   v.real("ubar_scale", p.mu_scale, "Ubar's unit in the arclength (Mach's is 1)", positive(), kNoFingerprint);
+  v.real("omega_scale", p.omega_scale, "omega's unit in the arclength (0: the arclength in the (Mach, Ubar) plane only)", at_least(0),
+         kNoFingerprint);
   v.integer("newton_target", p.newton_target, "corrector Newton steps aimed at: the step grows below, shrinks above", at_least(2), kNoFingerprint);
   v.integer("max_points", p.max_points, "points at most", at_least(2), kNoFingerprint);
   v.real("max_ubar", p.max_mu, "the trace stops at the first point above this Ubar (0: no limit)", at_least(0), kNoFingerprint);
@@ -141,11 +149,14 @@ struct TraceResult {
 };
 
 // What a restarted trace knows of the run before it: the folds it located and the curve it traced up to
-// the restart's start points ((nu, mu) in trace order), so that its fold and reversal tests see what an
+// the restart's start points ((nu, mu, omega) in trace order), so that its fold and reversal tests see what an
 // uninterrupted run sees.
+struct TracedPoint {
+  double nu = 0, mu = 0, omega = 0;
+};
 struct TraceHistory {
   std::vector<CurveFold> folds;
-  std::vector<std::pair<double, double>> curve;
+  std::vector<TracedPoint> curve;
 };
 
 // From the converged points `start` (one or more, in trace order; the problem at the last one's nu and

@@ -131,7 +131,9 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
       if (n < 2 || !(res.history[n - 1].residual < 0.5 * res.history[n - 2].residual) || ++polished > 3) break;
     }
     // the general system: dw0 = a + dmu b, A a = -R, A b = -R_mu (the two halves of one real-form solve)
-    VectorXd a, b, col1, col2;
+    // (on a plane, line->plane(): c = dw0/dtau, A c = -(tmu R_mu + tnu R_nu), one more solve)
+    VectorXd a, b, c, col1, col2, wcol1, wcol2;
+    const bool plane = line && line->plane();
     int linear_iterations = 0;
     if (eq) {
       BorderedOptions o0;
@@ -139,11 +141,12 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
       o0.exact_A = true;
       o0.preconditioner_shift = kEquilibriumPreconditionerShift;
       const BorderedSystem sys0(pb, s.mu, 0.0, s.P1, s.P2, o0);
-      VectorXd Rmu, z0;
+      VectorXd Rmu, Rtau, z0;
       eq->apply_Rmu(s.mu, Rmu);
       if (line) {  // the derivative along the line
         VectorXd Rnu;
         eq->apply_Rnu(s.mu, Rnu);
+        if (plane) Rtau = line->tmu * Rmu + line->tnu * Rnu;
         Rmu = line->dmu * Rmu + line->dnu * Rnu;
       }
       KrylovParams k0 = kp;
@@ -152,6 +155,12 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
       linear_iterations += kr0.iterations;
       double u0, u1;
       sys0.split(z0, a, b, u0, u1);
+      if (plane) {
+        VectorXd z1, junk;
+        const KrylovResult kr1 = solve_bordered(sys0, -sys0.join(Rtau, VectorXd::Zero(Rtau.size()), 0, 0), z1, k0, pb.comm());
+        linear_iterations += kr1.iterations;
+        sys0.split(z1, c, junk, u0, u1);
+      }
       VectorXd t;
       pb.apply_Amu(s.mu, s.P1, col1);
       pb.apply_Amu(s.mu, s.P2, col2);
@@ -159,11 +168,20 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
         VectorXd t1, t2;
         eq->apply_Anu(s.mu, s.P1, t1);
         eq->apply_Anu(s.mu, s.P2, t2);
+        if (plane) {  // tau's column: tw (P2, -P1) + tmu A_mu P + tnu A_nu P + B(P, c)
+          wcol1 = line->tw * s.P2 + line->tmu * col1 + line->tnu * t1;
+          wcol2 = -line->tw * s.P1 + line->tmu * col2 + line->tnu * t2;
+        }
         col1 = line->dmu * col1 + line->dnu * t1;
         col2 = line->dmu * col2 + line->dnu * t2;
       }
       eq->second_derivative(s.mu, s.P1, b, t), col1 += t;  // A_mu P + B(P, dw0/dmu)
       eq->second_derivative(s.mu, s.P2, b, t), col2 += t;
+      if (plane) {
+        eq->second_derivative(s.mu, s.P1, c, t), wcol1 += t;
+        eq->second_derivative(s.mu, s.P2, c, t), wcol2 += t;
+        opt.omega_column1 = &wcol1, opt.omega_column2 = &wcol2;
+      }
       eq->second_derivative(s.mu, s.P1, a, t), r1 += t;    // the right-hand side's B(P, a)
       eq->second_derivative(s.mu, s.P2, a, t), r2 += t;
       opt.mu_column1 = &col1, opt.mu_column2 = &col2;
@@ -177,7 +195,8 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
     VectorXd d1, d2;
     double dmu = 0, dw = 0;
     sys.split(z, d1, d2, dmu, dw);
-    const VectorXd w0 = eq ? eq->equilibrium() : VectorXd(), dw0 = eq ? VectorXd(a + dmu * b) : VectorXd();
+    const VectorXd w0 = eq ? eq->equilibrium() : VectorXd();
+    const VectorXd dw0 = !eq ? VectorXd() : plane ? VectorXd(a + dmu * b + dw * c) : VectorXd(a + dmu * b);
     // relaxed update (eq. 26); halve psi while the residual grows tenfold (or turns NaN), 6 tries
     StepControl damping{p.relaxation, 0.5, 1.0, p.relaxation, p.relaxation / 32};
     double rnew = NAN;
@@ -185,11 +204,17 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
     while (true) {
       const double psi = damping.scale;
       trial = s;
-      trial.P1 += psi * d1, trial.P2 += psi * d2, trial.omega += psi * dw;
-      if (line) {  // dmu is the step of sigma along the line
+      trial.P1 += psi * d1, trial.P2 += psi * d2;
+      if (plane) {  // dmu, dw the steps of sigma and tau
+        trial.omega += psi * dw * line->tw;
+        trial.mu += psi * (dmu * line->dmu + dw * line->tmu), trial.nu += psi * (dmu * line->dnu + dw * line->tnu);
+        eq->set_nu(trial.nu);
+      } else if (line) {  // dmu is the step of sigma along the line
+        trial.omega += psi * dw;
         trial.mu += psi * dmu * line->dmu, trial.nu += psi * dmu * line->dnu;
         eq->set_nu(trial.nu);
       } else {
+        trial.omega += psi * dw;
         trial.mu += psi * dmu;
       }
       if (eq) eq->set_equilibrium(w0 + psi * dw0);
@@ -240,15 +265,15 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
 }
 
 
-// Newton with one retry at half the relaxation; then the conjugate point and the omega check.
+// Newton, retried (max_attempts 2) once at half the relaxation; then the conjugate point and the omega check.
 HopfResult solve(HopfProblem& pb, EquilibriumProblem* eq, HopfState& s, const HopfParams& p, const HopfMonitor& monitor,
-                 const ParameterLine* line = nullptr) {
+                 const ParameterLine* line = nullptr, int max_attempts = 2) {
   const HopfState start = s;
   const VectorXd w0 = eq ? eq->equilibrium() : VectorXd();
   HopfParams q = p;
   HopfResult res;
   std::string first_failure;
-  for (int attempt = 1; attempt <= 2; ++attempt, q.relaxation *= 0.5) {
+  for (int attempt = 1; attempt <= max_attempts; ++attempt, q.relaxation *= 0.5) {
     if (attempt > 1) {  // the retry starts where the first attempt did, with half the relaxation
       s = start;
       if (line) eq->set_nu(start.nu);
@@ -293,17 +318,17 @@ HopfResult solve_hopf_general(EquilibriumProblem& pb, HopfState& s, const HopfPa
 HopfResult solve_hopf_on_line(EquilibriumProblem& pb, HopfState& s, const ParameterLine& line, const HopfParams& p,
                               const HopfMonitor& monitor) {
   const double n2 = line.dnu * line.dnu + line.dmu * line.dmu;
-  if (!(n2 > 0) || (line.dnu != 0 && !pb.has_nu()))
+  if (!(n2 > 0) || ((line.dnu != 0 || line.tnu != 0) && !pb.has_nu()))
     throw std::invalid_argument("solve_hopf_on_line: a line with no direction, or along a nu the problem does not have");
-  // the start projected onto the line
+  // the start projected onto the line (on a plane: taken as on it)
   const double sigma = ((s.nu - line.nu0) * line.dnu + (s.mu - line.mu0) * line.dmu) / n2;
-  const double nu = line.nu0 + sigma * line.dnu, mu = line.mu0 + sigma * line.dmu;
+  const double nu = line.plane() ? s.nu : line.nu0 + sigma * line.dnu, mu = line.plane() ? s.mu : line.mu0 + sigma * line.dmu;
   if (nu != pb.nu()) {
     pb.set_nu(nu);
     pb.set_equilibrium(pb.equilibrium());
   }
   s.nu = nu, s.mu = mu;
-  return solve(pb, &pb, s, p, monitor, &line);
+  return solve(pb, &pb, s, p, monitor, &line, 1);
 }
 
 PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, const HopfParams& p) {

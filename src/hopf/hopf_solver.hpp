@@ -79,10 +79,21 @@ HopfResult solve_hopf_general(EquilibriumProblem& pb, HopfState& s, const HopfPa
 // dw0/dsigma from A b = -(dmu R_mu + dnu R_nu). The start's (s.nu, s.mu) is projected onto the line;
 // the problem must be at s.nu with its equilibrium there (pb.nu() == s.nu). Converged: |R| as
 // solve_hopf_general and the last updates of mu and nu below 1e-10 relative. On failure s, nu and the
-// equilibrium are the start's. Requires pb.has_nu() where dnu != 0.
+// equilibrium are the start's. Requires pb.has_nu() where dnu != 0. One Newton run, not retried at half
+// the relaxation: its caller, the trace, takes a shorter step instead (along the coarse heavy trace M 0.80
+// to 0.90 not one of 46 failed correctors converged when retried so; the retry doubled a failure's cost).
+//
+// With (tnu, tmu) not zero the corrector solves on a plane through (nu, mu, w) instead: the unknown in w's
+// place, tau, moves w by tw dtau and nu, mu by tnu dtau, tmu dtau (its column tw (P2, -P1) + the total
+// derivative along (tnu, tmu), its equilibrium derivative one more linear solve a step). The trace's
+// arclength with w in it (trace.omega_scale), where the curve turns faster in w than in (nu, mu): the
+// line's system is singular where the curve's tangent has no (nu, mu) part. The start must lie on the
+// plane (it is not projected).
 struct ParameterLine {
   double nu0 = 0, mu0 = 0;
   double dnu = 0, dmu = 1;
+  double tnu = 0, tmu = 0, tw = 1;
+  bool plane() const { return tnu != 0 || tmu != 0; }
 };
 HopfResult solve_hopf_on_line(EquilibriumProblem& pb, HopfState& s, const ParameterLine& line, const HopfParams& p,
                               const HopfMonitor& monitor = {});
