@@ -47,8 +47,9 @@ class Tracer {
   }
   // omega's weight in the arclength (0: the (nu, mu) plane)
   double omega_weight() const { return tp_.omega_scale > 0 ? 1.0 / tp_.omega_scale : 0.0; }
-  double dist(const HopfState& a, const HopfState& b) const {
-    return std::hypot(a.nu - b.nu, (a.mu - b.mu) / tp_.mu_scale, (a.omega - b.omega) * omega_weight());
+  double dist(const HopfState& a, const HopfState& b) const {  // (the two-argument hypot without omega: its rounding)
+    const double dn = a.nu - b.nu, dm = (a.mu - b.mu) / tp_.mu_scale;
+    return omega_weight() > 0 ? std::hypot(dn, dm, (a.omega - b.omega) * omega_weight()) : std::hypot(dn, dm);
   }
 
   // The Hopf point on `line` from s, the problem at nu: first with the equilibrium w0 as given (Newton then
@@ -293,7 +294,7 @@ class Tracer {
       const auto [x1, y1, z1] = at(i + 1);
       const double dx = x1 - x0, dy = y1 - y0, dz = z1 - z0, l2 = dx * dx + dy * dy + dz * dz;
       const double t = l2 > 0 ? std::clamp(((x - x0) * dx + (y - y0) * dy + (z - z0) * dz) / l2, 0.0, 1.0) : 0.0;
-      const double d = std::hypot(x - x0 - t * dx, y - y0 - t * dy, z - z0 - t * dz);
+      const double d = wz > 0 ? std::hypot(x - x0 - t * dx, y - y0 - t * dy, z - z0 - t * dz) : std::hypot(x - x0 - t * dx, y - y0 - t * dy);
       if (d < best.distance) best.distance = d, best.segment = i;
     }
     return best;

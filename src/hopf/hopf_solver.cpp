@@ -328,7 +328,7 @@ HopfResult solve_hopf_on_line(EquilibriumProblem& pb, HopfState& s, const Parame
     pb.set_equilibrium(pb.equilibrium());
   }
   s.nu = nu, s.mu = mu;
-  return solve(pb, &pb, s, p, monitor, &line, 1);
+  return solve(pb, &pb, s, p, monitor, &line, line.plane() ? 1 : 2);
 }
 
 PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, const HopfParams& p) {

@@ -79,9 +79,13 @@ HopfResult solve_hopf_general(EquilibriumProblem& pb, HopfState& s, const HopfPa
 // dw0/dsigma from A b = -(dmu R_mu + dnu R_nu). The start's (s.nu, s.mu) is projected onto the line;
 // the problem must be at s.nu with its equilibrium there (pb.nu() == s.nu). Converged: |R| as
 // solve_hopf_general and the last updates of mu and nu below 1e-10 relative. On failure s, nu and the
-// equilibrium are the start's. Requires pb.has_nu() where dnu != 0. One Newton run, not retried at half
-// the relaxation: its caller, the trace, takes a shorter step instead (along the coarse heavy trace M 0.80
-// to 0.90 not one of 46 failed correctors converged when retried so; the retry doubled a failure's cost).
+// equilibrium are the start's. Requires pb.has_nu() where dnu != 0. A failed run on a line is retried once
+// at half the relaxation, one on a plane is not (its caller, the trace, takes a shorter step instead): the
+// trace with omega in the arclength was measured so (medium heavy M 0.82-0.90); on a line the retry is
+// kept: the validated traces were made with it, and without it (and with distances rounded otherwise) the
+// medium light trace M 0.895-0.905 took another path, following the mode change at M 0.8987 into a rise
+// where the line corrector stalls. Along the coarse heavy trace M 0.80-0.90 none of 46 failed correctors
+// converged when retried.
 //
 // With (tnu, tmu) not zero the corrector solves on a plane through (nu, mu, w) instead: the unknown in w's
 // place, tau, moves w by tw dtau and nu, mu by tnu dtau, tmu dtau (its column tw (P2, -P1) + the total
