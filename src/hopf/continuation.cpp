@@ -47,9 +47,14 @@ class Tracer {
   }
   // omega's weight in the arclength (0: the (nu, mu) plane)
   double omega_weight() const { return tp_.omega_scale > 0 ? 1.0 / tp_.omega_scale : 0.0; }
-  double dist(const HopfState& a, const HopfState& b) const {  // (the two-argument hypot without omega: its rounding)
-    const double dn = a.nu - b.nu, dm = (a.mu - b.mu) / tp_.mu_scale;
-    return omega_weight() > 0 ? std::hypot(dn, dm, (a.omega - b.omega) * omega_weight()) : std::hypot(dn, dm);
+  // the length of a scaled vector (dnu, dmu, domega): without omega the two-argument hypot (its rounding)
+  double length(double dn, double dm, double dw) const { return omega_weight() > 0 ? std::hypot(dn, dm, dw) : std::hypot(dn, dm); }
+  double dist(const HopfState& a, const HopfState& b) const {
+    return length(a.nu - b.nu, (a.mu - b.mu) / tp_.mu_scale, (a.omega - b.omega) * omega_weight());
+  }
+  // the scaled component of to - from along the unit secant (tn, tm, tw)
+  double along(const HopfState& from, const HopfState& to, double tn, double tm, double tw) const {
+    return (to.nu - from.nu) * tn + (to.mu - from.mu) / tp_.mu_scale * tm + (to.omega - from.omega) * omega_weight() * tw;
   }
 
   // The Hopf point on `line` from s, the problem at nu: first with the equilibrium w0 as given (Newton then
@@ -294,7 +299,7 @@ class Tracer {
       const auto [x1, y1, z1] = at(i + 1);
       const double dx = x1 - x0, dy = y1 - y0, dz = z1 - z0, l2 = dx * dx + dy * dy + dz * dz;
       const double t = l2 > 0 ? std::clamp(((x - x0) * dx + (y - y0) * dy + (z - z0) * dz) / l2, 0.0, 1.0) : 0.0;
-      const double d = wz > 0 ? std::hypot(x - x0 - t * dx, y - y0 - t * dy, z - z0 - t * dz) : std::hypot(x - x0 - t * dx, y - y0 - t * dy);
+      const double d = length(x - x0 - t * dx, y - y0 - t * dy, z - z0 - t * dz);
       if (d < best.distance) best.distance = d, best.segment = i;
     }
     return best;
@@ -370,9 +375,7 @@ class Tracer {
       std::string why = ok ? "" : "the corrector did not converge (" + r.reason + ")";
       if (ok) {
         const double off = dist(s, predicted), e = dist(s, b.state);
-        const double turn = std::acos(std::clamp(
-            ((s.nu - b.state.nu) * tn + (s.mu - b.state.mu) / tp_.mu_scale * tm + (s.omega - b.state.omega) * omega_weight() * tw) / e, -1.0,
-            1.0));
+        const double turn = std::acos(std::clamp(along(b.state, s, tn, tm, tw) / e, -1.0, 1.0));
         // at the smallest steps a sharper turn that persists is a corner of the discrete curve (a switch of
         // the scheme as a shock crosses a cell): passed, and said
         // (the corrector then lands up to ds tan(turn) from the predictor)
@@ -452,9 +455,7 @@ class Tracer {
                                    back.distance);
           if (own && retakes < kTraceMaxRetakes) {
             const HopfState &p0 = pts[i].state, &p1 = pts[i + 1].state;
-            const double along =
-                ((p1.nu - p0.nu) * tn + (p1.mu - p0.mu) / tp_.mu_scale * tm + (p1.omega - p0.omega) * omega_weight() * tw) / dist(p1, p0);
-            if (along < -0.5 && i + 3 < pts.size() && pts[i + 2].natural) retake_from = i + 1;
+            if (along(p0, p1, tn, tm, tw) / dist(p1, p0) < -0.5 && i + 3 < pts.size() && pts[i + 2].natural) retake_from = i + 1;
           }
         } else if (const std::string m = other_mode(s, b.state); !m.empty()) {
           ok = false, why = m;
