@@ -29,6 +29,12 @@ int Layout::global_id(const CellRef& c) const {
   return block_offset_[c.block] + c.j * blocks_[c.block].nci() + c.i;
 }
 
+CellRef Layout::from_global(int id) const {
+  const int b = int(std::upper_bound(block_offset_.begin(), block_offset_.end(), id) - block_offset_.begin()) - 1;
+  const int k = id - block_offset_[b], n = blocks_[b].nci();
+  return {b, k % n, k / n};
+}
+
 CellRef Layout::to_block(int sub, int li, int lj) const {
   const SubBlock& s = subs_[sub];
   return {s.block, s.i0 + li, s.j0 + lj};

@@ -23,6 +23,7 @@ class Layout {
 
   int sub_of(const CellRef& c) const;        // which sub-block holds a block cell
   int global_id(const CellRef& c) const;     // block-major, then j, then i: independent of ranks
+  CellRef from_global(int id) const;          // its inverse
   CellRef to_block(int sub, int li, int lj) const;  // sub-local cell -> block cell
 
   // The source of ghost (li, lj) of sub-block s, which lies outside [0, nci) x [0, ncj) by 1..kGhosts

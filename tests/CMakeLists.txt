@@ -26,6 +26,7 @@ hopf_test(test_blocks SOURCES test_airfoil.cpp test_cmesh.cpp test_connectivity.
 hopf_test(test_halo SOURCES test_halo.cpp RANKS 1 2 3 LIBS hopf_mpi hopf_io)
 hopf_test(test_euler SOURCES test_euler.cpp RANKS 1 2 3 LIBS hopf_core)
 hopf_test(test_linalg SOURCES test_linalg.cpp RANKS 1 LIBS hopf_core)
+hopf_test(test_multilevel SOURCES test_multilevel.cpp RANKS 1 2 3 LIBS hopf_core)
 hopf_test(test_steady SOURCES test_steady.cpp RANKS 1 2 3 LIBS hopf_core)
 hopf_test(test_hopf_toy SOURCES test_hopf_toy.cpp test_trace_toy.cpp RANKS 1 2 3 LIBS hopf_core)
 hopf_test(test_structure SOURCES test_structure.cpp RANKS 1 LIBS hopf_core)

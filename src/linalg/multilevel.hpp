@@ -1,0 +1,199 @@
+#pragma once
+// A multilevel preconditioner for the distributed block systems (4x4 flow, 8x8 Hopf): agglomeration
+// multigrid on the grid's own hierarchy. Level L + 1 groups 2 x 2 cells of level L inside each
+// sub-block (blocks/agglomerate.hpp), so every level stays on the ranks of the cells it groups.
+//   prolongation P (level L + 1 -> L): a cell takes its group's value (piecewise constant);
+//   restriction of residuals: a group takes the sum of its cells' residuals, weighted by the cells'
+//   volumes from the finest level (its rows are rates, flux sums over the volume: P^T V r is the
+//   groups' flux balance), unweighted sums above (those rows are flux balances already);
+//   coarse operators by Galerkin products A_1 = P^T V A_0 P, A_{L+1} = P^T A_L P: the (weighted) sums
+//   of the fine blocks between the cells of two groups.
+// Smoother on every level: block ILU(0) of that level's matrix (off-rank columns dropped, as at the
+// finest level); the coarsest level is smoothed a few times instead of solved. One V-cycle (or
+// W-cycle) is a fixed linear map, so a Krylov method that is not flexible (TFQMR) can use it.
+// Level 0 is the fine matrix itself with its columns renumbered (this rank's cells, then one ghost per
+// off-rank cell it couples to); its BILU(0) is bit for bit the one-level preconditioner.
+#include <map>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "blocks/agglomerate.hpp"
+#include "mpi/index_halo.hpp"
+#include "src/linalg/bilu0.hpp"
+
+namespace hopf {
+
+struct MultilevelParams {
+  int levels = 4;         // levels in all, the cells included (fewer where the sub-blocks run out of cells)
+  int pre_smooth = 1;     // BILU(0) sweeps before the coarse correction
+  int post_smooth = 1;    // and after it
+  int coarse_sweeps = 4;  // BILU(0) sweeps on the coarsest level
+  int cycles = 1;         // coarse corrections per level: 1 V-cycle, 2 W-cycle
+};
+
+template <int B>
+class Multilevel {
+ public:
+  using Vec = typename BlockMatrix<B>::Vec;
+
+  // fine: the pattern of the fine matrix; row_global: the global cell id of each of its rows;
+  // slot_global: the global cell id behind each column slot; volume: the weight of each row in the
+  // restriction from the finest level (empty: 1). Collective.
+  Multilevel(const BlockMatrix<B>& fine, const std::vector<int>& row_global, const std::vector<int>& slot_global,
+             const std::vector<double>& volume, const Agglomeration& agg, const Comm& comm, const MultilevelParams& p)
+      : p_(p), comm_(comm), nnz_(fine.nnz_blocks()), volume_(volume) {
+    if (volume_.empty()) volume_.assign(fine.rows, 1.0);
+    const int me = comm.rank();
+    const int nlev = std::min(p.levels, agg.levels());
+    for (int L = 0; L < nlev; ++L) {
+      auto lev = std::make_unique<Level>();
+      lev->n = agg.count(L, me);
+      std::vector<int> row(fine.rows);
+      for (int r = 0; r < fine.rows; ++r) row[r] = agg.of_global(row_global[r], L).index;
+      std::map<std::pair<int, int>, int> ghost_of;
+      std::vector<std::pair<int, int>> ghosts;
+      std::vector<std::vector<std::pair<size_t, int>>> cols(lev->n);
+      std::vector<int> col(nnz_);
+      for (int r = 0; r < fine.rows; ++r)
+        for (int k = fine.row_ptr[r]; k < fine.row_ptr[r + 1]; ++k) {
+          const Agglomeration::Owner o = agg.of_global(slot_global[fine.col_slot[k]], L);
+          if (o.rank == me) {
+            col[k] = o.index;
+          } else {
+            auto [it, added] = ghost_of.emplace(std::make_pair(o.rank, o.index), int(ghosts.size()));
+            if (added) ghosts.emplace_back(o.rank, o.index);
+            col[k] = lev->n + it->second;
+          }
+          cols[row[r]].emplace_back(size_t(col[k]), o.rank == me ? o.index : -1);
+        }
+      std::vector<size_t> row_slot(lev->n);
+      for (int i = 0; i < lev->n; ++i) row_slot[i] = size_t(i);
+      lev->A = make_pattern<B>(cols, row_slot);
+      lev->dest.resize(nnz_);
+      for (int r = 0; r < fine.rows; ++r)
+        for (int k = fine.row_ptr[r]; k < fine.row_ptr[r + 1]; ++k) lev->dest[k] = lev->A.find(row[r], size_t(col[k]));
+      lev->halo = std::make_unique<IndexHalo>(comm, ghosts);
+      if (L + 1 < nlev) {
+        lev->parent.resize(lev->n);
+        for (int i = 0; i < lev->n; ++i) lev->parent[i] = agg.parent(L, me, i);
+      }
+      const size_t with_ghosts = size_t(lev->n + lev->halo->ghosts()) * B;
+      lev->z.assign(with_ghosts, 0.0), lev->t.assign(size_t(lev->n) * B, 0.0), lev->r.assign(size_t(lev->n) * B, 0.0);
+      levels_.push_back(std::move(lev));
+    }
+  }
+
+  int levels() const { return int(levels_.size()); }
+  const BlockMatrix<B>& matrix(int L) const { return levels_[L]->A; }
+  int rows(int L) const { return levels_[L]->n; }
+
+  // New values (same pattern as at construction): every level's matrix, and their BILU(0) factors.
+  // A singular pivot block throws SingularPivot: at level 0 with the fine row, at coarser levels with
+  // row -1 - L (the caller reports either). Collective only in what the caller does with the throw.
+  void update(const BlockMatrix<B>& fine) {
+    for (size_t L = 0; L < levels_.size(); ++L) {
+      Level& lev = *levels_[L];
+      lev.A.set_zero();
+      if (L == 0) {
+        for (int k = 0; k < nnz_; ++k) lev.A.val[lev.dest[k]] += fine.val[k];
+      } else {
+        for (int r = 0; r < fine.rows; ++r)
+          for (int k = fine.row_ptr[r]; k < fine.row_ptr[r + 1]; ++k) lev.A.val[lev.dest[k]] += volume_[r] * fine.val[k];
+      }
+      try {
+        lev.S.factor(lev.A);
+      } catch (const SingularPivot& e) {
+        if (L == 0) throw;
+        throw SingularPivot(-1 - int(L));
+      }
+    }
+  }
+
+  // z = M^-1 r over this rank's fine rows (B values each). Collective (halo exchanges on every level).
+  void apply(const double* r, double* z) const {
+    Level& top = *levels_[0];
+    std::copy(r, r + size_t(top.n) * B, top.r.begin());
+    cycle(0);
+    std::copy(top.z.begin(), top.z.begin() + size_t(top.n) * B, z);
+  }
+
+  // Between levels L and L + 1: coarse = P^T V fine (L = 0) or P^T fine (sums over each group), and
+  // fine += P coarse.
+  void restrict_residual(int L, const double* fine, double* coarse) const {
+    const Level& f = *levels_[L];
+    std::fill(coarse, coarse + size_t(levels_[L + 1]->n) * B, 0.0);
+    for (int i = 0; i < f.n; ++i)
+      Eigen::Map<Vec>(coarse + size_t(f.parent[i]) * B) +=
+          (L == 0 ? volume_[i] : 1.0) * Eigen::Map<const Vec>(fine + size_t(i) * B);
+  }
+  void prolong_add(int L, const double* coarse, double* fine) const {
+    const Level& f = *levels_[L];
+    for (int i = 0; i < f.n; ++i)
+      Eigen::Map<Vec>(fine + size_t(i) * B) += Eigen::Map<const Vec>(coarse + size_t(f.parent[i]) * B);
+  }
+  // y = A_L x over level L's rows; x holds room for the ghosts (filled here). Collective.
+  void multiply_level(int L, double* x_with_ghosts, double* y) const {
+    const Level& lev = *levels_[L];
+    lev.halo->exchange(x_with_ghosts, lev.n, B);
+    multiply(lev.A, x_with_ghosts, y);
+  }
+  int ghosts(int L) const { return levels_[L]->halo->ghosts(); }
+
+ private:
+  struct Level {
+    int n = 0;
+    BlockMatrix<B> A;                    // columns: this rank's groups 0..n-1, then the ghosts
+    BILU0<B> S;
+    std::unique_ptr<IndexHalo> halo;
+    std::vector<int> dest;               // fine block k -> its block in A
+    std::vector<int> parent;             // group -> its group one level coarser
+    mutable std::vector<double> r, z, t;  // right-hand side, iterate (with ghosts), scratch
+  };
+
+  // z += S (r - A z), or z = S r from z = 0
+  void smooth(Level& lev, bool from_zero) const {
+    const size_t n = size_t(lev.n) * B;
+    if (from_zero) {
+      lev.S.apply(lev.r.data(), lev.z.data());
+      return;
+    }
+    residual(lev);
+    std::vector<double> dz(n);
+    lev.S.apply(lev.t.data(), dz.data());
+    for (size_t m = 0; m < n; ++m) lev.z[m] += dz[m];
+  }
+  // t = r - A z
+  void residual(Level& lev) const {
+    lev.halo->exchange(lev.z.data(), lev.n, B);
+    multiply(lev.A, lev.z.data(), lev.t.data());
+    const size_t n = size_t(lev.n) * B;
+    for (size_t m = 0; m < n; ++m) lev.t[m] = lev.r[m] - lev.t[m];
+  }
+
+  // Solves approximately A_L z = r on level L (r in lev.r, result in lev.z).
+  void cycle(int L) const {
+    Level& lev = *levels_[L];
+    const bool coarsest = L + 1 == int(levels_.size());
+    const int first = coarsest ? p_.coarse_sweeps : p_.pre_smooth;
+    smooth(lev, true);
+    for (int s = 1; s < first; ++s) smooth(lev, false);
+    if (coarsest) return;
+    Level& c = *levels_[L + 1];
+    for (int k = 0; k < p_.cycles; ++k) {
+      residual(lev);
+      restrict_residual(L, lev.t.data(), c.r.data());
+      cycle(L + 1);
+      prolong_add(L, c.z.data(), lev.z.data());
+    }
+    for (int s = 0; s < p_.post_smooth; ++s) smooth(lev, false);
+  }
+
+  MultilevelParams p_;
+  Comm comm_;
+  int nnz_;
+  std::vector<double> volume_;
+  std::vector<std::unique_ptr<Level>> levels_;
+};
+
+}  // namespace hopf

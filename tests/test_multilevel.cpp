@@ -1,0 +1,213 @@
+// The multilevel preconditioner (src/linalg/multilevel.hpp) on the coarse NACA0012 grid, on any
+// number of ranks: the groups of every level cover each cell once and nest; restriction and
+// prolongation keep a constant and are adjoint up to the cell volumes; the coarse operators are the
+// Galerkin products of the fine one; a V-cycle preconditioned solve of a steady Newton system needs
+// fewer Krylov iterations than BILU(0) alone and reaches the same solution.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "blocks/agglomerate.hpp"
+#include "blocks/cmesh.hpp"
+#include "src/linalg/multilevel.hpp"
+#include "src/linalg/operator.hpp"
+#include "src/solvers/steady.hpp"
+
+using namespace hopf;
+
+namespace {
+
+std::vector<Block> grid(int stride) { return coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), stride); }
+
+std::vector<double> random_vector(size_t n, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> v(n);
+  for (double& x : v) x = u(gen);
+  return v;
+}
+
+double sum_all(const Comm& comm, double v) { return comm.sum(v); }
+
+// A transonic flow a few orders into its steady solve (M 0.8, 1.25 deg: shocks, lift) and the matrix
+// D - Abar of its next implicit step at CFL cfl, as the steady solver forms it.
+struct SteadySystem {
+  Layout layout;
+  Euler E;
+  Field w;
+  BlockMatrix<4> M;
+  std::vector<double> D;
+  SteadySystem(const Comm& comm, double cfl, int stride = 4)
+      : layout(grid(stride), comm.size()), E(layout, comm, [] {
+          FlowConfig c;
+          c.inf = freestream(0.8, 1.25 * M_PI / 180.0, 1.4);
+          return c;
+        }()),
+        w(E.make_field()), M(E.pattern_modified()) {
+    E.fill(w, E.config().inf);
+    SteadyParams p;
+    p.residual_drop = 3.0;
+    solve_steady(E, w, p);
+    E.fill_halo(w);
+    E.jacobian_modified(w, M);
+    E.local_timestep(w, cfl, D);
+    for (int r = 0; r < M.rows; ++r) {
+      for (int k = M.row_ptr[r]; k < M.row_ptr[r + 1]; ++k) M.val[k] *= -1.0;
+      M.val[M.diag[r]].diagonal().array() += 1.0 / D[r];
+    }
+  }
+};
+
+}  // namespace
+
+TEST(Multilevel, GroupsCoverEveryCellOnceAndNestAcrossLevels) {
+  const Comm comm;
+  const Layout L(grid(4), comm.size());
+  const Agglomeration agg(L, 6);
+  ASSERT_GE(agg.levels(), 3);
+  for (int lev = 0; lev < agg.levels(); ++lev) {
+    std::vector<int> seen(L.cells(), 0);
+    for (int r = 0; r < L.ranks(); ++r)
+      for (int g = 0; g < agg.count(lev, r); ++g) {
+        const std::vector<int> cells = agg.cells_of(lev, r, g);
+        EXPECT_GE(cells.size(), 1u);
+        EXPECT_LE(cells.size(), size_t(1) << (2 * lev));
+        for (int c : cells) {
+          ++seen[c];
+          const Agglomeration::Owner o = agg.of_global(c, lev);
+          EXPECT_EQ(o.rank, r);
+          EXPECT_EQ(o.index, g);
+          if (lev + 1 < agg.levels()) {
+            EXPECT_EQ(agg.of_global(c, lev + 1).index, agg.parent(lev, r, g));
+          }
+        }
+      }
+    for (int c = 0; c < L.cells(); ++c) ASSERT_EQ(seen[c], 1) << "level " << lev << ", cell " << c;
+    if (lev > 0) {
+      EXPECT_LT(agg.total(lev), agg.total(lev - 1));
+    }
+  }
+  EXPECT_EQ(agg.total(0), L.cells());
+}
+
+TEST(Multilevel, TransfersKeepAConstantAndAreAdjointUpToTheVolumes) {
+  const Comm comm;
+  const SteadySystem s(comm, 100.0);
+  const Agglomeration agg(s.layout, 4);
+  const Multilevel<4> ml(s.M, s.E.cell_global(), s.E.slot_global(), s.E.volume(), agg, comm, MultilevelParams{});
+  ASSERT_EQ(ml.levels(), 4);
+  // the volume of each group, level by level: P^T V 1 from the cells, then sums
+  std::vector<std::vector<double>> vol(ml.levels());
+  vol[0].assign(size_t(ml.rows(0)) * 4, 0.0);
+  for (int c = 0; c < ml.rows(0); ++c)
+    for (int v = 0; v < 4; ++v) vol[0][c * 4 + v] = s.E.volume()[c];
+  std::vector<double> ones(size_t(ml.rows(0)) * 4, 1.0);
+  vol[1].resize(size_t(ml.rows(1)) * 4);
+  ml.restrict_residual(0, ones.data(), vol[1].data());
+  for (int L = 1; L + 1 < ml.levels(); ++L) {
+    vol[L + 1].resize(size_t(ml.rows(L + 1)) * 4);
+    ml.restrict_residual(L, vol[L].data(), vol[L + 1].data());
+  }
+  const double total = sum_all(comm, std::accumulate(vol[0].begin(), vol[0].end(), 0.0));
+  for (int L = 0; L + 1 < ml.levels(); ++L) {
+    const size_t nf = size_t(ml.rows(L)) * 4, nc = size_t(ml.rows(L + 1)) * 4;
+    EXPECT_NEAR(sum_all(comm, std::accumulate(vol[L + 1].begin(), vol[L + 1].end(), 0.0)), total, 1e-12 * total);
+    // The volume-weighted mean R u = V_c^-1 (restriction of V u) (at level 0 the restriction weights by
+    // V itself, so R u = V_c^-1 restrict(u) there), and P v = the group's value.
+    auto mean = [&](const std::vector<double>& u) {
+      std::vector<double> Vu(nf), Ru(nc);
+      for (size_t m = 0; m < nf; ++m) Vu[m] = L == 0 ? u[m] : vol[L][m] * u[m];
+      ml.restrict_residual(L, Vu.data(), Ru.data());
+      for (size_t m = 0; m < nc; ++m) Ru[m] /= vol[L + 1][m];
+      return Ru;
+    };
+    std::vector<double> cf(nf), cc(nc, 0.0), Pc(nf, 0.0);
+    for (size_t m = 0; m < nf; ++m) cf[m] = 1.0 + double(m % 4);
+    for (size_t m = 0; m < nc; ++m) cc[m] = 1.0 + double(m % 4);
+    const std::vector<double> Rc = mean(cf);
+    ml.prolong_add(L, cc.data(), Pc.data());
+    for (size_t m = 0; m < nc; ++m) ASSERT_NEAR(Rc[m], 1.0 + double(m % 4), 1e-13) << "level " << L;
+    for (size_t m = 0; m < nf; ++m) ASSERT_EQ(Pc[m], 1.0 + double(m % 4)) << "level " << L;
+    // <R u, v>_{V_c} = <u, P v>_V
+    const std::vector<double> u = random_vector(nf, 11 + comm.rank()), v = random_vector(nc, 23 + comm.rank());
+    const std::vector<double> Ru = mean(u);
+    std::vector<double> Pv(nf, 0.0);
+    ml.prolong_add(L, v.data(), Pv.data());
+    double lhs = 0, rhs = 0;
+    for (size_t m = 0; m < nc; ++m) lhs += vol[L + 1][m] * Ru[m] * v[m];
+    for (size_t m = 0; m < nf; ++m) rhs += vol[L][m] * u[m] * Pv[m];
+    lhs = sum_all(comm, lhs), rhs = sum_all(comm, rhs);
+    EXPECT_NEAR(lhs, rhs, 1e-13 * total) << "level " << L;
+    EXPECT_GT(std::abs(lhs), 1e-6 * total);  // not a trivial zero
+  }
+}
+
+TEST(Multilevel, CoarseOperatorsAreGalerkinProductsOfTheFineOne) {
+  const Comm comm;
+  const SteadySystem s(comm, 100.0);
+  const Agglomeration agg(s.layout, 4);
+  Multilevel<4> ml(s.M, s.E.cell_global(), s.E.slot_global(), s.E.volume(), agg, comm, MultilevelParams{});
+  ml.update(s.M);
+  const MatrixOperator<4> fine(s.M, s.E.halo(), s.E.cell_slot(), s.E.make_field());
+  for (int L = 0; L < ml.levels(); ++L) {
+    // x on level L, prolonged to the cells: P^T V A P x (level 0: A x) against A_L x
+    const size_t nL = size_t(ml.rows(L)) * 4;
+    std::vector<double> x = random_vector(nL, 5 + 7 * L + 13 * comm.rank());
+    std::vector<std::vector<double>> up(L + 1);
+    up[L] = x;
+    for (int k = L - 1; k >= 0; --k) {
+      up[k].assign(size_t(ml.rows(k)) * 4, 0.0);
+      ml.prolong_add(k, up[k + 1].data(), up[k].data());
+    }
+    Eigen::VectorXd xf = Eigen::Map<Eigen::VectorXd>(up[0].data(), up[0].size()), yf;
+    fine(xf, yf);
+    std::vector<double> down(yf.data(), yf.data() + yf.size());
+    for (int k = 0; k < L; ++k) {
+      std::vector<double> c(size_t(ml.rows(k + 1)) * 4);
+      ml.restrict_residual(k, down.data(), c.data());
+      down = std::move(c);
+    }
+    std::vector<double> xg(size_t(ml.rows(L) + ml.ghosts(L)) * 4, 0.0), y(nL);
+    std::copy(x.begin(), x.end(), xg.begin());
+    ml.multiply_level(L, xg.data(), y.data());
+    double err = 0, ref = 0;
+    for (size_t m = 0; m < nL; ++m) err = std::max(err, std::abs(y[m] - down[m])), ref = std::max(ref, std::abs(down[m]));
+    err = comm.max(err), ref = comm.max(ref);
+    EXPECT_LT(err, 1e-12 * ref) << "level " << L;
+    EXPECT_GT(ref, 0.0);
+  }
+}
+
+TEST(Multilevel, AVCyclePreconditionedSteadySolveNeedsFewerIterationsAndReachesTheSameSolution) {
+  const Comm comm;
+  for (double cfl : {100.0, 1e4}) {
+    const SteadySystem s(comm, cfl);
+    const Agglomeration agg(s.layout, 8);
+    Multilevel<4> ml(s.M, s.E.cell_global(), s.E.slot_global(), s.E.volume(), agg, comm, MultilevelParams{});
+    ml.update(s.M);
+    const BILU0<4> ilu(s.M);
+    const MatrixOperator<4> op(s.M, s.E.halo(), s.E.cell_slot(), s.E.make_field());
+    const std::vector<double> bv = random_vector(size_t(s.M.rows) * 4, 3 + comm.rank());
+    const Eigen::VectorXd b = Eigen::Map<const Eigen::VectorXd>(bv.data(), bv.size());
+    KrylovParams kp;
+    kp.rtol = 1e-10;
+    kp.max_iterations = 2000;
+    Eigen::VectorXd x1 = Eigen::VectorXd::Zero(b.size()), x2 = x1;
+    const KrylovResult one = krylov_solve(
+        op, [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { z.resize(r.size()), ilu.apply(r.data(), z.data()); }, b,
+        x1, kp, comm);
+    const KrylovResult multi = krylov_solve(
+        op, [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { z.resize(r.size()), ml.apply(r.data(), z.data()); }, b,
+        x2, kp, comm);
+    ASSERT_TRUE(one.converged) << one.reason;
+    ASSERT_TRUE(multi.converged) << multi.reason;
+    if (comm.root())
+      std::printf("CFL %g, %d levels: TFQMR iterations to 1e-10: BILU(0) %d, V-cycle %d\n", cfl, ml.levels(),
+                  one.iterations, multi.iterations);
+    EXPECT_LT(multi.iterations, one.iterations) << "CFL " << cfl;
+    const double diff = std::sqrt(comm.sum((x1 - x2).squaredNorm())), size = std::sqrt(comm.sum(x1.squaredNorm()));
+    EXPECT_LT(diff, 1e-8 * size) << "CFL " << cfl;
+  }
+}
