@@ -211,3 +211,29 @@ TEST(Multilevel, AVCyclePreconditionedSteadySolveNeedsFewerIterationsAndReachesT
     EXPECT_LT(diff, 1e-8 * size) << "CFL " << cfl;
   }
 }
+
+TEST(Multilevel, TheSteadySolverWithItConvergesToTheSameFlowInFewerKrylovIterations) {
+  const Comm comm;
+  const Layout layout(grid(4), comm.size());
+  FlowConfig c;
+  c.inf = freestream(0.8, 1.25 * M_PI / 180.0, 1.4);
+  Euler E(layout, comm, c);
+  SteadyParams p;
+  p.residual_drop = 11.0;
+  Field w1 = E.make_field(), w2 = E.make_field();
+  E.fill(w1, E.config().inf), E.fill(w2, E.config().inf);
+  const SteadyResult one = solve_steady(E, w1, p);
+  p.preconditioner = Preconditioner::multilevel;
+  const SteadyResult multi = solve_steady(E, w2, p);
+  ASSERT_TRUE(one.converged) << one.reason;
+  ASSERT_TRUE(multi.converged) << multi.reason;
+  if (comm.root())
+    std::printf("steady M 0.8, 1.25 deg: %d steps, %lld Krylov iterations with BILU(0); %d steps, %lld with the V-cycle\n",
+                one.steps, one.linear_iterations, multi.steps, multi.linear_iterations);
+  EXPECT_LT(2 * multi.linear_iterations, one.linear_iterations);
+  double diff = 0, size = 0;
+  std::vector<double> a(size_t(E.local_cells()) * 4), b(a.size());
+  E.gather(w1, a.data()), E.gather(w2, b.data());
+  for (size_t m = 0; m < a.size(); ++m) diff = std::max(diff, std::abs(a[m] - b[m])), size = std::max(size, std::abs(a[m]));
+  EXPECT_LT(comm.max(diff), 1e-9 * comm.max(size));
+}

@@ -24,6 +24,10 @@
 
 namespace hopf {
 
+// The preconditioner of the linear solves: block ILU(0) alone (the paper's) or the multilevel cycle.
+enum class Preconditioner { bilu0, multilevel };
+inline constexpr const char* kPreconditionerNames[] = {"bilu0", "multilevel"};
+
 struct MultilevelParams {
   int levels = 4;         // levels in all, the cells included (fewer where the sub-blocks run out of cells)
   int pre_smooth = 1;     // BILU(0) sweeps before the coarse correction

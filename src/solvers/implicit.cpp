@@ -9,7 +9,8 @@
 namespace hopf {
 
 ImplicitSystem::ImplicitSystem(const Euler& E, const SteadyParams& p)
-    : newton_krylov_(p.newton_krylov), M_(E.pattern_modified()) {
+    : newton_krylov_(p.newton_krylov), M_(E.pattern_modified()), prec_(p.preconditioner) {
+  mlp_.levels = p.multilevel_levels;
   if (newton_krylov_) A_ = E.pattern_exact();
   kp_.method = p.krylov;
   kp_.rtol = p.linear_tolerance;
@@ -34,11 +35,17 @@ KrylovResult ImplicitSystem::solve(const Euler& E, Field& w, const std::vector<d
   E.jacobian_modified(w, M_);
   negate_add_diagonal(M_, D);
   std::unique_ptr<BILU0<4>> ilu;
-  int bad_row = -1;
+  int bad_row = -1, bad_level = 0;
+  if (prec_ == Preconditioner::multilevel && !ml_) {
+    agg_ = std::make_unique<Agglomeration>(E.layout(), mlp_.levels);
+    ml_ = std::make_unique<Multilevel<4>>(M_, E.cell_global(), E.slot_global(), E.volume(), *agg_, E.comm(), mlp_);
+  }
   try {
-    ilu = std::make_unique<BILU0<4>>(M_);
+    if (ml_) ml_->update(M_);
+    else ilu = std::make_unique<BILU0<4>>(M_);
   } catch (const SingularPivot& e) {
-    bad_row = e.row;
+    if (e.row >= 0) bad_row = e.row;
+    else bad_level = -e.row - 1;
   }
   if (E.comm().any(bad_row >= 0)) {  // every rank returns the same failure, naming the cell
     std::vector<double> mine{1e300, 0, 0, 0, 0};
@@ -59,6 +66,13 @@ KrylovResult ImplicitSystem::solve(const Euler& E, Field& w, const std::vector<d
     x.setZero(b.size());
     return r;
   }
+  if (const int level = ml_ ? int(E.comm().max(double(bad_level))) : 0; level > 0) {  // a coarse level's, the same on every rank
+    KrylovResult r;
+    r.reason = "breakdown: BILU(0) pivot block singular on multilevel level " + std::to_string(level);
+    r.true_residual = 1;
+    x.setZero(b.size());
+    return r;
+  }
   if (newton_krylov_) {
     E.fill_halo(w);
     E.jacobian_exact(w, A_);
@@ -67,7 +81,8 @@ KrylovResult ImplicitSystem::solve(const Euler& E, Field& w, const std::vector<d
   MatrixOperator<4> op(newton_krylov_ ? A_ : M_, E.halo(), E.cell_slot(), E.make_field());
   auto prec = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) {
     z.resize(r.size());
-    ilu->apply(r.data(), z.data());
+    if (ml_) ml_->apply(r.data(), z.data());
+    else ilu->apply(r.data(), z.data());
   };
   x.setZero(b.size());
   return krylov_solve(op, prec, b, x, kp_, E.comm());
