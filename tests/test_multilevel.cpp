@@ -12,6 +12,7 @@
 #include "blocks/agglomerate.hpp"
 #include "blocks/cmesh.hpp"
 #include "src/linalg/multilevel.hpp"
+#include "src/flutter/point.hpp"
 #include "src/linalg/operator.hpp"
 #include "src/solvers/steady.hpp"
 
@@ -236,4 +237,30 @@ TEST(Multilevel, TheSteadySolverWithItConvergesToTheSameFlowInFewerKrylovIterati
   E.gather(w1, a.data()), E.gather(w2, b.data());
   for (size_t m = 0; m < a.size(); ++m) diff = std::max(diff, std::abs(a[m] - b[m])), size = std::max(size, std::abs(a[m]));
   EXPECT_LT(comm.max(diff), 1e-9 * comm.max(size));
+}
+
+// The Hopf point (light case, coarse, M 0.8: shocks) with the multilevel cycle preconditioning the
+// bordered solves' fluid part (hopf.preconditioner) and the steady ones (solver.preconditioner): the same
+// Ubar and omega as with BILU(0) (1e-10), in fewer Krylov iterations (265 against 401 on 1 rank; the
+// coarse grid is small enough for BILU(0): the gain grows with the grid, docs/numerics.md).
+TEST(Multilevel, TheHopfPointWithItIsTheSameInFewerKrylovIterations) {
+  const Comm comm;
+  ModelParams p;
+  p.flow.mach = 0.8;
+  p.hopf.ubar_start = 1.2, p.hopf.omega_start = 0.7;
+  const auto layout = make_layout(grid(4), comm);
+  CoupledModel a = build_model(p, layout, comm);
+  const HopfPoint pa = solve_point(a, false);
+  p.hopf.preconditioner = p.solver.preconditioner = Preconditioner::multilevel;
+  CoupledModel b = build_model(p, layout, comm);
+  const HopfPoint pb = solve_point(b, false);
+  ASSERT_TRUE(pa.converged()) << pa.newton.reason;
+  ASSERT_TRUE(pb.converged()) << pb.newton.reason;
+  if (comm.root())
+    std::printf("Hopf M 0.8: Ubar %.12f / %.12f, omega %.12f / %.12f; Newton Krylov iterations BILU(0) %lld, V-cycle %lld\n",
+                pa.state.mu, pb.state.mu, pa.state.omega, pb.state.omega, pa.newton.linear_iterations,
+                pb.newton.linear_iterations);
+  EXPECT_NEAR(pb.state.mu, pa.state.mu, 1e-10 * pa.state.mu);
+  EXPECT_NEAR(pb.state.omega, pa.state.omega, 1e-10 * pa.state.omega);
+  EXPECT_LT(pb.newton.linear_iterations, pa.newton.linear_iterations);
 }

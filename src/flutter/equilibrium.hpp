@@ -36,6 +36,7 @@ class MovingEquilibrium : public EquilibriumProblem {
   const std::vector<VectorXd>& A_sf() const override { return pb().A_sf(); }
   Eigen::MatrixXd A_ss(double mu) const override { return pb().A_ss(mu); }
   void apply_Abar_ff(const double* xf, double* yf) const override { pb().apply_Abar_ff(xf, yf); }
+  Cells cells() const override { return pb().cells(); }
 
   const VectorXd& equilibrium() const override { return w0_; }
   void set_equilibrium(const VectorXd& w0) override;

@@ -47,13 +47,19 @@ BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const V
         B.diagonal().array() -= opt.preconditioner_shift;
       }
     }
-  ilu_.factor(C_);
+  if (const HopfProblem::Cells cells = pb.cells(); opt.preconditioner == Preconditioner::multilevel && cells.layout) {
+    agg_ = std::make_unique<Agglomeration>(*cells.layout, opt.multilevel.levels);
+    ml_ = std::make_unique<Multilevel<8>>(C_, *cells.row_global, *cells.slot_global, *cells.volume, *agg_, comm, opt.multilevel);
+    ml_->update(C_);
+  } else {
+    ilu_.factor(C_);
+  }
   // Schur complement of the border: S = C_bb - C_bf ILU^-1 C_fb
   Y_.resize(nb_);
   for (int k = 0; k < nb_; ++k) {
     const VectorXd c = column(k);
     Y_[k].resize(nf8_);
-    ilu_.apply(c.data(), Y_[k].data());
+    fluid_solve(c.data(), Y_[k].data());
   }
   std::vector<double> CY(size_t(nb_) * nb_, 0.0);
   const auto& Asf = pb.A_sf();
@@ -166,10 +172,15 @@ void BorderedSystem::apply(const VectorXd& z, VectorXd& y) const {
   }
 }
 
+void BorderedSystem::fluid_solve(const double* r, double* z) const {
+  if (ml_) ml_->apply(r, z);
+  else ilu_.apply(r, z);
+}
+
 void BorderedSystem::precondition(const VectorXd& r, VectorXd& z) const {
   const Comm& comm = pb_.comm();
   z.resize(size());
-  ilu_.apply(r.data(), z.data());  // z_f' = ILU^-1 r_f
+  fluid_solve(r.data(), z.data());  // z_f' = M^-1 r_f
   // t = C_bf z_f' (the structural equations' fluid columns), summed over ranks
   std::vector<double> t(nb_, 0.0);
   const auto& Asf = pb_.A_sf();

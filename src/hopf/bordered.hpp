@@ -17,6 +17,9 @@
 #include "src/hopf/problem.hpp"
 #include "src/linalg/bilu0.hpp"
 #include "src/linalg/krylov.hpp"
+#include "src/linalg/multilevel.hpp"
+
+#include <memory>
 
 namespace hopf {
 
@@ -37,6 +40,9 @@ struct BorderedOptions {
   // omega = 0 (the equilibrium's solves) BILU(0) of Abar itself can meet a singular pivot block in
   // transonic flow (light case, 1 deg, M = 0.7, coarse, rank 1 of 2).
   double preconditioner_shift = 0.0;
+  // The fluid part's preconditioner: BILU(0) of C, or the multilevel cycle on C (where the problem has a grid).
+  Preconditioner preconditioner = Preconditioner::bilu0;
+  MultilevelParams multilevel;
 };
 
 // The shift of the omega = 0 solves' preconditioner (A's stable eigenvalues lie left of the axis).
@@ -72,6 +78,9 @@ class BorderedSystem {
   int ns_, nf_, nf8_, nb_;
   BlockMatrix<8> C_;
   BILU0<8> ilu_;
+  std::unique_ptr<Agglomeration> agg_;  // with the multilevel preconditioner
+  std::unique_ptr<Multilevel<8>> ml_;
+  void fluid_solve(const double* r, double* z) const;  // z = M^-1 r on C (BILU(0) or the cycle)
   std::vector<VectorXd> Y_;            // ILU^-1 C_fb, one per border unknown
   Eigen::MatrixXd Cbb_;                // rank 0
   Eigen::PartialPivLU<Eigen::MatrixXd> schur_;  // rank 0

@@ -2,6 +2,7 @@
 // Settings of the Hopf solve (case file section [hopf]).
 #include "blocks/keys.hpp"
 #include "src/linalg/krylov.hpp"
+#include "src/linalg/multilevel.hpp"
 
 namespace hopf {
 
@@ -35,6 +36,8 @@ struct HopfParams {
   double linear_tolerance = 1e-3; // relative residual of each Newton step's linear solve
   int max_linear_iterations = 400;
   KrylovMethod krylov = KrylovMethod::tfqmr;
+  Preconditioner preconditioner = Preconditioner::bilu0;  // of the fluid part of the bordered solves
+  int multilevel_levels = 5;
   int power_iterations = 3;       // inverse power steps (eq. 29-30) at most: a start for Newton (bench_solvers)
   double power_tolerance = 1e-5;  // relative residual of each inverse power solve
   bool omit_upper = false;        // Fig. 3 experiment: drop + omega I from the left-hand side
@@ -58,6 +61,11 @@ void visit_keys(HopfParams& p, V& v) {  // [hopf]
   v.real("linear_tolerance", p.linear_tolerance, "relative residual of each Newton step's linear solve", open(0, 1));
   v.integer("max_linear_iterations", p.max_linear_iterations, "Krylov iterations per solve at most", at_least(1));
   v.choice("krylov", p.krylov, "Krylov method of the bordered solves", kKrylovNames);
+  v.choice("preconditioner", p.preconditioner,
+           "of the bordered solves' fluid part (the border by its Schur complement either way): bilu0, multilevel",
+           kPreconditionerNames, kNoFingerprint);
+  v.integer("multilevel_levels", p.multilevel_levels, "levels of the multilevel cycle, the cells included", at_least(2),
+            kNoFingerprint);
   v.integer("power_iterations", p.power_iterations, "inverse power steps (eq. 29-30) at most", at_least(1), kNoFingerprint);
   v.real("power_tolerance", p.power_tolerance, "relative residual of each inverse power solve", open(0, 1), kNoFingerprint);
   v.boolean("omit_upper", p.omit_upper, "Fig. 3 experiment: drop + omega I from the left-hand side");

@@ -102,6 +102,8 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
   res.residual_initial = rn;
   BorderedOptions opt;
   opt.exact_A = p.lhs == HopfLhs::exact;
+  opt.preconditioner = p.preconditioner;
+  opt.multilevel.levels = p.multilevel_levels;
   opt.omit_upper = p.omit_upper;
   opt.omit_lower = p.omit_lower;
   KrylovParams kp;
@@ -140,6 +142,8 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
       o0.with_parameters = false;
       o0.exact_A = true;
       o0.preconditioner_shift = kEquilibriumPreconditionerShift;
+      o0.preconditioner = p.preconditioner;
+      o0.multilevel.levels = p.multilevel_levels;
       const BorderedSystem sys0(pb, s.mu, 0.0, s.P1, s.P2, o0);
       VectorXd Rmu, Rtau, z0;
       eq->apply_Rmu(s.mu, Rmu);
@@ -336,6 +340,8 @@ PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, con
   BorderedOptions opt;
   opt.with_parameters = false;
   opt.exact_A = p.lhs == HopfLhs::exact;  // the eigenvalue of A itself; Abar preconditions either way
+  opt.preconditioner = p.preconditioner;
+  opt.multilevel.levels = p.multilevel_levels;
   const BorderedSystem sys(pb, s.mu, omega_shift, s.P1, s.P2, opt);
   const int na = pb.a_size();
   VectorXd x1 = VectorXd::Zero(na), x2 = VectorXd::Zero(na);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mpi/comm.hpp"
+#include "blocks/layout.hpp"
 #include "src/linalg/block_matrix.hpp"
 
 namespace hopf {
@@ -36,6 +37,17 @@ class HopfProblem {
   // yf = Abar_ff xf on this rank's fluid unknowns (fluid_size() each); the problem exchanges whatever
   // its distribution needs (halos of a grid). Collective.
   virtual void apply_Abar_ff(const double* xf, double* yf) const = 0;
+
+  // The grid behind Abar_ff, for the multilevel preconditioner (src/linalg/multilevel.hpp): its layout,
+  // the global cell id of each row and of the cell behind each column slot, the cells' volumes. A
+  // problem without a grid gives none (layout null) and is preconditioned by BILU(0) alone.
+  struct Cells {
+    const Layout* layout = nullptr;
+    const std::vector<int>* row_global = nullptr;
+    const std::vector<int>* slot_global = nullptr;
+    const std::vector<double>* volume = nullptr;
+  };
+  virtual Cells cells() const { return {}; }
 };
 
 // A problem whose equilibrium moves with mu (the general Hopf system of hopf_solver.hpp): the pieces
