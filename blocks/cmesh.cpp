@@ -7,10 +7,10 @@
 
 namespace hopf {
 
-const char* const kLevelNames = "vcoarse, coarse, medium, fine, xfine";
+const char* const kLevelNames = "vcoarse, coarse, medium, fine, xfine, xxfine";
 
 int level_stride(const std::string& level) {
-  if (level == "fine" || level == "xfine") return 1;
+  if (level == "fine" || level == "xfine" || level == "xxfine") return 1;
   if (level == "medium") return 2;
   if (level == "coarse") return 4;
   if (level == "vcoarse") return 8;

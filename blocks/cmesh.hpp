@@ -35,9 +35,10 @@ void visit_keys(MeshParams& p, V& v) {  // [mesh]
 }
 
 // Levels by name: fine = 1, medium = 2, coarse = 4, vcoarse = 8 (the stride through fine points);
-// xfine (benchmarks of growth with the grid) is generated with refined(params): stride 1 through it.
+// xfine and xxfine (benchmarks of growth with the grid) are generated with refined(params), once and twice:
+// stride 1 through them.
 int level_stride(const std::string& level);  // throws hopf::Error naming the level if unknown
-extern const char* const kLevelNames;        // "vcoarse, coarse, medium, fine, xfine"
+extern const char* const kLevelNames;        // "vcoarse, coarse, medium, fine, xfine, xxfine"
 
 // Twice the points each way (2 (n - 1) + 1 per direction) and half the spacings: the next finer grid
 // of the same family: every 2nd point of it lies within 8% of a cell of fine's (test_cmesh).

@@ -48,7 +48,7 @@ void visit_case(Case& c, V& v) {
   v.text("airfoil", c.airfoil, "NACA 4-digit section (closed trailing edge)");
   v.text("coordinates", c.coordinates, "airfoil coordinate file (Selig order; relative to the case file); overrides airfoil");
   v.begin("mesh");
-  v.text("level", c.level, "grid level: vcoarse, coarse, medium, fine, xfine (every 8th/4th/2nd/1st fine point; xfine twice fine)");
+  v.text("level", c.level, "grid level: vcoarse, coarse, medium, fine, xfine, xxfine (every 8th/4th/2nd/1st fine point; xfine twice fine, xxfine four times)");
   v.text("plot3d", c.plot3d, "a multiblock Plot3D grid (fine level) to read instead of generating the C-mesh");
   visit_keys(c.mesh, v);
   visit_keys(c.partition, v);

@@ -9,11 +9,12 @@ namespace hopf {
 
 std::vector<Block> fine_grid(const Case& c) {
   if (!c.plot3d.empty()) {
-    if (c.level == "xfine") throw Error("grid level 'xfine' is generated; it cannot be taken from a Plot3D file");
+    if (c.level == "xfine" || c.level == "xxfine")
+      throw Error("grid level '" + c.level + "' is generated; it cannot be taken from a Plot3D file");
     return read_plot3d(c.plot3d);
   }
   const Airfoil af = c.coordinates.empty() ? Airfoil::naca4(c.airfoil) : Airfoil::from_file(c.coordinates);
-  return make_cmesh(af, c.level == "xfine" ? refined(c.mesh) : c.mesh);
+  return make_cmesh(af, c.level == "xxfine" ? refined(refined(c.mesh)) : c.level == "xfine" ? refined(c.mesh) : c.mesh);
 }
 
 std::vector<Block> case_grid(const Case& c) {

@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
     CLI::App* s = app.add_subcommand(c.name, c.help);
     sub[c.name] = s;
     s->add_option("CASE", o.case_path, "case file (TOML), e.g. cases/naca0012_light.toml")->required();
-    s->add_option("--level", o.level, "grid level: vcoarse, coarse, medium, fine (default: the case file's)");
+    s->add_option("--level", o.level, "grid level: vcoarse, coarse, medium, fine, xfine, xxfine (default: the case file's)");
     s->add_option("--out", o.out, "output folder (default: out/<case>_<command>)");
     s->add_flag("--overwrite", o.overwrite, "replace the results of an earlier run in the output folder");
   }
