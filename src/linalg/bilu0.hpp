@@ -14,7 +14,8 @@ namespace hopf {
 
 // Thrown by the factorisation when a pivot block is singular: the local row where it happened.
 struct SingularPivot : std::runtime_error {
-  explicit SingularPivot(int r) : std::runtime_error("BILU0: singular pivot block at local row " + std::to_string(r)), row(r) {}
+  explicit SingularPivot(int r, const std::string& what = "")
+      : std::runtime_error(what.empty() ? "BILU0: singular pivot block at local row " + std::to_string(r) : what), row(r) {}
   int row;
 };
 

@@ -94,7 +94,7 @@ class Multilevel {
 
   // New values (same pattern as at construction): every level's matrix, and their BILU(0) factors.
   // A singular pivot block throws SingularPivot: at level 0 with the fine row, at coarser levels with
-  // row -1 - L (the caller reports either). Collective only in what the caller does with the throw.
+  // row -1 - L and a message naming the level (the caller reports either). Not collective.
   void update(const BlockMatrix<B>& fine) {
     for (size_t L = 0; L < levels_.size(); ++L) {
       Level& lev = *levels_[L];
@@ -109,7 +109,8 @@ class Multilevel {
         lev.S.factor(lev.A);
       } catch (const SingularPivot& e) {
         if (L == 0) throw;
-        throw SingularPivot(-1 - int(L));
+        throw SingularPivot(-1 - int(L), "multilevel preconditioner: BILU(0) pivot block singular on level " +
+                                             std::to_string(L) + " (group " + std::to_string(e.row) + " of this rank)");
       }
     }
   }
