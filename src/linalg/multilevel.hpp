@@ -46,7 +46,7 @@ class Multilevel {
   // restriction from the finest level (empty: 1). Collective.
   Multilevel(const BlockMatrix<B>& fine, const std::vector<int>& row_global, const std::vector<int>& slot_global,
              const std::vector<double>& volume, const Agglomeration& agg, const Comm& comm, const MultilevelParams& p)
-      : p_(p), comm_(comm), nnz_(fine.nnz_blocks()), volume_(volume) {
+      : p_(p), nnz_(fine.nnz_blocks()), volume_(volume) {
     if (volume_.empty()) volume_.assign(fine.rows, 1.0);
     const int me = comm.rank();
     const int nlev = std::min(p.levels, agg.levels());
@@ -84,6 +84,7 @@ class Multilevel {
       }
       const size_t with_ghosts = size_t(lev->n + lev->halo->ghosts()) * B;
       lev->z.assign(with_ghosts, 0.0), lev->t.assign(size_t(lev->n) * B, 0.0), lev->r.assign(size_t(lev->n) * B, 0.0);
+      lev->dz.assign(size_t(lev->n) * B, 0.0);
       levels_.push_back(std::move(lev));
     }
   }
@@ -153,7 +154,7 @@ class Multilevel {
     std::unique_ptr<IndexHalo> halo;
     std::vector<int> dest;               // fine block k -> its block in A
     std::vector<int> parent;             // group -> its group one level coarser
-    mutable std::vector<double> r, z, t;  // right-hand side, iterate (with ghosts), scratch
+    mutable std::vector<double> r, z, t, dz;  // right-hand side, iterate (with ghosts), scratch
   };
 
   // z += S (r - A z), or z = S r from z = 0
@@ -164,9 +165,8 @@ class Multilevel {
       return;
     }
     residual(lev);
-    std::vector<double> dz(n);
-    lev.S.apply(lev.t.data(), dz.data());
-    for (size_t m = 0; m < n; ++m) lev.z[m] += dz[m];
+    lev.S.apply(lev.t.data(), lev.dz.data());
+    for (size_t m = 0; m < n; ++m) lev.z[m] += lev.dz[m];
   }
   // t = r - A z
   void residual(Level& lev) const {
@@ -195,7 +195,6 @@ class Multilevel {
   }
 
   MultilevelParams p_;
-  Comm comm_;
   int nnz_;
   std::vector<double> volume_;
   std::vector<std::unique_ptr<Level>> levels_;
