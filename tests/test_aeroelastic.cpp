@@ -12,6 +12,7 @@
 #include "src/flutter/criticality.hpp"
 #include "src/flutter/model.hpp"
 #include "src/flutter/start.hpp"
+#include "src/hopf/bordered.hpp"
 #include "src/hopf/hopf_solver.hpp"
 #include "src/discretisation/loads.hpp"
 #include "src/solvers/steady.hpp"
@@ -369,3 +370,100 @@ TEST(Aeroelastic, HopfPointMatchesTheSpectrumAndThePaper) {
   }
 }
 
+
+namespace {
+
+// The coupled problem without its fluid block on its own (has_A_ff false): the bordered systems then
+// apply A through apply_A, one broadcast and one sum each, as a problem that cannot split A does. With
+// abar, its "A" is Abar (eq. 28), applied that way: the reference for the systems on Abar.
+class WithoutAff : public HopfProblem {
+ public:
+  WithoutAff(AeroelasticProblem& pb, bool abar) : pb_(pb), abar_(abar) {}
+  const Comm& comm() const override { return pb_.comm(); }
+  int fluid_size() const override { return pb_.fluid_size(); }
+  int border_size() const override { return pb_.border_size(); }
+  int normalisation_index() const override { return pb_.normalisation_index(); }
+  void apply_A(double mu, const VectorXd& x, VectorXd& y) override {
+    if (!abar_) return pb_.apply_A(mu, x, y);
+    const int nf = fluid_size();
+    std::vector<double> xs(4, 0.0), s(4);
+    if (comm().root())
+      for (int k = 0; k < 4; ++k) xs[k] = x[nf + k];
+    comm().broadcast(xs);
+    y.resize(x.size());
+    pb_.apply_Abar_ff(x.data(), y.data());
+    for (int k = 0; k < 4; ++k) y.head(nf) += xs[k] * A_fs()[k], s[k] = A_sf()[k].dot(x.head(nf));
+    comm().sum(s);
+    if (comm().root()) y.tail(4) = Eigen::Map<Eigen::Vector4d>(s.data()) + A_ss(mu) * Eigen::Map<Eigen::Vector4d>(xs.data());
+  }
+  void apply_Amu(double mu, const VectorXd& x, VectorXd& y) override { pb_.apply_Amu(mu, x, y); }
+  const BlockMatrix<4>& Abar_ff() const override { return pb_.Abar_ff(); }
+  const std::vector<VectorXd>& A_fs() const override { return pb_.A_fs(); }
+  const std::vector<VectorXd>& A_sf() const override { return pb_.A_sf(); }
+  Eigen::MatrixXd A_ss(double mu) const override { return pb_.A_ss(mu); }
+  void apply_Abar_ff(const double* xf, double* yf) const override { pb_.apply_Abar_ff(xf, yf); }
+  Cells cells() const override { return pb_.cells(); }
+
+ private:
+  AeroelasticProblem& pb_;
+  bool abar_;
+};
+
+double relative(const Comm& comm, const VectorXd& a, const VectorXd& b) {
+  return std::sqrt(comm.sum((a - b).squaredNorm()) / comm.sum(b.squaredNorm()));
+}
+
+}  // namespace
+
+// The bordered systems' fused reductions (src/hopf/bordered.hpp): the operator apply with the border and
+// the structural sums in one reduction equals the apply through apply_A (a broadcast and a sum per A);
+// the operator on the preconditioner's output, with no reduction of its own, equals the two apart; and
+// a TFQMR solve makes at most two reductions per iteration (its dot products, the Schur complement's
+// sum), against nine through apply_A. Exact A (Newton, eq. 20) and Abar (27), with and without the border
+// parameters, BILU(0) and the multilevel cycle.
+TEST(Bordered, FusedReductionsGiveTheSameOperatorWithOneReductionPerApply) {
+  const Comm comm;
+  Coupled a = make(comm);
+  const VectorXd P1 = direction(a, true, true), P2 = P1.array().sin().matrix() + 0.3 * direction(a, true, false);
+  for (bool exact : {true, false})
+    for (bool parameters : {true, false})
+      for (Preconditioner prec : {Preconditioner::bilu0, Preconditioner::multilevel}) {
+        BorderedOptions o;
+        o.exact_A = exact, o.with_parameters = parameters, o.preconditioner = prec;
+        WithoutAff plain_pb(*a.pb, !exact);
+        BorderedOptions o_plain = o;
+        o_plain.exact_A = true;  // its apply_A: A, or Abar the old way
+        const BorderedSystem fused(*a.pb, 1.6, 0.75, P1, P2, o), plain(plain_pb, 1.6, 0.75, P1, P2, o_plain);
+        const std::string what = std::string(exact ? "A" : "Abar") + (parameters ? ", bordered" : ", power") + ", " +
+                                 kPreconditionerNames[int(prec)];
+        const VectorXd z = fused.join(direction(a, true, true), 0.5 * P1, 0.7, -0.4);
+        VectorXd y1, y2, q1, q2, y3;
+        long long n0 = mpi_stats().reductions;
+        fused.apply(z, y1);
+        EXPECT_EQ(mpi_stats().reductions - n0, 1) << what;
+        n0 = mpi_stats().reductions;
+        plain.apply(z, y2);
+        EXPECT_GE(mpi_stats().reductions - n0, 5) << what << ": the apply through apply_A";
+        EXPECT_LT(relative(comm, y1, y2), 1e-13) << what;
+        fused.precondition(z, q2);
+        plain.apply(q2, y2);
+        n0 = mpi_stats().reductions;
+        fused.apply_preconditioned(z, q1, y3);
+        EXPECT_EQ(mpi_stats().reductions - n0, 1) << what;
+        EXPECT_LT(relative(comm, q1, q2), 1e-15) << what;
+        EXPECT_LT(relative(comm, y3, y2), 1e-12) << what;
+        KrylovParams kp;
+        kp.rtol = 1e-6, kp.max_iterations = 400;
+        VectorXd x;
+        n0 = mpi_stats().reductions;
+        const KrylovResult kr = solve_bordered(fused, y1, x, kp, comm);
+        const long long used = mpi_stats().reductions - n0;
+        const double error = relative(comm, x, z);
+        if (comm.root())
+          std::printf("%s: TFQMR %d iterations, %lld reductions (%.2f per iteration), |x - z| / |z| %.1e\n",
+                      what.c_str(), kr.iterations, used, double(used) / kr.iterations, error);
+        EXPECT_TRUE(kr.converged) << what << ": " << kr.reason;
+        EXPECT_LE(used, 2 * kr.iterations + 8) << what;
+        EXPECT_LT(error, 1e-3) << what;
+      }
+}

@@ -124,6 +124,41 @@ void AeroelasticProblem::apply_Abar_ff(const double* xf, double* yf) const {
   multiply(Abar_, buf_.data(), yf);
 }
 
+void AeroelasticProblem::apply_A_ff(double /*ubar*/, const double* xf, double* yf) {
+  const int nf = fluid_size();
+  const Comm& comm = E_.comm();
+  Field v = E_.make_field(), Av = E_.make_field();
+  E_.scatter(xf, v);
+  if (products_ == Products::fd) {  // eq. (23): central differences of the residual
+    Field wp = w0_, wm = w0_;
+    const double xn = std::sqrt(comm.sum(VectorXd::Map(xf, nf).squaredNorm())),
+                 wn = std::sqrt(comm.sum(VectorXd::Map(w0_.data(), w0_.slots() * 4).squaredNorm()));
+    const double h = xn > 0 ? 1e-7 * wn / xn : 0.0;
+    if (h <= 0) {
+      std::fill(yf, yf + nf, 0.0);
+      return;
+    }
+    VectorXd a(nf), b(nf);
+    exchange_halo(E_.halo(), v);
+    for (size_t s = 0; s < v.slots() * 4; ++s) wp.data()[s] += h * v.data()[s], wm.data()[s] -= h * v.data()[s];
+    E_.fill_halo(wp);
+    E_.residual(wp, Av);
+    E_.gather(Av, a.data());
+    E_.fill_halo(wm);
+    E_.residual(wm, Av);
+    E_.gather(Av, b.data());
+    VectorXd::Map(yf, nf) = (a - b) / (2 * h);
+  } else if (products_ == Products::exact) {
+    exchange_halo(E_.halo(), v);
+    multiply(Aff_, v.data(), yf);
+  } else {  // "dual": matrix-free, one dual-number residual evaluation
+    E_.fill_halo(w0_);
+    E_.fill_halo(v);
+    E_.jvp(w0_, v, Av);
+    E_.gather(Av, yf);
+  }
+}
+
 void AeroelasticProblem::apply_A(double ubar, const VectorXd& x, VectorXd& y) {
   const int nf = fluid_size();
   const Comm& comm = E_.comm();
@@ -131,35 +166,8 @@ void AeroelasticProblem::apply_A(double ubar, const VectorXd& x, VectorXd& y) {
   if (comm.root())
     for (int k = 0; k < 4; ++k) xs[k] = x[nf + k];
   comm.broadcast(xs);
-  // A_ff x_f
-  Field v = E_.make_field(), Av = E_.make_field();
-  E_.scatter(x.data(), v);
   VectorXd yf(nf);
-  if (products_ == Products::fd) {  // eq. (23): central differences of the residual
-    Field wp = w0_, wm = w0_;
-    const double xn = std::sqrt(comm.sum(x.head(nf).squaredNorm())), wn = std::sqrt(comm.sum(VectorXd::Map(w0_.data(), w0_.slots() * 4).squaredNorm()));
-    const double h = xn > 0 ? 1e-7 * wn / xn : 0.0;
-    VectorXd a(nf), b(nf);
-    if (h > 0) {
-      exchange_halo(E_.halo(), v);
-      for (size_t s = 0; s < v.slots() * 4; ++s) wp.data()[s] += h * v.data()[s], wm.data()[s] -= h * v.data()[s];
-      E_.fill_halo(wp);
-      E_.residual(wp, Av);
-      E_.gather(Av, a.data());
-      E_.fill_halo(wm);
-      E_.residual(wm, Av);
-      E_.gather(Av, b.data());
-      yf = (a - b) / (2 * h);
-    } else yf.setZero();
-  } else if (products_ == Products::exact) {
-    exchange_halo(E_.halo(), v);
-    multiply(Aff_, v.data(), yf.data());
-  } else {  // "dual": matrix-free, one dual-number residual evaluation
-    E_.fill_halo(w0_);
-    E_.fill_halo(v);
-    E_.jvp(w0_, v, Av);
-    E_.gather(Av, yf.data());
-  }
+  apply_A_ff(ubar, x.data(), yf.data());
   for (int k = 0; k < 4; ++k) yf += xs[k] * Afs_[k];  // + A_fs x_s
   // structural rows: A_sf x_f (summed over ranks) + A_ss x_s
   std::vector<double> lc = {dCl_.dot(x.head(nf)), dCm_.dot(x.head(nf))};

@@ -43,6 +43,8 @@ class AeroelasticProblem : public HopfProblem {
   const std::vector<VectorXd>& A_sf() const override { return Asf_; }
   Eigen::MatrixXd A_ss(double ubar) const override;
   void apply_Abar_ff(const double* xf, double* yf) const override;  // halo exchanged here
+  bool has_A_ff() const override { return true; }
+  void apply_A_ff(double ubar, const double* xf, double* yf) override;  // reductions only with products "fd"
   Cells cells() const override { return {&E_.layout(), &E_.cell_global(), &E_.slot_global(), &E_.volume()}; }
 
   // The coupled residual R(w_f, w_s, Ubar) (for tests and time marching): R_f on the moved grid,

@@ -36,6 +36,8 @@ class MovingEquilibrium : public EquilibriumProblem {
   const std::vector<VectorXd>& A_sf() const override { return pb().A_sf(); }
   Eigen::MatrixXd A_ss(double mu) const override { return pb().A_ss(mu); }
   void apply_Abar_ff(const double* xf, double* yf) const override { pb().apply_Abar_ff(xf, yf); }
+  bool has_A_ff() const override { return pb().has_A_ff(); }
+  void apply_A_ff(double mu, const double* xf, double* yf) override { pb().apply_A_ff(mu, xf, yf); }
   Cells cells() const override { return pb().cells(); }
 
   const VectorXd& equilibrium() const override { return w0_; }

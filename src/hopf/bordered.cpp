@@ -18,7 +18,7 @@ BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const V
                                const BorderedOptions& opt)
     : pb_(pb), mu_(mu), omega_(omega), P1_(P1), P2_(P2), opt_(opt), root_(pb.comm().root()),
       ns_(pb.border_size()), nf_(pb.fluid_size()), nf8_(2 * pb.fluid_size()),
-      nb_(2 * pb.border_size() + (opt.with_parameters ? 2 : 0)) {
+      nb_(2 * pb.border_size() + (opt.with_parameters ? 2 : 0)), split_(!opt.exact_A || pb.has_A_ff()) {
   const Comm& comm = pb.comm();
   const double wu = opt.omit_upper ? 0.0 : omega, wl = opt.omit_lower ? 0.0 : omega;
   if (opt.with_parameters && opt.mu_column1) {
@@ -54,45 +54,58 @@ BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const V
   } else {
     ilu_.factor(C_);
   }
-  // Schur complement of the border: S = C_bb - C_bf ILU^-1 C_fb
+  // Schur complement of the border: S = C_bb - C_bf ILU^-1 C_fb, factorised on every rank
   Y_.resize(nb_);
+  std::vector<double> CY(size_t(nb_) * nb_, 0.0), part(2 * ns_);
   for (int k = 0; k < nb_; ++k) {
     const VectorXd c = column(k);
     Y_[k].resize(nf8_);
     fluid_solve(c.data(), Y_[k].data());
+    border_sums(Y_[k].data(), part.data());  // the structural equations' fluid columns
+    for (int j = 0; j < 2 * ns_; ++j) CY[size_t(j) * nb_ + k] = part[j];
   }
-  std::vector<double> CY(size_t(nb_) * nb_, 0.0);
-  const auto& Asf = pb.A_sf();
-  for (int j = 0; j < 2 * ns_; ++j)  // the structural equations' fluid columns
-    for (int k = 0; k < nb_; ++k) {
-      double s = 0.0;
-      const int off = j < ns_ ? 0 : 4;
-      const VectorXd& row = Asf[j % ns_];
-      for (int c = 0; c < nf_ / 4; ++c)
-        for (int v = 0; v < 4; ++v) s += row[4 * c + v] * Y_[k][8 * c + off + v];
-      CY[size_t(j) * nb_ + k] = s;
-    }
   comm.sum(CY);
+  using RowMajor = Eigen::Matrix<double, -1, -1, Eigen::RowMajor>;
+  CY_ = Eigen::Map<RowMajor>(CY.data(), nb_, nb_);
+  Ass_ = pb.A_ss(mu);
+  std::vector<double> S(size_t(nb_) * nb_, 0.0);
   if (root_) {
-    const Eigen::MatrixXd Ass = pb.A_ss(mu);
-    Cbb_ = Eigen::MatrixXd::Zero(nb_, nb_);
-    Cbb_.block(0, 0, ns_, ns_) = Ass;
-    Cbb_.block(ns_, ns_, ns_, ns_) = Ass;
-    Cbb_.block(0, ns_, ns_, ns_).diagonal().setConstant(wu);
-    Cbb_.block(ns_, 0, ns_, ns_).diagonal().setConstant(-wl);
+    Eigen::MatrixXd Cbb = Eigen::MatrixXd::Zero(nb_, nb_);
+    Cbb.block(0, 0, ns_, ns_) = Ass_;
+    Cbb.block(ns_, ns_, ns_, ns_) = Ass_;
+    Cbb.block(0, ns_, ns_, ns_).diagonal().setConstant(wu);
+    Cbb.block(ns_, 0, ns_, ns_).diagonal().setConstant(-wl);
     if (opt.with_parameters) {
       for (int i = 0; i < ns_; ++i) {
-        Cbb_(i, 2 * ns_) = AmuP1_[nf_ + i];
-        Cbb_(ns_ + i, 2 * ns_) = AmuP2_[nf_ + i];
-        Cbb_(i, 2 * ns_ + 1) = W1_[nf_ + i];
-        Cbb_(ns_ + i, 2 * ns_ + 1) = W2_[nf_ + i];
+        Cbb(i, 2 * ns_) = AmuP1_[nf_ + i];
+        Cbb(ns_ + i, 2 * ns_) = AmuP2_[nf_ + i];
+        Cbb(i, 2 * ns_ + 1) = W1_[nf_ + i];
+        Cbb(ns_ + i, 2 * ns_ + 1) = W2_[nf_ + i];
       }
-      Cbb_(2 * ns_, pb.normalisation_index()) = 1.0;             // S^T dP1
-      Cbb_(2 * ns_ + 1, ns_ + pb.normalisation_index()) = 1.0;   // S^T dP2
+      Cbb(2 * ns_, pb.normalisation_index()) = 1.0;             // S^T dP1
+      Cbb(2 * ns_ + 1, ns_ + pb.normalisation_index()) = 1.0;   // S^T dP2
     }
-    Eigen::MatrixXd S = Cbb_ - Eigen::Map<Eigen::Matrix<double, -1, -1, Eigen::RowMajor>>(CY.data(), nb_, nb_);
-    schur_.compute(S);
+    Eigen::Map<RowMajor>(S.data(), nb_, nb_) = Cbb - CY_;
   }
+  comm.broadcast(S);
+  schur_.compute(Eigen::MatrixXd(Eigen::Map<RowMajor>(S.data(), nb_, nb_)));
+}
+
+void BorderedSystem::border_sums(const double* zf, double* s) const {
+  const auto& Asf = pb_.A_sf();
+  for (int j = 0; j < 2 * ns_; ++j) {
+    const int off = j < ns_ ? 0 : 4;
+    const VectorXd& row = Asf[j % ns_];
+    double a = 0.0;
+    for (int c = 0; c < nf_ / 4; ++c)
+      for (int v = 0; v < 4; ++v) a += row[4 * c + v] * zf[8 * c + off + v];
+    s[j] = a;
+  }
+}
+
+void BorderedSystem::fluid_block(const double* xf, double* yf) const {
+  if (opt_.exact_A) pb_.apply_A_ff(mu_, xf, yf);
+  else pb_.apply_Abar_ff(xf, yf);
 }
 
 VectorXd BorderedSystem::column(int k) const {
@@ -154,6 +167,15 @@ VectorXd BorderedSystem::join(const VectorXd& P1, const VectorXd& P2, double mu_
 }
 
 void BorderedSystem::apply(const VectorXd& z, VectorXd& y) const {
+  if (split_) {  // one reduction: rank 0's border and every rank's structural sums
+    std::vector<double> v(size_t(nb_ + 2 * ns_), 0.0);
+    if (root_)
+      for (int k = 0; k < nb_; ++k) v[k] = z[nf8_ + k];
+    border_sums(z.data(), v.data() + nb_);
+    pb_.comm().sum(v);
+    apply_given_border(z, v.data(), v.data() + nb_, y);
+    return;
+  }
   VectorXd d1, d2, a1, a2;
   double dmu = 0, dw = 0;
   split(z, d1, d2, dmu, dw);
@@ -172,43 +194,86 @@ void BorderedSystem::apply(const VectorXd& z, VectorXd& y) const {
   }
 }
 
+void BorderedSystem::apply_given_border(const VectorXd& z, const double* zb, const double* sums, VectorXd& y) const {
+  const double wu = opt_.omit_upper ? 0.0 : omega_, wl = opt_.omit_lower ? 0.0 : omega_;
+  const double dmu = opt_.with_parameters ? zb[2 * ns_] : 0.0, dw = opt_.with_parameters ? zb[2 * ns_ + 1] : 0.0;
+  VectorXd d1(nf_), d2(nf_), a1(nf_), a2(nf_);
+  for (int c = 0; c < nf_ / 4; ++c)
+    for (int v = 0; v < 4; ++v) d1[4 * c + v] = z[8 * c + v], d2[4 * c + v] = z[8 * c + 4 + v];
+  fluid_block(d1.data(), a1.data());
+  fluid_block(d2.data(), a2.data());
+  const auto& Afs = pb_.A_fs();
+  for (int k = 0; k < ns_; ++k) a1 += zb[k] * Afs[k], a2 += zb[ns_ + k] * Afs[k];  // + A_fs x_s
+  a1 += wu * d2, a2 -= wl * d1;                                                     // eq. 27's w I
+  if (opt_.with_parameters) {
+    a1 += dmu * AmuP1_.head(nf_) + dw * W1_.head(nf_);
+    a2 += dmu * AmuP2_.head(nf_) + dw * W2_.head(nf_);
+  }
+  y.resize(size());
+  for (int c = 0; c < nf_ / 4; ++c)
+    for (int v = 0; v < 4; ++v) y[8 * c + v] = a1[4 * c + v], y[8 * c + 4 + v] = a2[4 * c + v];
+  if (!root_) return;
+  const Eigen::Map<const VectorXd> x1(zb, ns_), x2(zb + ns_, ns_), s1(sums, ns_), s2(sums + ns_, ns_);
+  VectorXd b1 = s1 + Ass_ * x1 + wu * x2, b2 = s2 + Ass_ * x2 - wl * x1;  // A_sf x_f + A_ss x_s, w I
+  if (opt_.with_parameters) {
+    b1 += dmu * AmuP1_.tail(ns_) + dw * W1_.tail(ns_);
+    b2 += dmu * AmuP2_.tail(ns_) + dw * W2_.tail(ns_);
+    y[nf8_ + 2 * ns_] = x1[pb_.normalisation_index()];  // S^T dP1, S^T dP2
+    y[nf8_ + 2 * ns_ + 1] = x2[pb_.normalisation_index()];
+  }
+  y.segment(nf8_, ns_) = b1;
+  y.segment(nf8_ + ns_, ns_) = b2;
+}
+
 void BorderedSystem::fluid_solve(const double* r, double* z) const {
   if (ml_) ml_->apply(r, z);
   else ilu_.apply(r, z);
 }
 
 void BorderedSystem::precondition(const VectorXd& r, VectorXd& z) const {
-  const Comm& comm = pb_.comm();
+  std::vector<double> zb(nb_);
+  precondition(r, z, zb.data(), nullptr);
+}
+
+void BorderedSystem::precondition(const VectorXd& r, VectorXd& z, double* zb, double* sums) const {
   z.resize(size());
   fluid_solve(r.data(), z.data());  // z_f' = M^-1 r_f
-  // t = C_bf z_f' (the structural equations' fluid columns), summed over ranks
-  std::vector<double> t(nb_, 0.0);
-  const auto& Asf = pb_.A_sf();
-  for (int j = 0; j < 2 * ns_; ++j) {
-    const int off = j < ns_ ? 0 : 4;
-    const VectorXd& row = Asf[j % ns_];
-    double s = 0.0;
-    for (int c = 0; c < nf_ / 4; ++c)
-      for (int v = 0; v < 4; ++v) s += row[4 * c + v] * z[8 * c + off + v];
-    t[j] = s;
+  // one reduction: t = C_bf z_f' (the structural equations' fluid columns) and rank 0's r_b
+  std::vector<double> t(size_t(2 * nb_), 0.0);
+  border_sums(z.data(), t.data());
+  if (root_)
+    for (int k = 0; k < nb_; ++k) t[nb_ + k] = r[nf8_ + k];
+  pb_.comm().sum(t);
+  VectorXd rb(nb_);  // z_b = S^-1 (r_b - t), on every rank
+  for (int k = 0; k < nb_; ++k) rb[k] = t[nb_ + k] - t[k];
+  const VectorXd sol = schur_.solve(rb);
+  for (int k = 0; k < nb_; ++k) {
+    zb[k] = sol[k];
+    z.head(nf8_) -= sol[k] * Y_[k];  // z_f = z_f' - ILU^-1 C_fb z_b
   }
-  comm.sum(t);
-  std::vector<double> zb(nb_, 0.0);
-  if (root_) {  // z_b = S^-1 (r_b - t)
-    const VectorXd rb = r.tail(nb_) - Eigen::Map<VectorXd>(t.data(), nb_);
-    const VectorXd sol = schur_.solve(rb);
-    for (int k = 0; k < nb_; ++k) zb[k] = sol[k];
+  if (root_) z.tail(nb_) = sol;
+  if (sums)  // C_bf z_f = t - C_bf ILU^-1 C_fb z_b
+    for (int j = 0; j < 2 * ns_; ++j) sums[j] = t[j] - CY_.row(j).dot(sol);
+}
+
+void BorderedSystem::apply_preconditioned(const VectorXd& r, VectorXd& z, VectorXd& y) const {
+  if (!split_) {
+    precondition(r, z);
+    apply(z, y);
+    return;
   }
-  comm.broadcast(zb);
-  for (int k = 0; k < nb_; ++k) z.head(nf8_) -= zb[k] * Y_[k];  // z_f = z_f' - ILU^-1 C_fb z_b
-  if (root_) z.tail(nb_) = Eigen::Map<VectorXd>(zb.data(), nb_);
+  std::vector<double> zb(nb_), sums(2 * ns_);
+  precondition(r, z, zb.data(), sums.data());
+  apply_given_border(z, zb.data(), sums.data(), y);
 }
 
 KrylovResult solve_bordered(const BorderedSystem& sys, const VectorXd& rhs, VectorXd& z, const KrylovParams& kp,
                             const Comm& comm) {
   z = VectorXd::Zero(sys.size());
   return krylov_solve([&](const VectorXd& x, VectorXd& y) { sys.apply(x, y); },
-                      [&](const VectorXd& r, VectorXd& q) { sys.precondition(r, q); }, rhs, z, kp, comm);
+                      [&](const VectorXd& r, VectorXd& q) { sys.precondition(r, q); },
+                      [&](const VectorXd& v, VectorXd& q, VectorXd& y) { sys.apply_preconditioned(v, q, y); }, rhs, z,
+                      kp, comm);
 }
 
 }  // namespace hopf

@@ -10,8 +10,11 @@
 // dP1 then dP2 of the cell), then on rank 0 the border: dP1_s, dP2_s (n_s each), then dmu, dw.
 // The Krylov method runs on the whole bordered operator. The preconditioner is block ILU(0) of the
 // 8x8 fluid matrix [[Abar_ij, w I d_ij], [-w I d_ij, Abar_ij]] with the border eliminated by a Schur
-// complement S = C_bb - C_bf ILU^-1 C_fb (a small dense matrix, formed once, factorised on rank 0):
-// apply = local ILU solves + one reduction + a dense solve on rank 0 + one broadcast.
+// complement S = C_bb - C_bf ILU^-1 C_fb (a small dense matrix, formed once, factorised on every rank):
+// apply = local ILU solves + one reduction (C_bf z_f and rank 0's r_b together) + the dense solve on every
+// rank. The operator apply makes one reduction (the border from rank 0 and the structural rows' fluid
+// sums together); applied to the preconditioner's output (apply_preconditioned, TFQMR's A M^-1) none:
+// the border is the Schur solve's and C_bf z_f = C_bf z_f' - (C_bf ILU^-1 C_fb) z_b is known from it.
 #include <Eigen/Dense>
 
 #include "src/hopf/problem.hpp"
@@ -61,6 +64,8 @@ class BorderedSystem {
   // factors: ILU(0) keeps C's pattern, no fill) and the dense Schur complement's order (rank 0).
   int preconditioner_blocks() const { return C_.nnz_blocks(); }
   void precondition(const VectorXd& r, VectorXd& z) const;  // BILU(0) + Schur complement
+  // z = M^-1 r and y = (operator) z with one reduction in all (that of the preconditioner).
+  void apply_preconditioned(const VectorXd& r, VectorXd& z, VectorXd& y) const;
 
   // Between the interleaved layout and A-layout vectors (fluid + border on rank 0) and the parameters.
   void split(const VectorXd& z, VectorXd& P1, VectorXd& P2, double& dmu, double& dw) const;
@@ -68,6 +73,13 @@ class BorderedSystem {
 
  private:
   void apply_abar(const VectorXd& x, VectorXd& y) const;  // Abar (or A) on an A-layout vector
+  // The operator on z given its border on every rank (z_b: dP1_s, dP2_s, then dmu, dw) and the structural
+  // rows' fluid sums A_sf dP1_f, A_sf dP2_f (2 n_s, over all ranks): no reduction (the fluid block's halos).
+  void apply_given_border(const VectorXd& z, const double* zb, const double* sums, VectorXd& y) const;
+  void fluid_block(const double* xf, double* yf) const;   // Abar_ff or A_ff on a fluid part
+  void border_sums(const double* zf, double* s) const;    // this rank's A_sf dP1_f, A_sf dP2_f (2 n_s)
+  // z = M^-1 r; zb (nb) the border of z and sums (2 n_s) its structural rows' fluid sums, on every rank.
+  void precondition(const VectorXd& r, VectorXd& z, double* zb, double* sums) const;
   VectorXd column(int k) const;                            // C_fb column k (interleaved fluid part)
 
   HopfProblem& pb_;
@@ -81,9 +93,11 @@ class BorderedSystem {
   std::unique_ptr<Agglomeration> agg_;  // with the multilevel preconditioner
   std::unique_ptr<Multilevel<8>> ml_;
   void fluid_solve(const double* r, double* z) const;  // z = M^-1 r on C (BILU(0) or the cycle)
+  bool split_;                         // the fluid block alone (Abar_ff, or the problem's A_ff): fused reductions
+  Eigen::MatrixXd Ass_;                // A_ss(mu)
   std::vector<VectorXd> Y_;            // ILU^-1 C_fb, one per border unknown
-  Eigen::MatrixXd Cbb_;                // rank 0
-  Eigen::PartialPivLU<Eigen::MatrixXd> schur_;  // rank 0
+  Eigen::MatrixXd CY_;                 // C_bf ILU^-1 C_fb (nb x nb; rows 2 n_s on are zero), every rank
+  Eigen::PartialPivLU<Eigen::MatrixXd> schur_;  // every rank
 };
 
 // z = sys^-1 rhs from z = 0: Krylov on the whole bordered operator, BILU(0) + Schur preconditioner.

@@ -5,6 +5,7 @@
 // structure). Vectors in "A layout" hold this rank's fluid unknowns followed, on rank 0 only, by the
 // n_s border unknowns. The problem knows its grid; the Hopf layer knows none.
 #include <Eigen/Dense>
+#include <stdexcept>
 #include <vector>
 
 #include "mpi/comm.hpp"
@@ -37,6 +38,16 @@ class HopfProblem {
   // yf = Abar_ff xf on this rank's fluid unknowns (fluid_size() each); the problem exchanges whatever
   // its distribution needs (halos of a grid). Collective.
   virtual void apply_Abar_ff(const double* xf, double* yf) const = 0;
+
+  // yf = A_ff(mu) xf, the fluid block of the exact A alone (A x = [A_ff x_f + A_fs x_s; A_sf x_f + A_ss x_s]),
+  // halos exchanged as above. A problem that gives it (has_A_ff) lets the bordered solves do an
+  // operator apply's border broadcast and sums in one reduction; one that does not is applied through
+  // apply_A. Collective.
+  virtual bool has_A_ff() const { return false; }
+  virtual void apply_A_ff(double mu, const double* xf, double* yf) {
+    (void)mu, (void)xf, (void)yf;
+    throw std::logic_error("HopfProblem::apply_A_ff: not given by this problem (has_A_ff is false)");
+  }
 
   // The grid behind Abar_ff, for the multilevel preconditioner (src/linalg/multilevel.hpp): its layout,
   // the global cell id of each row and of the cell behind each column slot, the cells' volumes. A

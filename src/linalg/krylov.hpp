@@ -5,6 +5,11 @@
 // x = M^-1 u, so the residual monitored is that of the unpreconditioned system.
 //   Op:   void(const VectorXd& x, VectorXd& y)   y = A x
 //   Prec: void(const VectorXd& r, VectorXd& z)   z = M^-1 r
+//   OpPrec (optional): void(const VectorXd& v, VectorXd& z, VectorXd& y)   z = M^-1 v, y = A z in one call,
+//         for a system that can do both with fewer reductions than apart (the bordered Hopf systems:
+//         their preconditioner's border solve already holds the operator's border sums).
+// Reductions: TFQMR makes one per iteration (its dot products and norm fused), GMRES k + 2 at its
+// k-th iteration (modified Gram-Schmidt, then the norm), CGS three.
 #include <Eigen/Dense>
 #include <cmath>
 #include <string>
@@ -47,6 +52,13 @@ inline VectorXd shadow(const Comm& c, const VectorXd& r) {
   for (long k = 0; k < s.size(); ++k) s[k] += scale * std::sin(0.7 * double(k) + 1.3 * c.rank() + 0.1);
   return s;
 }
+// The default OpPrec: M then A.
+template <class Op, class Prec>
+struct Composed {
+  const Op& A;
+  const Prec& M;
+  void operator()(const VectorXd& v, VectorXd& z, VectorXd& y) const { M(v, z), A(z, y); }
+};
 // b = 0: x = 0 solves it; reports whether that was the case.
 inline bool zero_rhs(double bnorm, VectorXd& x, KrylovResult& res) {
   if (bnorm != 0.0) return false;
@@ -68,35 +80,52 @@ void finish(const Op& A, const VectorXd& b, const VectorXd& x, double bnorm, con
 
 // Transpose-free QMR (Freund 1993), as Saad's Algorithm 7.8 on A' = A M^-1. Its residual estimate
 // tau sqrt(m + 1) is only an upper bound: the true residual is checked at the end.
-template <class Op, class Prec>
-KrylovResult tfqmr(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, const KrylovParams& p,
+// One reduction per iteration: at even m, sigma = (v, r*) with (w, A'u) and (A'u, A'u), from which
+// |w - alpha A'u|^2 = |w|^2 - 2 alpha (w, A'u) + alpha^2 |A'u|^2 (|w|^2 kept from the step before); at
+// odd m, |w|^2 and rho = (w, r*) together. Where the expansion cancels (|w|^2 falls by over 1e6 in one
+// step, or comes out negative) the norm is taken again directly.
+template <class Op, class Prec, class OpPrec>
+KrylovResult tfqmr(const Op& A, const Prec& M, const OpPrec& AM, const VectorXd& b, VectorXd& x, const KrylovParams& p,
                    const Comm& comm) {
   using namespace krylov_detail;
   KrylovResult res;
   const long n = b.size();
   VectorXd t(n), z(n);
-  auto Ap = [&](const VectorXd& v, VectorXd& out) { M(v, z), A(z, out), ++res.iterations; };  // A M^-1
+  auto Ap = [&](const VectorXd& v, VectorXd& out) { AM(v, z, out), ++res.iterations; };  // A M^-1
   A(x, t);
   VectorXd r = b - t;
-  const double bnorm = norm(comm, b);
+  std::vector<double> red = {b.squaredNorm(), r.squaredNorm()};
+  comm.sum(red);
+  const double bnorm = std::sqrt(red[0]);
   if (zero_rhs(bnorm, x, res)) return res;
   VectorXd w = r, u = r, Au(n), v(n), d = VectorXd::Zero(n), xp = VectorXd::Zero(n), rstar = shadow(comm, r);
   Ap(u, Au);
   v = Au;
-  double tau = norm(comm, r), theta = 0.0, eta = 0.0, rho = dot(comm, rstar, r), alpha = 0.0;
+  double ww = red[1], tau = std::sqrt(ww), theta = 0.0, eta = 0.0, rho = dot(comm, rstar, r), alpha = 0.0;
   res.reason = "max_iterations";
   for (int m = 0; res.iterations < p.max_iterations; ++m) {
+    double ww_new = 0.0, rho_new = 0.0;
     if (m % 2 == 0) {
-      const double sigma = dot(comm, v, rstar);
+      red = {v.dot(rstar), w.dot(Au), Au.squaredNorm()};
+      comm.sum(red);
+      const double sigma = red[0];
       if (sigma == 0.0 || !std::isfinite(sigma)) {
         res.reason = "breakdown: (v, r*) = 0";
         break;
       }
       alpha = rho / sigma;  // alpha_m = alpha_{m+1}
+      ww_new = ww - 2.0 * alpha * red[1] + alpha * alpha * red[2];
+      w -= alpha * Au;                          // w_{m+1} = w_m - alpha A' u_m
+      if (!(ww_new > 1e-6 * ww)) ww_new = comm.sum(w.squaredNorm());
+    } else {
+      w -= alpha * Au;
+      red = {w.squaredNorm(), w.dot(rstar)};
+      comm.sum(red);
+      ww_new = red[0], rho_new = red[1];
     }
-    w -= alpha * Au;                            // w_{m+1} = w_m - alpha A' u_m
     d = u + (theta * theta * eta / alpha) * d;  // d_{m+1} = u_m + (theta_m^2 eta_m / alpha) d_m
-    theta = norm(comm, w) / tau;                // theta_{m+1} = |w_{m+1}| / tau_m
+    theta = std::sqrt(ww_new) / tau;            // theta_{m+1} = |w_{m+1}| / tau_m
+    ww = ww_new;
     const double c = 1.0 / std::sqrt(1.0 + theta * theta);
     tau *= theta * c;                           // tau_{m+1} = tau_m theta_{m+1} c_{m+1}
     eta = c * c * alpha;                        // eta_{m+1} = c^2 alpha
@@ -109,7 +138,6 @@ KrylovResult tfqmr(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, c
       u -= alpha * v;                           // u_{m+1} = u_m - alpha v_m
       Ap(u, Au);
     } else {
-      const double rho_new = dot(comm, w, rstar);
       if (rho_new == 0.0 || !std::isfinite(rho_new)) {
         res.reason = "breakdown: rho = 0";
         break;
@@ -129,8 +157,8 @@ KrylovResult tfqmr(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, c
 }
 
 // Restarted GMRES(m) with modified Gram-Schmidt and Givens rotations.
-template <class Op, class Prec>
-KrylovResult gmres(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, const KrylovParams& p,
+template <class Op, class Prec, class OpPrec>
+KrylovResult gmres(const Op& A, const Prec& M, const OpPrec& AM, const VectorXd& b, VectorXd& x, const KrylovParams& p,
                    const Comm& comm) {
   using namespace krylov_detail;
   KrylovResult res;
@@ -156,8 +184,7 @@ KrylovResult gmres(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, c
     g(0) = beta;
     int k = 0;
     for (; k < m && res.iterations < p.max_iterations; ++k) {
-      M(V[k], z);
-      A(z, V[k + 1]);
+      AM(V[k], z, V[k + 1]);
       ++res.iterations;
       for (int i = 0; i <= k; ++i) {  // modified Gram-Schmidt
         H(i, k) = dot(comm, V[k + 1], V[i]);
@@ -196,14 +223,14 @@ KrylovResult gmres(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, c
 }
 
 // Conjugate gradient squared (Sonneveld 1989) on A M^-1.
-template <class Op, class Prec>
-KrylovResult cgs(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, const KrylovParams& p,
+template <class Op, class Prec, class OpPrec>
+KrylovResult cgs(const Op& A, const Prec& M, const OpPrec& AM, const VectorXd& b, VectorXd& x, const KrylovParams& p,
                  const Comm& comm) {
   using namespace krylov_detail;
   KrylovResult res;
   const long n = b.size();
   VectorXd t(n), z(n);
-  auto Ap = [&](const VectorXd& v, VectorXd& out) { M(v, z), A(z, out), ++res.iterations; };
+  auto Ap = [&](const VectorXd& v, VectorXd& out) { AM(v, z, out), ++res.iterations; };
   A(x, t);
   VectorXd r = b - t, rstar = shadow(comm, r), u = r, pv = r, q(n), v(n), xp = VectorXd::Zero(n), uq(n), Auq(n);
   const double bnorm = norm(comm, b);
@@ -242,15 +269,21 @@ KrylovResult cgs(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, con
   return res;
 }
 
+template <class Op, class Prec, class OpPrec>
+KrylovResult krylov_solve(const Op& A, const Prec& M, const OpPrec& AM, const VectorXd& b, VectorXd& x,
+                          const KrylovParams& p, const Comm& comm) {
+  switch (p.method) {
+    case KrylovMethod::gmres: return gmres(A, M, AM, b, x, p, comm);
+    case KrylovMethod::cgs: return cgs(A, M, AM, b, x, p, comm);
+    case KrylovMethod::tfqmr: break;
+  }
+  return tfqmr(A, M, AM, b, x, p, comm);
+}
+
 template <class Op, class Prec>
 KrylovResult krylov_solve(const Op& A, const Prec& M, const VectorXd& b, VectorXd& x, const KrylovParams& p,
                           const Comm& comm) {
-  switch (p.method) {
-    case KrylovMethod::gmres: return gmres(A, M, b, x, p, comm);
-    case KrylovMethod::cgs: return cgs(A, M, b, x, p, comm);
-    case KrylovMethod::tfqmr: break;
-  }
-  return tfqmr(A, M, b, x, p, comm);
+  return krylov_solve(A, M, krylov_detail::Composed<Op, Prec>{A, M}, b, x, p, comm);
 }
 
 }  // namespace hopf
