@@ -456,12 +456,14 @@ TEST(Bordered, FusedReductionsGiveTheSameOperatorWithOneReductionPerApply) {
         kp.rtol = 1e-6, kp.max_iterations = 400;
         VectorXd x;
         n0 = mpi_stats().reductions;
+        const long long h0 = mpi_stats().halo_exchanges;
         const KrylovResult kr = solve_bordered(fused, y1, x, kp, comm);
-        const long long used = mpi_stats().reductions - n0;
+        const long long used = mpi_stats().reductions - n0, halos = mpi_stats().halo_exchanges - h0;
         const double error = relative(comm, x, z);
         if (comm.root())
-          std::printf("%s: TFQMR %d iterations, %lld reductions (%.2f per iteration), |x - z| / |z| %.1e\n",
-                      what.c_str(), kr.iterations, used, double(used) / kr.iterations, error);
+          std::printf("%s: TFQMR %d iterations, %lld reductions (%.2f per iteration), %.2f halo exchanges per "
+                      "iteration, |x - z| / |z| %.1e\n",
+                      what.c_str(), kr.iterations, used, double(used) / kr.iterations, double(halos) / kr.iterations, error);
         EXPECT_TRUE(kr.converged) << what << ": " << kr.reason;
         EXPECT_LE(used, 2 * kr.iterations + 8) << what;
         EXPECT_LT(error, 1e-3) << what;
