@@ -104,7 +104,7 @@ out=bench/results/solvers_$level.json
 cat >"$out" <<EOF
 {
   "benchmark": "solvers",
-  "case": "$case",
+  "case": "$case_shipped (bilu0)",
   "machine": $(machine_json),
   "growth_2ranks_mach05": [$(join "${growth[@]}")],
   "growth_exponent": {"steady": $p_steady, "hopf_point": $p_hopf, "fitted_over": "levels with >= 4096 cells"},

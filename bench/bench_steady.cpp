@@ -36,6 +36,7 @@ Outcome run(const Comm& comm, const std::vector<Block>& fine, int stride, double
   SteadyParams p;
   p.newton_krylov = nk;
   p.max_steps = 400;
+  p.preconditioner = Preconditioner::bilu0;  // the figures in bench/README.md are BILU(0)'s (the default takes the cycle from xfine on)
   Outcome o;
   o.res = solve_steady(E, w, p);
   o.loads = compute_loads(E, w, alpha_deg * M_PI / 180.0, 0.4, 0.0);

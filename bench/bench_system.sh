@@ -61,7 +61,7 @@ out=bench/results/system_medium.json
 cat >"$out" <<EOF
 {
   "benchmark": "system",
-  "case": "$case",
+  "case": "$case_shipped (bilu0)",
   "machine": $(machine_json),
   "point_medium_by_ranks": [$(join "${ranks_rows[@]}")],
   "ubar_spread_relative": $spread,

@@ -47,7 +47,8 @@ BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const V
         B.diagonal().array() -= opt.preconditioner_shift;
       }
     }
-  if (const HopfProblem::Cells cells = pb.cells(); opt.preconditioner == Preconditioner::multilevel && cells.layout) {
+  if (const HopfProblem::Cells cells = pb.cells();
+      cells.layout && use_multilevel(opt.preconditioner, cells.layout->cells())) {
     agg_ = std::make_unique<Agglomeration>(*cells.layout, opt.multilevel.levels);
     ml_ = std::make_unique<Multilevel<8>>(C_, *cells.row_global, *cells.slot_global, *cells.volume, *agg_, comm, opt.multilevel);
     ml_->update(C_);

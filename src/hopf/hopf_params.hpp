@@ -36,7 +36,7 @@ struct HopfParams {
   double linear_tolerance = 1e-3; // relative residual of each Newton step's linear solve
   int max_linear_iterations = 400;
   KrylovMethod krylov = KrylovMethod::tfqmr;
-  Preconditioner preconditioner = Preconditioner::bilu0;  // of the fluid part of the bordered solves
+  Preconditioner preconditioner = Preconditioner::automatic;  // of the fluid part of the bordered solves
   int multilevel_levels = 5;
   int power_iterations = 3;       // inverse power steps (eq. 29-30) at most: a start for Newton (bench_solvers)
   double power_tolerance = 1e-5;  // relative residual of each inverse power solve
@@ -62,7 +62,7 @@ void visit_keys(HopfParams& p, V& v) {  // [hopf]
   v.integer("max_linear_iterations", p.max_linear_iterations, "Krylov iterations per solve at most", at_least(1));
   v.choice("krylov", p.krylov, "Krylov method of the bordered solves", kKrylovNames);
   v.choice("preconditioner", p.preconditioner,
-           "of the bordered solves' fluid part (the border by its Schur complement either way): bilu0, multilevel",
+           "of the bordered solves' fluid part (the border by its Schur complement either way): bilu0, multilevel, auto (multilevel from 32768 cells: xfine and finer)",
            kPreconditionerNames, kNoFingerprint);
   v.integer("multilevel_levels", p.multilevel_levels, "levels of the multilevel cycle, the cells included", at_least(2),
             kNoFingerprint);

@@ -24,9 +24,17 @@
 
 namespace hopf {
 
-// The preconditioner of the linear solves: block ILU(0) alone (the paper's) or the multilevel cycle.
-enum class Preconditioner { bilu0, multilevel };
-inline constexpr const char* kPreconditionerNames[] = {"bilu0", "multilevel"};
+// The preconditioner of the linear solves: block ILU(0) alone (the paper's), the multilevel cycle, or
+// auto: the cycle on grids of kMultilevelFromCells cells and more (xfine and finer), BILU(0) below. A
+// cycle costs about three BILU(0) solves: on medium it saves too few iterations to pay, on fine it is
+// faster in subsonic flow and slower in transonic (the light boundary on fine 441 s against 491 s, but M
+// 0.89 15.7 s against 9.6 s), on xfine 2-4.6x faster (bench/README.md).
+enum class Preconditioner { bilu0, multilevel, automatic };
+inline constexpr const char* kPreconditionerNames[] = {"bilu0", "multilevel", "auto"};
+constexpr int kMultilevelFromCells = 32768;
+inline bool use_multilevel(Preconditioner p, int grid_cells) {
+  return p == Preconditioner::multilevel || (p == Preconditioner::automatic && grid_cells >= kMultilevelFromCells);
+}
 
 struct MultilevelParams {
   int levels = 4;         // levels in all, the cells included (fewer where the sub-blocks run out of cells)

@@ -36,7 +36,7 @@ KrylovResult ImplicitSystem::solve(const Euler& E, Field& w, const std::vector<d
   negate_add_diagonal(M_, D);
   std::unique_ptr<BILU0<4>> ilu;
   int bad_row = -1, bad_level = 0;
-  if (prec_ == Preconditioner::multilevel && !ml_) {
+  if (use_multilevel(prec_, E.layout().cells()) && !ml_) {
     agg_ = std::make_unique<Agglomeration>(E.layout(), mlp_.levels);
     ml_ = std::make_unique<Multilevel<4>>(M_, E.cell_global(), E.slot_global(), E.volume(), *agg_, E.comm(), mlp_);
   }

@@ -19,7 +19,7 @@ struct SteadyParams {
   double contact_band = 0.0;      // Osher's contact path blended over |q*| < band a; 0: switched (experiment)
   int first_order_steps = 0;      // steps with first-order fluxes before MUSCL is switched on
   bool newton_krylov = true;      // Krylov on the exact Jacobian, Abar only in the preconditioner
-  Preconditioner preconditioner = Preconditioner::bilu0;  // of the linear solves (src/linalg/multilevel.hpp)
+  Preconditioner preconditioner = Preconditioner::automatic;  // of the linear solves (src/linalg/multilevel.hpp)
   int multilevel_levels = 5;      // levels of the multilevel cycle, the cells included
   bool polish = false;            // once converged, go on while a step still halves |R| (to round-off),
   int extended_polish_steps = 2;  // then this many Newton steps on the binary128 residual (0: none)
@@ -43,7 +43,7 @@ void visit_keys(SteadyParams& p, V& v) {  // [solver]
   v.integer("first_order_steps", p.first_order_steps, "steps with first-order fluxes before MUSCL", at_least(0, "must not be negative"));
   v.boolean("newton_krylov", p.newton_krylov, "Krylov on the exact Jacobian, the modified-order one preconditioning");
   v.choice("preconditioner", p.preconditioner,
-           "of the linear solves: bilu0 (block ILU(0)), multilevel (agglomeration multigrid, BILU(0) smoothing)",
+           "of the linear solves: bilu0 (block ILU(0)), multilevel (agglomeration multigrid, BILU(0) smoothing), auto (multilevel from 32768 cells: xfine and finer)",
            kPreconditionerNames, kNoFingerprint);
   v.integer("multilevel_levels", p.multilevel_levels, "levels of the multilevel cycle, the cells included", at_least(2),
             kNoFingerprint);
