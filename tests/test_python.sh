@@ -17,8 +17,10 @@ compare() {  # NAME UBAR
 }
 one=$("$python" -c "import hopf; print(repr(hopf.point('$case', level='coarse', mach=0.5)['ubar']))" 2>>"$work/log" | tail -1)
 compare "one process" "$one"
-"$mpiexec" -n 2 "$python" -c "import hopf; p = hopf.point('$case', level='coarse', mach=0.5); print(hopf.rank(), repr(p['ubar']), p['converged'])" \
-  >"$work/np2" 2>>"$work/log" || bad "under mpirun -n 2: failed"
+# each rank writes its own file: the two ranks' stdout can interleave within a line under mpirun
+"$mpiexec" -n 2 "$python" -c "import hopf; p = hopf.point('$case', level='coarse', mach=0.5); open('$work/np2.%d' % hopf.rank(), 'w').write('%d %r %s\\n' % (hopf.rank(), p['ubar'], p['converged']))" \
+  >>"$work/log" 2>&1 || bad "under mpirun -n 2: failed"
+cat "$work/np2.0" "$work/np2.1" >"$work/np2" 2>/dev/null
 [ "$(grep -c ' True$' "$work/np2")" -eq 2 ] && ok || { bad "under mpirun -n 2: not two converged answers"; cat "$work/np2"; }
 for r in 0 1; do compare "rank $r of 2" "$(awk -v r=$r '$1 == r { print $2 }' "$work/np2")"; done
 "$hopf" point "$case" --level vcoarse --alpha 1 --out "$work/cli1" >"$work/log1" 2>&1 || bad "hopf point --alpha 1 failed"
