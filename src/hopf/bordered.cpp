@@ -1,18 +1,6 @@
 #include "src/hopf/bordered.hpp"
 
 namespace hopf {
-namespace {
-
-// The border part of an A-layout vector, on every rank (broadcast from rank 0).
-VectorXd border_everywhere(const Comm& comm, const VectorXd& x, int nf, int ns) {
-  std::vector<double> b(ns, 0.0);
-  if (comm.root())
-    for (int k = 0; k < ns; ++k) b[k] = x[nf + k];
-  comm.broadcast(b);
-  return Eigen::Map<VectorXd>(b.data(), ns);
-}
-
-}  // namespace
 
 BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const VectorXd& P1, const VectorXd& P2,
                                const BorderedOptions& opt)
@@ -124,24 +112,6 @@ VectorXd BorderedSystem::column(int k) const {
   return c;
 }
 
-void BorderedSystem::apply_abar(const VectorXd& x, VectorXd& y) const {
-  if (opt_.exact_A) {
-    pb_.apply_A(mu_, x, y);
-    return;
-  }
-  const Comm& comm = pb_.comm();
-  const VectorXd xs = border_everywhere(comm, x, nf_, ns_);
-  y.resize(x.size());
-  // fluid rows: Abar_ff x_f + A_fs x_s
-  pb_.apply_Abar_ff(x.data(), y.data());
-  for (int k = 0; k < ns_; ++k) y.head(nf_) += xs[k] * pb_.A_fs()[k];
-  // border rows: A_sf x_f summed over ranks, + A_ss x_s
-  std::vector<double> s(ns_);
-  for (int k = 0; k < ns_; ++k) s[k] = pb_.A_sf()[k].dot(x.head(nf_));
-  comm.sum(s);
-  if (root_) y.tail(ns_) = Eigen::Map<VectorXd>(s.data(), ns_) + pb_.A_ss(mu_) * xs;
-}
-
 void BorderedSystem::split(const VectorXd& z, VectorXd& P1, VectorXd& P2, double& dmu, double& dw) const {
   const int na = nf_ + (root_ ? ns_ : 0);
   P1.resize(na), P2.resize(na);
@@ -180,8 +150,8 @@ void BorderedSystem::apply(const VectorXd& z, VectorXd& y) const {
   VectorXd d1, d2, a1, a2;
   double dmu = 0, dw = 0;
   split(z, d1, d2, dmu, dw);
-  apply_abar(d1, a1);
-  apply_abar(d2, a2);
+  pb_.apply_A(mu_, d1, a1);  // not split: only with the exact A of a problem without apply_A_ff
+  pb_.apply_A(mu_, d2, a2);
   const double wu = opt_.omit_upper ? 0.0 : omega_, wl = opt_.omit_lower ? 0.0 : omega_;
   VectorXd y1 = a1 + wu * d2, y2 = a2 - wl * d1;  // eq. 27, first two block rows
   if (opt_.with_parameters) {

@@ -72,7 +72,6 @@ class BorderedSystem {
   VectorXd join(const VectorXd& P1, const VectorXd& P2, double mu_part, double w_part) const;
 
  private:
-  void apply_abar(const VectorXd& x, VectorXd& y) const;  // Abar (or A) on an A-layout vector
   // The operator on z given its border on every rank (z_b: dP1_s, dP2_s, then dmu, dw) and the structural
   // rows' fluid sums A_sf dP1_f, A_sf dP2_f (2 n_s, over all ranks): no reduction (the fluid block's halos).
   void apply_given_border(const VectorXd& z, const double* zb, const double* sums, VectorXd& y) const;
