@@ -186,3 +186,48 @@ TEST(Steady, AnInadmissibleUpdateIsRetriedAtASmallerCflAndTheSolutionIsTheSame) 
   EXPECT_EQ(ref.res.retries, 0);
   EXPECT_NEAR(r.loads.CD, ref.loads.CD, 1e-7);
 }
+
+// A continuation start at the next Mach number (rebase_mach, physics/gas.hpp): the free stream goes to
+// the free stream, the pressure coefficient and the entropy relative to the free stream are kept; from
+// the M = 0.5 solution moved to M = 0.55 the steady solve takes fewer steps than from that solution as
+// it is (which carries p_inf of M = 0.5 everywhere and converges only as the far field's change travels
+// in: measured 6 against 11 steps on this grid, 10 against 33 on fine) and reaches the same state.
+TEST(Steady, AStartMovedToTheNextMachNumberConvergesInFewerSteps) {
+  const double g = 1.4, m1 = 0.5, m2 = 0.55;
+  const Cons<double> inf2 = to_cons(freestream(m2, 0.0, g), g), moved_inf = rebase_mach(to_cons(freestream(m1, 0.0, g), g), m1, m2, g);
+  for (int v = 0; v < 4; ++v) EXPECT_NEAR(moved_inf[v], inf2[v], 1e-14) << v;
+  const Prim<double> q{1.3, 0.2, -0.1, 1.6};  // a state near a stagnation point at M = 0.5
+  const Prim<double> r = to_prim(rebase_mach(to_cons(q, g), m1, m2, g), g);
+  const double pinf1 = 1.0 / (g * m1 * m1), pinf2 = 1.0 / (g * m2 * m2);
+  EXPECT_NEAR(r[3] - pinf2, q[3] - pinf1, 1e-13);                                  // Cp (q_inf = 1/2 at both)
+  EXPECT_NEAR(r[3] / std::pow(r[0], g) / pinf2, q[3] / std::pow(q[0], g) / pinf1, 1e-13);  // entropy
+  EXPECT_EQ(r[1], q[1]);
+  EXPECT_EQ(r[2], q[2]);
+  const Prim<double> low{0.3, 1.5, 0.0, 0.2};  // a shift to below a tenth: scaled instead
+  EXPECT_NEAR(to_prim(rebase_mach(to_cons(low, g), m1, m2, g), g)[3], 0.2 * pinf2 / pinf1, 1e-14);
+
+  const Comm comm;
+  const Layout L(grid(4), comm.size());
+  Euler E1(L, comm, config(m1, 0.0)), E2(L, comm, config(m2, 0.0));
+  Field w1 = E1.make_field();
+  E1.fill(w1, E1.config().inf);
+  SteadyParams p;
+  p.residual_drop = 10.0;
+  ASSERT_TRUE(solve_steady(E1, w1, p).converged);
+  Field as_is = w1, moved = w1;
+  for (int c = 0; c < E1.local_cells(); ++c) {
+    double* w = moved.data() + E1.cell_slot()[c] * 4;
+    const Cons<double> m = rebase_mach({w[0], w[1], w[2], w[3]}, m1, m2, g);
+    std::copy(m.begin(), m.end(), w);
+  }
+  const double reference = freestream_residual(E2);
+  const SteadyResult a = solve_steady(E2, as_is, p, {}, reference), b = solve_steady(E2, moved, p, {}, reference);
+  ASSERT_TRUE(a.converged) << a.reason;
+  ASSERT_TRUE(b.converged) << b.reason;
+  if (comm.root()) std::printf("steps from the M = 0.5 state: %d as it is, %d moved to M = 0.55\n", a.steps, b.steps);
+  EXPECT_LT(b.steps, a.steps * 2 / 3);
+  const std::vector<double> sa = global_state(E2, as_is), sb = global_state(E2, moved);
+  double d = 0;
+  for (size_t k = 0; k < sa.size(); ++k) d = std::max(d, std::abs(sa[k] - sb[k]));
+  EXPECT_LT(d, 1e-8);
+}

@@ -56,7 +56,17 @@ CoupledModel build_model(const ModelParams& p, std::shared_ptr<const Layout> lay
     if (progress && comm.root()) print_steady_step(st, r0);
   };
   if (initial_state) {
-    scatter_state(*m.euler, *initial_state, *m.w0);
+    if (eq.mach > 0 && eq.mach != p.flow.mach) {  // the state is on rank 0 (empty elsewhere)
+      std::vector<double> start = *initial_state;
+      for (size_t c = 0; c + 4 <= start.size(); c += 4) {
+        const Cons<double> w = rebase_mach({start[c], start[c + 1], start[c + 2], start[c + 3]}, eq.mach, p.flow.mach,
+                                           p.flow.gamma);
+        std::copy(w.begin(), w.end(), start.begin() + c);
+      }
+      scatter_state(*m.euler, start, *m.w0);
+    } else {
+      scatter_state(*m.euler, *initial_state, *m.w0);
+    }
     m.steady = solve_steady(*m.euler, *m.w0, sp, monitor, freestream_residual(*m.euler));
     if (!m.steady.converged) {
       if (comm.root())

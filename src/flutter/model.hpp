@@ -73,10 +73,13 @@ std::shared_ptr<const Layout> make_layout(const std::vector<Block>& grid, const 
                                           const PartitionParams& partition = {});
 
 // Where a model's equilibrium starts: the Ubar of a deflected one (0: hopf.ubar_start, or linear
-// theory's estimate where that is 0) and the structure's first guess.
+// theory's estimate where that is 0), the structure's first guess, and the Mach number the initial
+// flow state was solved at (0: the model's own; another: the state is first moved to the model's
+// scales, rebase_mach in physics/gas.hpp).
 struct EquilibriumStart {
   double ubar = 0;
   Eigen::Vector4d ws = Eigen::Vector4d::Zero();
+  double mach = 0;
 };
 
 // Solves the steady state (at least 12 orders and the binary128 polish: the Hopf system uses A at w0),

@@ -88,8 +88,8 @@ SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* g
   SweepPoint pt;
   pt.mach = mach;
   try {
-    EquilibriumStart eq;  // at incidence: the last point's Ubar and deflection
-    if (good) eq.ubar = good->ubar;
+    EquilibriumStart eq;  // the last point's Ubar, deflection (at incidence) and Mach number (its flow moved to this one's)
+    if (good) eq.ubar = good->ubar, eq.mach = good->mach;
     if (good && good->equilibrium.size() == 4) eq.ws = Eigen::Map<const Eigen::Vector4d>(good->equilibrium.data());
     CoupledModel m = build_model(p, layout, comm, false, good ? &good->state : nullptr, eq);
     auto newton = [&](HopfState& s) {  // the general system where the equilibrium moves with Ubar
