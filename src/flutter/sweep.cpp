@@ -5,6 +5,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <optional>
 
 #include "blocks/error.hpp"
 #include "src/flutter/criticality.hpp"
@@ -178,9 +179,17 @@ std::vector<SweepPoint> run_sweep(const ModelParams& base, const SweepParams& sw
     if (target <= last_done + 1e-12) continue;
     double attempt = target;
     bool may_halve = true;  // until a halved attempt finds no onset: then the target is tried once more as it is
+    // A converged target point rejected only for its jump: once the points in between are done it is
+    // taken as it is where it no longer jumps from the last of them (it solves the same equations at the
+    // same Mach number), not solved again.
+    std::optional<SweepPoint> jumped;
     while (true) {
-      SweepPoint p = sweep_point(base, attempt, have_good ? &good : nullptr, sweep, layout, comm);
+      const bool reuse = jumped && attempt == target;
+      SweepPoint p = reuse ? *jumped : sweep_point(base, attempt, have_good ? &good : nullptr, sweep, layout, comm);
       const double jump = have_good && p.converged ? std::abs(p.ubar - good.ubar) / good.ubar : 0.0;
+      if (reuse && comm.root())
+        std::printf("sweep M = %.4f: the point solved before the intermediate ones, Ubar %.1f%% from M = %.4f's\n", attempt,
+                    100 * jump, good.mach);
       if (p.no_onset) {  // a finding, not a solver failure: recorded where it was tried, no step halving
         p.inserted = attempt != target;
         finish(std::move(p));
@@ -195,6 +204,7 @@ std::vector<SweepPoint> run_sweep(const ModelParams& base, const SweepParams& sw
         const double half = have_good ? 0.5 * (attempt - good.mach) : 0.0;
         if (have_good && half >= sweep.min_mach_step && may_halve) {  // halve the step from the last good point
           if (comm.root()) std::printf("sweep M = %.4f: %s; retrying at M = %.4f\n", attempt, why.c_str(), good.mach + half);
+          if (p.converged && attempt == target) jumped = p;
           attempt = good.mach + half;
           continue;
         }
