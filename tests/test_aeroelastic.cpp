@@ -325,9 +325,23 @@ TEST(Aeroelastic, HopfPointMatchesTheSpectrumAndThePaper) {
   HopfState st;
   st.mu = 1.6311;
   st.omega = inverse_power(*s.pb, 1.0, st, p).im;
+  const HopfState start = st;
   const HopfResult r = solve_hopf(*s.pb, st, p);
   ASSERT_TRUE(r.converged) << r.reason;
   EXPECT_LE(r.residual_final, 1e-8 * r.residual_initial);
+  // inexact Newton (hopf.forcing, the default) against every step to hopf.linear_tolerance: the same
+  // point, fewer Krylov iterations
+  HopfParams fixed = p;
+  fixed.forcing = false;
+  HopfState sf = start;
+  const HopfResult rf = solve_hopf(*s.pb, sf, fixed);
+  ASSERT_TRUE(rf.converged) << rf.reason;
+  if (comm.root())
+    std::printf("forcing: %d Newton steps, %d Krylov iterations; every step to 1e-3: %d, %d; Ubar %.3e apart\n", r.iterations,
+                r.linear_iterations, rf.iterations, rf.linear_iterations, std::abs(st.mu - sf.mu) / sf.mu);
+  EXPECT_NEAR(st.mu, sf.mu, 1e-12 * sf.mu);
+  EXPECT_NEAR(st.omega, sf.omega, 1e-12 * sf.omega);
+  EXPECT_LT(r.linear_iterations, rf.linear_iterations);
   // the paper's very coarse value 1.6311; measured 1.6840 (1.6991 with the kappa = 0 defaults before
   // 2026-12-15). This grid (32 x 8 cells to 15 chords) is far from the grid limit (~1.616 at M = 0.5 from
   // medium and fine: README "The flow solver"); the earlier scheme (fixed limiter eps, mirrored wall

@@ -1,10 +1,11 @@
 // The multilevel preconditioner (src/linalg/multilevel.hpp) on the coarse NACA0012 grid, on any
 // number of ranks: the groups of every level cover each cell once and nest; restriction and
 // prolongation keep a constant and are adjoint up to the cell volumes; the coarse operators are the
-// Galerkin products of the fine one; a V-cycle preconditioned solve of a steady Newton system needs
+// Galerkin products of the fine one, and those match the coarse grid's own Jacobian; a V-cycle preconditioned solve of a steady Newton system needs
 // fewer Krylov iterations than BILU(0) alone and reaches the same solution.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -263,4 +264,135 @@ TEST(Multilevel, TheHopfPointWithItIsTheSameInFewerKrylovIterations) {
   EXPECT_NEAR(pb.state.mu, pa.state.mu, 1e-10 * pa.state.mu);
   EXPECT_NEAR(pb.state.omega, pa.state.omega, 1e-10 * pa.state.omega);
   EXPECT_LT(pb.newton.linear_iterations, pa.newton.linear_iterations);
+}
+
+namespace {
+
+// The largest relative difference, row by row (Frobenius norms), between the level-1 Galerkin operator
+// P^T V Abar P of the grid of stride `stride` and V_c Abar_c of the grid of stride 2 stride (every second
+// point: each of its cells is a 2 x 2 group of the finer grid's cells where the sub-blocks start at even
+// indices), the latter at the restricted state (the volume-weighted mean of the 4 cells). Rows whose
+// group, or a neighbour's, is not a cell of the coarser grid are left out (`compared` counts the rest).
+// weighted = false: P^T Abar P, the product without the volumes (the control). On one rank.
+struct Mismatch {
+  double largest = 0, median = 0;
+  int compared = 0, rows = 0;
+  CellRef where{-1, -1, -1};  // the coarser grid's cell of the largest
+};
+Mismatch galerkin_against_coarse_grid(int stride, bool steady_flow, bool weighted = true) {
+  const Comm self(MPI_COMM_SELF);
+  FlowConfig cfg;
+  cfg.inf = freestream(0.5, 1.25 * M_PI / 180.0, 1.4);
+  const Layout Lf(grid(stride), 1), Lc(grid(2 * stride), 1);
+  Euler Ef(Lf, self, cfg), Ec(Lc, self, cfg);
+  Field wf = Ef.make_field(), wc = Ec.make_field();
+  Ef.fill(wf, cfg.inf);
+  if (steady_flow) {
+    SteadyParams p;
+    p.residual_drop = 8.0;
+    EXPECT_TRUE(solve_steady(Ef, wf, p).converged);
+  }
+  Ef.fill_halo(wf);
+  BlockMatrix<4> Af = Ef.pattern_modified(), Ac = Ec.pattern_modified();
+  Ef.jacobian_modified(wf, Af);
+  const Agglomeration agg(Lf, 2);
+  const std::vector<double> ones(Ef.local_cells(), 1.0);
+  Multilevel<4> ml(Af, Ef.cell_global(), Ef.slot_global(), weighted ? Ef.volume() : ones, agg, self,
+                   MultilevelParams{2, 1, 1, 1, 1});
+  ml.update(Af);
+  const BlockMatrix<4>& G = ml.matrix(1);
+  // the coarser grid's cell of each group (-1: the group is not one), and the restricted state
+  std::vector<int> local_f(Lf.cells()), local_c(Lc.cells());
+  for (int r = 0; r < Ef.local_cells(); ++r) local_f[Ef.cell_global()[r]] = r;
+  for (int r = 0; r < Ec.local_cells(); ++r) local_c[Ec.cell_global()[r]] = r;
+  std::vector<int> cell_of(ml.rows(1), -1);
+  for (int g = 0; g < ml.rows(1); ++g) {
+    const std::vector<int> cells = agg.cells_of(1, 0, g);
+    const CellRef c0 = Lf.from_global(cells[0]);
+    const CellRef cc{c0.block, c0.i / 2, c0.j / 2};
+    bool same = cells.size() == 4;
+    for (int id : cells) {
+      const CellRef c = Lf.from_global(id);
+      same = same && c.block == cc.block && c.i / 2 == cc.i && c.j / 2 == cc.j;
+    }
+    if (same) cell_of[g] = local_c[Lc.global_id(cc)];
+  }
+  for (int rc = 0; rc < Ec.local_cells(); ++rc) {  // restricted state: from the 4 cells, whatever the groups
+    const CellRef cc = Lc.from_global(Ec.cell_global()[rc]);
+    Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+    double vol = 0;
+    for (int dj = 0; dj < 2; ++dj)
+      for (int di = 0; di < 2; ++di) {
+        const int r = local_f[Lf.global_id({cc.block, 2 * cc.i + di, 2 * cc.j + dj})];
+        sum += Ef.volume()[r] * Eigen::Map<const Eigen::Vector4d>(wf.data() + Ef.cell_slot()[r] * 4);
+        vol += Ef.volume()[r];
+      }
+    Eigen::Map<Eigen::Vector4d>(wc.data() + Ec.cell_slot()[rc] * 4) = sum / vol;
+  }
+  Ec.fill_halo(wc);
+  Ec.jacobian_modified(wc, Ac);
+  Mismatch m;
+  m.rows = ml.rows(1);
+  std::vector<double> rel;
+  for (int g = 0; g < ml.rows(1); ++g) {
+    const int rc = cell_of[g];
+    if (rc < 0) continue;
+    bool all = G.row_ptr[g + 1] - G.row_ptr[g] == Ac.row_ptr[rc + 1] - Ac.row_ptr[rc];
+    double diff = 0, ref = 0;
+    for (int k = G.row_ptr[g]; all && k < G.row_ptr[g + 1]; ++k) {
+      const int h = cell_of[G.col_slot[k]];
+      if (h < 0) {
+        all = false;
+        break;
+      }
+      const int kc = Ac.find(rc, size_t(Ec.cell_slot()[h]));
+      if (kc < 0) {
+        all = false;
+        break;
+      }
+      const Eigen::Matrix4d own = Ec.volume()[rc] * Ac.val[kc];
+      diff += (G.val[k] - own).squaredNorm(), ref += own.squaredNorm();
+    }
+    if (!all) continue;
+    rel.push_back(std::sqrt(diff / ref));
+    if (rel.back() > m.largest) m.largest = rel.back(), m.where = Lc.from_global(Ec.cell_global()[rc]);
+  }
+  m.compared = int(rel.size());
+  if (!rel.empty()) {
+    std::sort(rel.begin(), rel.end());
+    m.median = rel[rel.size() / 2];
+  }
+  return m;
+}
+
+}  // namespace
+
+// Galerkin coarse operators (the choice, docs/numerics.md) are the coarse grid's own Jacobian, up to the
+// discretisation: on the cells of the grid of every second point (2 x 2 groups of the finer grid's), P^T V
+// Abar P of the finer grid against the coarser grid's own Abar (times its volumes) at the restricted
+// state, row by row. At the free stream the coarse faces' normals are the sums of the fine faces' (exactly),
+// so only the bending of the grid lines between two fine faces separates them; in a converged subsonic flow
+// (M 0.5, 1.25 deg) also the states (group means against each cell's own). Both fall with the grid; without
+// the volume weights (P^T Abar P) the rows differ by the volumes' whole range (the control).
+TEST(Multilevel, TheGalerkinCoarseOperatorIsTheCoarseGridsOwnJacobian) {
+  if (!Comm().root()) return;  // serial solves (MPI_COMM_SELF) on rank 0
+  for (bool flow : {false, true}) {
+    const Mismatch c = galerkin_against_coarse_grid(4, flow), f = galerkin_against_coarse_grid(2, flow);
+    std::printf("%s: coarse -> very coarse %d of %d rows, largest %.2e (block %d cell %d,%d), median %.2e; medium -> coarse "
+                "%d of %d, %.2e (block %d cell %d,%d), %.2e\n",
+                flow ? "M 0.5 flow" : "free stream", c.compared, c.rows, c.largest, c.where.block, c.where.i, c.where.j,
+                c.median, f.compared, f.rows, f.largest, f.where.block, f.where.i, f.where.j, f.median);
+    // measured: free stream 1.9e-4 / 4.3e-5 median, 9.3e-2 / 9.8e-3 largest; flow 4.4e-4 / 8.8e-5, 9.2e-2 /
+    // 2.3e-2 (the largest in a far-field boundary cell ahead of the leading edge on the very coarse grid, in
+    // wall cells on coarse, at the leading edge in the flow); every row compared on both grids
+    EXPECT_EQ(c.compared, c.rows);
+    EXPECT_EQ(f.compared, f.rows);
+    EXPECT_LT(c.median, 1e-3);
+    EXPECT_LT(c.largest, 0.15);
+    EXPECT_LT(f.median, c.median / 3);  // second order in the spacing: 4.3x, 5.0x
+    EXPECT_LT(f.largest, c.largest / 3);
+  }
+  const Mismatch u = galerkin_against_coarse_grid(4, false, false);
+  std::printf("without the volume weights: largest %.2e, median %.2e\n", u.largest, u.median);
+  EXPECT_GT(u.median, 0.5);
 }

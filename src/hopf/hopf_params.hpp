@@ -33,7 +33,8 @@ struct HopfParams {
   double relaxation = 1.0;        // psi in (0, 1]
   HopfLhs lhs = HopfLhs::exact;
   Products products = Products::exact;
-  double linear_tolerance = 1e-3; // relative residual of each Newton step's linear solve
+  double linear_tolerance = 1e-3; // relative residual of a Newton step's linear solve (the tightest with forcing)
+  bool forcing = true;            // inexact Newton: looser linear solves while |R_A| is large (forcing_term)
   int max_linear_iterations = 400;
   KrylovMethod krylov = KrylovMethod::tfqmr;
   Preconditioner preconditioner = Preconditioner::automatic;  // of the fluid part of the bordered solves
@@ -58,7 +59,11 @@ void visit_keys(HopfParams& p, V& v) {  // [hopf]
   v.real("relaxation", p.relaxation, "Newton relaxation psi (eq. 26)", half_open(0, 1));
   v.choice("lhs", p.lhs, "exact: eq. (20), Abar preconditioning; modified: eq. (27)", kHopfLhsNames);
   v.choice("products", p.products, "A x on the right-hand side: exact assembled, dual numbers, or eq. (23)", kProductsNames);
-  v.real("linear_tolerance", p.linear_tolerance, "relative residual of each Newton step's linear solve", open(0, 1));
+  v.real("linear_tolerance", p.linear_tolerance,
+         "relative residual of each Newton step's linear solve (with forcing: of the steps near the point, looser before)", open(0, 1));
+  v.boolean("forcing", p.forcing,
+            "inexact Newton (Eisenstat-Walker): linear solves from 0.1, tightening as R_A falls, to linear_tolerance; false: every step to linear_tolerance",
+            kNoFingerprint);
   v.integer("max_linear_iterations", p.max_linear_iterations, "Krylov iterations per solve at most", at_least(1));
   v.choice("krylov", p.krylov, "Krylov method of the bordered solves", kKrylovNames);
   v.choice("preconditioner", p.preconditioner,

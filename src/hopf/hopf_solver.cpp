@@ -1,5 +1,6 @@
 #include "src/hopf/hopf_solver.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -84,10 +85,26 @@ double full_residual(HopfProblem& pb, EquilibriumProblem* eq, const HopfState& s
 
 // The last Newton update of mu (and of nu, on a line) below 1e-10 relative: the change between the last
 // two steps (none before the second).
+// The larger relative change of Ubar and omega from step y to step x.
+double relative_change(const HopfStep& x, const HopfStep& y) {
+  return std::max(std::abs(x.mu - y.mu) / std::abs(x.mu), std::abs(x.omega - y.omega) / std::abs(x.omega));
+}
+
 bool parameters_settled(const std::vector<HopfStep>& h, const HopfState& s, bool with_nu) {
   if (h.size() < 2) return false;
   const HopfStep &x = h[h.size() - 1], &y = h[h.size() - 2];
   return std::abs(x.mu - y.mu) <= 1e-10 * std::abs(s.mu) && (!with_nu || std::abs(x.nu - y.nu) <= 1e-10 * std::abs(s.nu));
+}
+
+// The linear tolerance of a Newton step (inexact Newton, Eisenstat and Walker's choice 2, SIAM J. Sci.
+// Comput. 17, 1996): no tighter than the fall of |R_A| can use, eta = 0.9 (|R_A| / |R_A| one step
+// before)^2 within [tightest, kMaxForcing] (tightest alone where that is looser); kMaxForcing at the first
+// step. Near the point the falls are large and eta is hopf.linear_tolerance, the fixed-tolerance steps.
+// (Their safeguard against a lucky fall, eta >= 0.9 eta_before^2 where that exceeds 0.1, never acts
+// below an eta of 1/3.)
+double forcing_term(double r, double r_before, double tightest) {
+  const double eta = std::isfinite(r_before) && r_before > 0 ? 0.9 * (r / r_before) * (r / r_before) : kMaxForcing;
+  return std::clamp(eta, tightest, std::max(tightest, kMaxForcing));
 }
 
 // One Newton run (eq. 26) from s with the relaxation p.relaxation; with eq, on the general system.
@@ -117,6 +134,7 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
                             : res.residual_initial;
   const double target = scale * std::pow(10.0, -p.residual_drop);
   int stalled = 0, polished = 0;
+  double r_prev = NAN;  // |R_A| one step before (the forcing term)
   double best = rn;  // the smallest |R_A| so far and its step: a run that stops improving is given up early
   int best_it = 0;
   for (int it = 1; it <= p.max_iterations; ++it) {
@@ -129,8 +147,11 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
       res.converged = true;
       res.reason = "converged";
       // then on to round-off while a step still halves |R_A| (results independent of the rank count)
+      // (a step that moved Ubar and omega by under kPolishedChange leaves the next one below round-off:
+      // each step cuts the error by the linear tolerance at least, 1e-3)
       const size_t n = res.history.size();
       if (n < 2 || !(res.history[n - 1].residual < 0.5 * res.history[n - 2].residual) || ++polished > 3) break;
+      if (relative_change(res.history[n - 1], res.history[n - 2]) < kPolishedChange) break;
     }
     // the general system: dw0 = a + dmu b, A a = -R, A b = -R_mu (the two halves of one real-form solve)
     // (on a plane, line->plane(): c = dw0/dtau, A c = -(tmu R_mu + tnu R_nu), one more solve)
@@ -192,6 +213,7 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
     }
     const BorderedSystem sys(pb, s.mu, s.omega, s.P1, s.P2, opt);
     const VectorXd rhs = -sys.join(r1, r2, r3, r4);
+    if (p.forcing) kp.rtol = forcing_term(rn, r_prev, p.linear_tolerance);
     VectorXd z;
     const KrylovResult kr = solve_bordered(sys, rhs, z, kp, pb.comm());
     linear_iterations += kr.iterations;
@@ -240,6 +262,7 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
     }
     stalled = (rnew > 0.5 * rn && rnew < 1e-9 * scale) ? stalled + 1 : 0;
     s = trial;
+    r_prev = rn;
     rn = rnew;
     res.iterations = it;
     res.history.push_back({it, rn, s.mu, s.omega, linear_iterations, kr.true_residual, seconds(), psi, attempt, s.nu});

@@ -49,6 +49,10 @@ double hopf_residual(HopfProblem& pb, const HopfState& s, VectorXd* r1 = nullptr
 // A Newton run whose |R_A| has not fallen below its smallest value so far for this many steps stops
 // (wandering: the start is outside the basin), so that a failing run costs a fraction of max_iterations.
 constexpr int kNewtonNoProgressSteps = 10;
+// The loosest linear tolerance of a Newton step (forcing_term in hopf_solver.cpp), and the change of
+// Ubar and omega below which the polish to round-off stops.
+constexpr double kMaxForcing = 0.1;
+constexpr double kPolishedChange = 1e-13;
 
 // A failed Newton run (divergence, non-finite R_A, no convergence in max_iterations) is retried once
 // from the same start with half the relaxation. On return omega > 0 (the conjugate point is mapped to
