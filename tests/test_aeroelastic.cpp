@@ -337,7 +337,7 @@ TEST(Aeroelastic, HopfPointMatchesTheSpectrumAndThePaper) {
   const HopfResult rf = solve_hopf(*s.pb, sf, fixed);
   ASSERT_TRUE(rf.converged) << rf.reason;
   if (comm.root())
-    std::printf("forcing: %d Newton steps, %d Krylov iterations; every step to 1e-3: %d, %d; Ubar %.3e apart\n", r.iterations,
+    std::printf("forcing: %d Newton steps, %lld Krylov iterations; every step to 1e-3: %d, %lld; Ubar %.3e apart\n", r.iterations,
                 r.linear_iterations, rf.iterations, rf.linear_iterations, std::abs(st.mu - sf.mu) / sf.mu);
   EXPECT_NEAR(st.mu, sf.mu, 1e-12 * sf.mu);
   EXPECT_NEAR(st.omega, sf.omega, 1e-12 * sf.omega);
@@ -433,7 +433,7 @@ double relative(const Comm& comm, const VectorXd& a, const VectorXd& b) {
 // the structural sums in one reduction equals the apply through apply_A (a broadcast and a sum per A);
 // the operator on the preconditioner's output, with no reduction of its own, equals the two apart; and
 // a TFQMR solve makes at most two reductions per iteration (its dot products, the Schur complement's
-// sum), against nine through apply_A. Exact A (Newton, eq. 20) and Abar (27), with and without the border
+// sum), against nine through apply_A; an apply exchanges halos once (both halves of the real-form pair). Exact A (Newton, eq. 20) and Abar (27), with and without the border
 // parameters, BILU(0) and the multilevel cycle.
 TEST(Bordered, FusedReductionsGiveTheSameOperatorWithOneReductionPerApply) {
   const Comm comm;
@@ -452,9 +452,10 @@ TEST(Bordered, FusedReductionsGiveTheSameOperatorWithOneReductionPerApply) {
                                  kPreconditionerNames[int(prec)];
         const VectorXd z = fused.join(direction(a, true, true), 0.5 * P1, 0.7, -0.4);
         VectorXd y1, y2, q1, q2, y3;
-        long long n0 = mpi_stats().reductions;
+        long long n0 = mpi_stats().reductions, e0 = mpi_stats().halo_exchanges;
         fused.apply(z, y1);
         EXPECT_EQ(mpi_stats().reductions - n0, 1) << what;
+        EXPECT_EQ(mpi_stats().halo_exchanges - e0, 1) << what << ": both halves of the pair in one halo exchange";
         n0 = mpi_stats().reductions;
         plain.apply(z, y2);
         EXPECT_GE(mpi_stats().reductions - n0, 5) << what << ": the apply through apply_A";
@@ -480,6 +481,9 @@ TEST(Bordered, FusedReductionsGiveTheSameOperatorWithOneReductionPerApply) {
                       what.c_str(), kr.iterations, used, double(used) / kr.iterations, double(halos) / kr.iterations, error);
         EXPECT_TRUE(kr.converged) << what << ": " << kr.reason;
         EXPECT_LE(used, 2 * kr.iterations + 8) << what;
+        if (prec == Preconditioner::bilu0) {
+          EXPECT_LE(halos, kr.iterations + 8) << what;  // one operator apply an iteration, one exchange each
+        }
         EXPECT_LT(error, 1e-3) << what;
       }
 }

@@ -11,7 +11,7 @@ namespace hopf {
 AeroelasticProblem::AeroelasticProblem(Euler& E, const StructureModel& S, const Field& w0, double alpha_inf,
                                        Products products, const Eigen::Vector4d& ws0)
     : E_(E), S_(S), w0_(w0), alpha_inf_(alpha_inf), ws0_(ws0), products_(products), reference_(E.layout().blocks()),
-      Abar_(E.pattern_modified()), buf_(E.make_field()) {
+      Abar_(E.pattern_modified()), buf_(E.make_field()), buf2_(E.layout(), E.comm(), 8) {
   const int nf = fluid_size();
   set_structure(ws0_);
   E_.fill_halo(w0_);
@@ -122,6 +122,23 @@ void AeroelasticProblem::apply_Abar_ff(const double* xf, double* yf) const {
     for (int v = 0; v < 4; ++v) buf_.data()[slot[c] * 4 + v] = xf[4 * c + v];
   exchange_halo(E_.halo(), buf_);
   multiply(Abar_, buf_.data(), yf);
+}
+
+void AeroelasticProblem::apply_Abar_ff_pair(const double* x, double* y) const {
+  const auto& slot = E_.cell_slot();
+  for (size_t c = 0; c < slot.size(); ++c)
+    for (int v = 0; v < 8; ++v) buf2_.data()[slot[c] * 8 + v] = x[8 * c + v];
+  exchange_halo(E_.halo(), buf2_);
+  multiply_pair(Abar_, buf2_.data(), y);
+}
+
+void AeroelasticProblem::apply_A_ff_pair(double ubar, const double* x, double* y) {
+  if (products_ != Products::exact) return HopfProblem::apply_A_ff_pair(ubar, x, y);
+  const auto& slot = E_.cell_slot();
+  for (size_t c = 0; c < slot.size(); ++c)
+    for (int v = 0; v < 8; ++v) buf2_.data()[slot[c] * 8 + v] = x[8 * c + v];
+  exchange_halo(E_.halo(), buf2_);
+  multiply_pair(Aff_, buf2_.data(), y);
 }
 
 void AeroelasticProblem::apply_A_ff(double /*ubar*/, const double* xf, double* yf) {

@@ -45,6 +45,8 @@ class AeroelasticProblem : public HopfProblem {
   void apply_Abar_ff(const double* xf, double* yf) const override;  // halo exchanged here
   bool has_A_ff() const override { return true; }
   void apply_A_ff(double ubar, const double* xf, double* yf) override;  // reductions only with products "fd"
+  void apply_Abar_ff_pair(const double* x, double* y) const override;    // one halo exchange of 8 values a cell
+  void apply_A_ff_pair(double ubar, const double* x, double* y) override;  // so too with products "exact"
   Cells cells() const override { return {&E_.layout(), &E_.cell_global(), &E_.slot_global(), &E_.volume()}; }
 
   // The coupled residual R(w_f, w_s, Ubar) (for tests and time marching): R_f on the moved grid,
@@ -87,7 +89,8 @@ class AeroelasticProblem : public HopfProblem {
   std::vector<VectorXd> Afs_, Asf_;
   VectorXd dCl_, dCm_;
   Eigen::Vector4d dCl_ds_, dCm_ds_;
-  mutable Field buf_;  // apply_Abar_ff's ghosted copy of x
+  mutable Field buf_;   // apply_Abar_ff's ghosted copy of x
+  mutable Field buf2_;  // the pair applies' (8 values a cell)
 };
 
 }  // namespace hopf

@@ -38,6 +38,8 @@ class MovingEquilibrium : public EquilibriumProblem {
   void apply_Abar_ff(const double* xf, double* yf) const override { pb().apply_Abar_ff(xf, yf); }
   bool has_A_ff() const override { return pb().has_A_ff(); }
   void apply_A_ff(double mu, const double* xf, double* yf) override { pb().apply_A_ff(mu, xf, yf); }
+  void apply_Abar_ff_pair(const double* x, double* y) const override { pb().apply_Abar_ff_pair(x, y); }
+  void apply_A_ff_pair(double mu, const double* x, double* y) override { pb().apply_A_ff_pair(mu, x, y); }
   Cells cells() const override { return pb().cells(); }
 
   const VectorXd& equilibrium() const override { return w0_; }

@@ -92,9 +92,9 @@ void BorderedSystem::border_sums(const double* zf, double* s) const {
   }
 }
 
-void BorderedSystem::fluid_block(const double* xf, double* yf) const {
-  if (opt_.exact_A) pb_.apply_A_ff(mu_, xf, yf);
-  else pb_.apply_Abar_ff(xf, yf);
+void BorderedSystem::fluid_block(const double* z, double* y) const {
+  if (opt_.exact_A) pb_.apply_A_ff_pair(mu_, z, y);
+  else pb_.apply_Abar_ff_pair(z, y);
 }
 
 VectorXd BorderedSystem::column(int k) const {
@@ -168,21 +168,17 @@ void BorderedSystem::apply(const VectorXd& z, VectorXd& y) const {
 void BorderedSystem::apply_given_border(const VectorXd& z, const double* zb, const double* sums, VectorXd& y) const {
   const double wu = opt_.omit_upper ? 0.0 : omega_, wl = opt_.omit_lower ? 0.0 : omega_;
   const double dmu = opt_.with_parameters ? zb[2 * ns_] : 0.0, dw = opt_.with_parameters ? zb[2 * ns_ + 1] : 0.0;
-  VectorXd d1(nf_), d2(nf_), a1(nf_), a2(nf_);
-  for (int c = 0; c < nf_ / 4; ++c)
-    for (int v = 0; v < 4; ++v) d1[4 * c + v] = z[8 * c + v], d2[4 * c + v] = z[8 * c + 4 + v];
-  fluid_block(d1.data(), a1.data());
-  fluid_block(d2.data(), a2.data());
-  const auto& Afs = pb_.A_fs();
-  for (int k = 0; k < ns_; ++k) a1 += zb[k] * Afs[k], a2 += zb[ns_ + k] * Afs[k];  // + A_fs x_s
-  a1 += wu * d2, a2 -= wl * d1;                                                     // eq. 27's w I
-  if (opt_.with_parameters) {
-    a1 += dmu * AmuP1_.head(nf_) + dw * W1_.head(nf_);
-    a2 += dmu * AmuP2_.head(nf_) + dw * W2_.head(nf_);
-  }
   y.resize(size());
+  fluid_block(z.data(), y.data());  // [A_ff z1; A_ff z2], interleaved per cell as z
+  const auto& Afs = pb_.A_fs();
   for (int c = 0; c < nf_ / 4; ++c)
-    for (int v = 0; v < 4; ++v) y[8 * c + v] = a1[4 * c + v], y[8 * c + 4 + v] = a2[4 * c + v];
+    for (int v = 0; v < 4; ++v) {
+      const int i = 4 * c + v;
+      double a1 = wu * z[8 * c + 4 + v], a2 = -wl * z[8 * c + v];  // eq. 27's w I
+      for (int k = 0; k < ns_; ++k) a1 += zb[k] * Afs[k][i], a2 += zb[ns_ + k] * Afs[k][i];  // + A_fs x_s
+      if (opt_.with_parameters) a1 += dmu * AmuP1_[i] + dw * W1_[i], a2 += dmu * AmuP2_[i] + dw * W2_[i];
+      y[8 * c + v] += a1, y[8 * c + 4 + v] += a2;
+    }
   if (!root_) return;
   const Eigen::Map<const VectorXd> x1(zb, ns_), x2(zb + ns_, ns_), s1(sums, ns_), s2(sums + ns_, ns_);
   VectorXd b1 = s1 + Ass_ * x1 + wu * x2, b2 = s2 + Ass_ * x2 - wl * x1;  // A_sf x_f + A_ss x_s, w I

@@ -75,7 +75,7 @@ class BorderedSystem {
   // The operator on z given its border on every rank (z_b: dP1_s, dP2_s, then dmu, dw) and the structural
   // rows' fluid sums A_sf dP1_f, A_sf dP2_f (2 n_s, over all ranks): no reduction (the fluid block's halos).
   void apply_given_border(const VectorXd& z, const double* zb, const double* sums, VectorXd& y) const;
-  void fluid_block(const double* xf, double* yf) const;   // Abar_ff or A_ff on a fluid part
+  void fluid_block(const double* z, double* y) const;  // Abar_ff or A_ff on both halves of z's fluid part (one halo exchange)
   void border_sums(const double* zf, double* s) const;    // this rank's A_sf dP1_f, A_sf dP2_f (2 n_s)
   // z = M^-1 r; zb (nb) the border of z and sums (2 n_s) its structural rows' fluid sums, on every rank.
   void precondition(const VectorXd& r, VectorXd& z, double* zb, double* sums) const;

@@ -49,6 +49,16 @@ class HopfProblem {
     throw std::logic_error("HopfProblem::apply_A_ff: not given by this problem (has_A_ff is false)");
   }
 
+  // The same two blocks on a real-form pair, the bordered systems' layout: per fluid cell (fluid_size() / 4
+  // of them) the 4 values of x1, then the 4 of x2; y likewise. A grid problem exchanges both halves in one
+  // halo exchange; by default each half goes through the single apply. Collective.
+  virtual void apply_Abar_ff_pair(const double* x, double* y) const {
+    pair_by_halves(x, y, [&](const double* a, double* b) { apply_Abar_ff(a, b); });
+  }
+  virtual void apply_A_ff_pair(double mu, const double* x, double* y) {
+    pair_by_halves(x, y, [&](const double* a, double* b) { apply_A_ff(mu, a, b); });
+  }
+
   // The grid behind Abar_ff, for the multilevel preconditioner (src/linalg/multilevel.hpp): its layout,
   // the global cell id of each row and of the cell behind each column slot, the cells' volumes. A
   // problem without a grid gives none (layout null) and is preconditioned by BILU(0) alone.
@@ -59,6 +69,21 @@ class HopfProblem {
     const std::vector<double>* volume = nullptr;
   };
   virtual Cells cells() const { return {}; }
+
+ protected:
+  // y = f(x) on each half of a pair (the default of the _pair applies)
+  template <class F>
+  void pair_by_halves(const double* x, double* y, F&& f) const {
+    const int nf = fluid_size();
+    std::vector<double> a(static_cast<size_t>(nf)), b(static_cast<size_t>(nf));
+    for (int half = 0; half < 2; ++half) {
+      for (int c = 0; c < nf / 4; ++c)
+        for (int v = 0; v < 4; ++v) a[size_t(4 * c + v)] = x[8 * c + 4 * half + v];
+      f(a.data(), b.data());
+      for (int c = 0; c < nf / 4; ++c)
+        for (int v = 0; v < 4; ++v) y[8 * c + 4 * half + v] = b[size_t(4 * c + v)];
+    }
+  }
 };
 
 // A problem whose equilibrium moves with mu (the general Hopf system of hopf_solver.hpp): the pieces

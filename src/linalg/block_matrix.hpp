@@ -86,4 +86,21 @@ void multiply(const BlockMatrix<B>& A, const double* x_slots, double* y) {
   }
 }
 
+// The same for two vectors at once, interleaved per slot (x1's B values, then x2's: a field of 2B values
+// per slot, as the bordered Hopf systems lay out their real-form pairs); y interleaved likewise.
+template <int B>
+void multiply_pair(const BlockMatrix<B>& A, const double* x_slots, double* y) {
+  using Vec = typename BlockMatrix<B>::Vec;
+  for (int r = 0; r < A.rows; ++r) {
+    Vec a1 = Vec::Zero(), a2 = Vec::Zero();
+    for (int k = A.row_ptr[r]; k < A.row_ptr[r + 1]; ++k) {
+      const double* x = x_slots + A.col_slot[k] * 2 * B;
+      a1.noalias() += A.val[k].lazyProduct(Eigen::Map<const Vec>(x));
+      a2.noalias() += A.val[k].lazyProduct(Eigen::Map<const Vec>(x + B));
+    }
+    Eigen::Map<Vec>(y + size_t(r) * 2 * B) = a1;
+    Eigen::Map<Vec>(y + size_t(r) * 2 * B + B) = a2;
+  }
+}
+
 }  // namespace hopf
