@@ -124,21 +124,19 @@ void AeroelasticProblem::apply_Abar_ff(const double* xf, double* yf) const {
   multiply(Abar_, buf_.data(), yf);
 }
 
-void AeroelasticProblem::apply_Abar_ff_pair(const double* x, double* y) const {
+const double* AeroelasticProblem::ghosted_pair(const double* x) const {
   const auto& slot = E_.cell_slot();
   for (size_t c = 0; c < slot.size(); ++c)
     for (int v = 0; v < 8; ++v) buf2_.data()[slot[c] * 8 + v] = x[8 * c + v];
   exchange_halo(E_.halo(), buf2_);
-  multiply_pair(Abar_, buf2_.data(), y);
+  return buf2_.data();
 }
+
+void AeroelasticProblem::apply_Abar_ff_pair(const double* x, double* y) const { multiply_pair(Abar_, ghosted_pair(x), y); }
 
 void AeroelasticProblem::apply_A_ff_pair(double ubar, const double* x, double* y) {
   if (products_ != Products::exact) return HopfProblem::apply_A_ff_pair(ubar, x, y);
-  const auto& slot = E_.cell_slot();
-  for (size_t c = 0; c < slot.size(); ++c)
-    for (int v = 0; v < 8; ++v) buf2_.data()[slot[c] * 8 + v] = x[8 * c + v];
-  exchange_halo(E_.halo(), buf2_);
-  multiply_pair(Aff_, buf2_.data(), y);
+  multiply_pair(Aff_, ghosted_pair(x), y);
 }
 
 void AeroelasticProblem::apply_A_ff(double /*ubar*/, const double* xf, double* yf) {
