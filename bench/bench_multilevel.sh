@@ -16,7 +16,7 @@ if [ "${1:-}" = "--quick" ]; then levels="coarse medium"; machs="0.5"; fi
 
 for pc in bilu0 multilevel; do  # the growth runs' Krylov limits as bench_solvers.sh's
   sed -e "/^\[solver\]/a max_linear_iterations = 1000\npreconditioner = \"$pc\"" \
-      -e "/^\[hopf\]/a max_linear_iterations = 3000\npreconditioner = \"$pc\"" "$case_shipped" >"$work/$pc.toml"
+      -e "/^\[hopf\]/a max_linear_iterations = 3000\npreconditioner = \"$pc\"\nsequenced = false" "$case_shipped" >"$work/$pc.toml"
 done
 printf "%-5s %-7s %-10s %7s %9s %9s %9s %11s %12s %10s %18s\n" mach level precond cells steady_s hopf_s power_s \
   steady_kry newton_kry power_kry ubar

@@ -12,8 +12,8 @@ levels="medium fine"
 [ "${1:-}" = "--xfine" ] && levels="medium fine xfine"
 [ "${1:-}" = "--quick" ] && levels="coarse"
 # the xfine solves need more Krylov iterations than the defaults (bench_solvers.sh)
-sed -e '/^\[solver\]/a max_linear_iterations = 1000' -e '/^\[hopf\]/a max_linear_iterations = 3000' "$case" >"$work/plain.toml"
-sed -e 's/^\[hopf\]/[hopf]\nsequenced = true/' "$work/plain.toml" >"$work/seq.toml"
+sed -e '/^\[solver\]/a max_linear_iterations = 1000' -e '/^\[hopf\]/a max_linear_iterations = 3000\nsequenced = false' "$case" >"$work/plain.toml"
+sed -e 's/^sequenced = false/sequenced = true/' "$work/plain.toml" >"$work/seq.toml"  # (plain: the usual start, not auto's)
 echo "Hopf point, usual start against grid sequencing (light case, 2 ranks; times in s, wall_s the whole command)"
 printf "%-7s %5s %7s | %8s %8s %8s | %8s %8s %8s %8s | %7s %9s\n" level mach cells wall power hopf_tot wall coarse \
   hopf_tot steady wall_ratio d_ubar

@@ -32,7 +32,7 @@ json_rows=()
 
 # the growth runs allow more Krylov iterations: BILU(0) weakens as the grid grows, and on xfine the
 # default limits (200 steady, 400 Hopf) are reached before the tolerances
-sed -e '/^\[solver\]/a max_linear_iterations = 1000' -e '/^\[hopf\]/a max_linear_iterations = 3000' "$case" >"$work/growth.toml"
+sed -e '/^\[solver\]/a max_linear_iterations = 1000' -e '/^\[hopf\]/a max_linear_iterations = 3000\nsequenced = false' "$case" >"$work/growth.toml"
 echo "1. growth with the grid (light case, M = 0.5, 2 ranks, hopf.max_linear_iterations = 3000)"
 printf "%-8s %7s %9s %9s %9s %8s %6s %9s %9s %7s %10s %9s\n" level cells steady_s hopf_s ratio power_s newton \
   rss_st_MiB rss_pt_MiB mpi_% halo_B/exch msgs/exch

@@ -2,7 +2,9 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cctype>
+#include <iterator>
 #include <functional>
 #include <filesystem>
 #include <map>
@@ -117,7 +119,10 @@ class Reader {
     std::string name;
     const toml::node* n = find(section, key, false);
     if (!n) return;
-    get(section, key, name);
+    if (auto b = n->value_exact<bool>(); b && std::find(std::begin(names), std::end(names), std::string(*b ? "true" : "false")) != std::end(names))
+      name = *b ? "true" : "false";  // a choice among "true", "false", ... takes the booleans too (hopf.sequenced)
+    else
+      get(section, key, name);
     for (size_t k = 0; k < N; ++k)
       if (name == names[k]) {
         x = E(k);

@@ -13,5 +13,8 @@ std::vector<Block> case_grid(const Case& c);  // at c.level
 // coarsest first: one coarser grid at least (an error naming the level where the counts do not allow
 // it), more while the coarser one keeps 1024 cells or more.
 std::vector<std::vector<Block>> sequence_grids(const Case& c);
+// hopf point's grids: sequence_grids(c) where hopf.sequenced is true, or auto and the case's grid has
+// kSequencedFromCells cells or more, flow.alpha_deg is 0 and a coarser grid exists; else case_grid alone.
+std::vector<std::vector<Block>> point_grids(const Case& c);
 
 }  // namespace hopf

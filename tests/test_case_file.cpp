@@ -11,6 +11,7 @@
 #include "blocks/airfoil.hpp"
 #include "blocks/error.hpp"
 #include "io/case_file.hpp"
+#include "io/grid_setup.hpp"
 
 using namespace hopf;
 
@@ -221,6 +222,40 @@ TEST(CaseFile, UnknownChoiceIsAnErrorNamingTheKey) {
   const Case c = read_case(write("choice.toml", std::string(kMinimal) + "[solver]\nkrylov = \"cgs\"\n[hopf]\nlhs = \"modified\"\n"));
   EXPECT_EQ(c.solver.krylov, KrylovMethod::cgs);
   EXPECT_EQ(c.hopf.lhs, HopfLhs::modified);
+}
+
+TEST(CaseFile, SequencedTakesTheBooleansOrAutoAndAutoSequencesFineGridsAtZeroIncidence) {
+  // hopf.sequenced: true / false as booleans (case files written before auto existed) or as names
+  const auto seq = [](const std::string& v, const std::string& level = "", const std::string& flow = "") {
+    Case c = read_case(write("seq.toml", "[flow]\nmach = 0.6\n" + flow + "[structure]\nmu_s = 25\n[hopf]\nsequenced = " + v + "\n"));
+    if (!level.empty()) c.level = level;
+    return c;
+  };
+  EXPECT_EQ(read_case(write("seq.toml", kMinimal)).hopf.sequenced, Sequencing::automatic);  // the default
+  EXPECT_EQ(seq("true").hopf.sequenced, Sequencing::on);
+  EXPECT_EQ(seq("false").hopf.sequenced, Sequencing::off);
+  EXPECT_EQ(seq("\"true\"").hopf.sequenced, Sequencing::on);
+  EXPECT_EQ(seq("\"auto\"").hopf.sequenced, Sequencing::automatic);
+  const std::string e = error_of(write("seq.toml", std::string(kMinimal) + "[hopf]\nsequenced = \"sometimes\"\n"));
+  EXPECT_NE(e.find("hopf.sequenced: unknown choice 'sometimes' (allowed: false, true, auto)"), std::string::npos) << e;
+  const std::string e2 = error_of(write("seq.toml", std::string(kMinimal) + "[hopf]\nsequenced = 1\n"));
+  EXPECT_NE(e2.find("hopf.sequenced"), std::string::npos) << e2;
+  // auto: the grids of every 2nd, 4th point first on fine (16384 cells: 1024, 4096, 16384), the case's
+  // grid alone below fine and at mean incidence; true sequences any grid that has a coarser one
+  const auto cells = [](const std::vector<std::vector<Block>>& gs) {
+    std::vector<int> n;
+    for (const auto& g : gs) {
+      int k = 0;
+      for (const Block& b : g) k += b.cells();
+      n.push_back(k);
+    }
+    return n;
+  };
+  EXPECT_EQ(cells(point_grids(seq("\"auto\"", "fine"))), (std::vector<int>{1024, 4096, 16384}));
+  EXPECT_EQ(cells(point_grids(seq("\"auto\"", "medium"))), (std::vector<int>{4096}));
+  EXPECT_EQ(cells(point_grids(seq("\"auto\"", "fine", "alpha_deg = 1.0\n"))), (std::vector<int>{16384}));
+  EXPECT_EQ(cells(point_grids(seq("false", "fine"))), (std::vector<int>{16384}));
+  EXPECT_EQ(cells(point_grids(seq("true", "medium"))), (std::vector<int>{1024, 4096}));
 }
 
 TEST(CaseFile, NonFiniteNumbersAreRefusedForEveryNumericKey) {

@@ -19,20 +19,18 @@ int run_point(const Options& o, const Comm& comm) {
   const auto t0 = std::chrono::steady_clock::now();
   const Case c = load_case(o);
   if (comm.root()) std::cout << c.echo() << std::flush;
-  // the grids before the output folder is touched (hopf.sequenced: the one with half the cells each way too)
+  // the grids before the output folder is touched (hopf.sequenced, point_grids: the coarser ones too)
   std::vector<std::shared_ptr<const Layout>> levels;
-  if (c.hopf.sequenced)
-    for (const std::vector<Block>& g : sequence_grids(c)) levels.push_back(make_layout(g, comm, c.partition));
-  else
-    levels.push_back(make_layout(case_grid(c), comm, c.partition));
+  for (const std::vector<Block>& g : point_grids(c)) levels.push_back(make_layout(g, comm, c.partition));
+  const bool sequencing = levels.size() > 1;
   prepare_output(o, comm);
-  SequencedPoint seq;  // hopf.sequenced: the points on the coarser grids first
-  if (c.hopf.sequenced)
-    seq = solve_point_sequenced(model_params(c), levels, comm, true);
+  SequencedPoint seq;  // grid sequencing: the points on the coarser grids first
+  if (sequencing)
+    seq = solve_point_sequenced(model_params(c), levels, comm, true, c.hopf.sequenced != Sequencing::on);
   else
     seq.model = build_model(model_params(c), levels.back(), comm, true);
   CoupledModel& m = seq.model;
-  const HopfPoint pt = c.hopf.sequenced ? seq.point : solve_point(m);
+  const HopfPoint pt = sequencing ? seq.point : solve_point(m);
   const HopfState& st = pt.state;
   const HopfResult& r = pt.newton;
   Criticality cr;
@@ -78,8 +76,9 @@ int run_point(const Options& o, const Comm& comm) {
                     {"equilibrium_incidence_deg", c.flow.alpha_deg + m.ws0[kAlpha] * 180 / M_PI},
                     {"equilibrium_wall_s", pt.equilibrium_wall_s},
                     {"equilibrium_static_margin", std::isfinite(m.static_margin) ? nlohmann::json(m.static_margin) : nlohmann::json(nullptr)}});
-  if (c.hopf.sequenced)  // the coarser grid's model and point are in hopf_total_wall_s
-    summary.update({{"sequenced", seq.sequenced}, {"sequence_ubar", seq.ubar}, {"coarse_wall_s", seq.coarse_wall_s}});
+  summary["sequenced"] = seq.sequenced;  // started from the coarser grids' point
+  if (sequencing)  // the coarser grids' models and points are in hopf_total_wall_s
+    summary.update({{"sequence_ubar", seq.ubar}, {"coarse_wall_s", seq.coarse_wall_s}});
   write_json((dir / "summary.json").string(), summary);
   std::printf("hopf point: %s after %d Newton steps (|R_A| %.3e -> %.3e), Ubar = %.8f, omega = %.8f "
               "(omega/omega_alpha = %.5f); steady %.1f s, Hopf %.1f s\n  wrote %s/summary.json, newton.csv, mode.h5, mode.xdmf\n",

@@ -60,7 +60,7 @@ std::vector<double> prolong_global(const Layout& coarse, const Layout& fine, con
 }  // namespace
 
 SequencedPoint solve_point_sequenced(const ModelParams& p, const std::vector<std::shared_ptr<const Layout>>& levels,
-                                     const Comm& comm, bool progress) {
+                                     const Comm& comm, bool progress, bool fall_back) {
   const auto t0 = std::chrono::steady_clock::now();
   const bool say = progress && comm.root();
   SequencedPoint s;
@@ -71,6 +71,16 @@ SequencedPoint solve_point_sequenced(const ModelParams& p, const std::vector<std
     if (say) std::printf("grid sequencing: level %zu of %zu, %d cells%s\n", l + 1, levels.size(), levels[l]->cells(),
                          s.sequenced ? " (from the prolonged point)" : "");
     CoupledModel m = build_model(p, levels[l], comm, progress, s.sequenced ? &w0 : nullptr);
+    if (!m.symmetric) {  // lift at rest: the general system, which has no sequenced start
+      if (!fall_back)
+        throw Error("hopf.sequenced = true: the section carries lift at rest (general Hopf system), where grid sequencing is not available yet");
+      if (say) std::printf("grid sequencing: the section carries lift at rest; the point on its own grid instead\n");
+      SequencedPoint one;
+      one.model = last ? std::move(m) : build_model(p, levels.back(), comm, progress);
+      one.point = solve_point(one.model, progress);
+      one.ubar.push_back(one.point.state.mu);
+      return one;
+    }
     HopfPoint pt;
     if (s.sequenced) {
       pt.state.P1 = m.scatter(P1), pt.state.P2 = m.scatter(P2);

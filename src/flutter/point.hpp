@@ -26,7 +26,9 @@ HopfPoint solve_point(CoupledModel& m, bool progress = true);
 // solved on levels[0] with its own start and inverse power; on each finer level the steady solve starts
 // from the prolonged steady state (blocks/prolong.hpp) and Newton from the prolonged mode, Ubar and
 // omega: no inverse power there. Where a level's point does not converge, the next starts as solve_point
-// does. Collective.
+// does. Sequencing needs the reduced (symmetric) system: where the coarsest grid's model carries lift at
+// rest (a cambered section), fall_back solves the point on the last grid alone (as solve_point), else it
+// is an Error. Collective.
 struct SequencedPoint {
   CoupledModel model;          // on the last level
   HopfPoint point;             // on the last level
@@ -35,6 +37,6 @@ struct SequencedPoint {
   bool sequenced = false;      // the last level started from the one before
 };
 SequencedPoint solve_point_sequenced(const ModelParams& p, const std::vector<std::shared_ptr<const Layout>>& levels,
-                                     const Comm& comm, bool progress = true);
+                                     const Comm& comm, bool progress = true, bool fall_back = false);
 
 }  // namespace hopf

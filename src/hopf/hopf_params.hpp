@@ -21,6 +21,14 @@ inline const char* name(Products p) { return kProductsNames[int(p)]; }
 // Which Hopf system: automatic: the paper's reduced one (eq. 19) where the equilibrium does not move
 // with Ubar (zero incidence, a section at rest without load), the general one (the equilibrium's
 // unknowns too) otherwise; general: the general one always.
+// hopf point's start (hopf.sequenced): from the Hopf points of coarser grids (grid sequencing,
+// solve_point_sequenced), not; or auto: sequenced on grids of kSequencedFromCells cells and more (fine and
+// finer) at zero incidence, where inverse power on the grid itself costs most of the point and at M 0.9
+// on xfine gives Newton no start it converges from (bench/README.md). In a case file true and false
+// are the booleans (as before auto existed) or these names.
+enum class Sequencing { off, on, automatic };
+inline constexpr const char* kSequencingNames[] = {"false", "true", "auto"};
+constexpr int kSequencedFromCells = 16384;
 enum class HopfSystem { automatic, general };
 inline constexpr const char* kHopfSystemNames[] = {"auto", "general"};
 inline const char* name(HopfSystem s) { return kHopfSystemNames[int(s)]; }
@@ -44,7 +52,7 @@ struct HopfParams {
   bool omit_upper = false;        // Fig. 3 experiment: drop + omega I from the left-hand side
   bool omit_lower = false;        // ... drop - omega I
   double lyapunov_step = 1e-3;    // difference step of l1's second and third derivatives (state units, radians)
-  bool sequenced = false;         // hopf point: start from the points of coarser grids (solve_point_sequenced)
+  Sequencing sequenced = Sequencing::automatic;  // hopf point: start from the points of coarser grids
   HopfSystem system = HopfSystem::automatic;
 };
 
@@ -79,7 +87,9 @@ void visit_keys(HopfParams& p, V& v) {  // [hopf]
          "difference step of the first Lyapunov coefficient's 2nd/3rd derivatives (state units, radians; docs/validation.md s10)",
          half_open(0, 0.1), kNoFingerprint);
   v.choice("system", p.system, "auto: the paper's reduced system where the equilibrium does not move with Ubar; general: always the one with the equilibrium's unknowns", kHopfSystemNames);
-  v.boolean("sequenced", p.sequenced, "point: start from the Hopf points of coarser grids (grid sequencing: no inverse power here)", kNoFingerprint);
+  v.choice("sequenced", p.sequenced,
+           "point: start from the Hopf points of coarser grids (grid sequencing: no inverse power on the finer ones); auto: from 16384 cells (fine and finer) at zero incidence",
+           kSequencingNames, kNoFingerprint);
 }
 
 void check(const HopfParams& p);
