@@ -251,6 +251,11 @@ print('  NACA 2412 at 0 deg: Ubar %.8f (generator) %.8f (file), alpha0 %.4f / %.
 good = all(s['converged'] and s['system'] == 'general' and -2.0 < s['equilibrium_alpha_deg'] < -1.0 for s in (a, b))
 sys.exit(0 if good and abs(a['ubar'] / b['ubar'] - 1) < 5e-3 else 1)
 " && ok || bad "cambered section: not the general system about a nose-down equilibrium, or file and generator disagree"
+# grid sequencing needs the reduced system: asked for (true) with a lifting section it is refused after the
+# coarsest grid's steady solve shows the loads at rest
+sed 's/^\[hopf\]/[hopf]\nsequenced = true/' "$work/camber.toml" >"$work/camseq.toml"
+expect_error "sequenced with a cambered section" "hopf.sequenced = true: the section carries lift at rest" \
+  "$hopf" point "$work/camseq.toml" --level coarse --out "$work/camseq"
 # Spectral restart at incidence (vcoarse, 1 deg): continuation from M 0.7 fails at 0.75 (a mode switch) and the
 # point restarts from the spectra of the static equilibria along Ubar (before: the point failed)
 "$hopf" sweep "$root/cases/naca0012_light.toml" --level vcoarse --alpha 1 --mach 0.7,0.75 --out "$work/swr" >"$work/log" 2>&1 \
