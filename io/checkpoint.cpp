@@ -53,6 +53,10 @@ std::string checksum(const SweepPoint& p) {
     const double t[3] = {p.arclength, p.trace_next_step, p.trace_station ? 1.0 : 0.0};
     add(t, 3);
   }
+  if (p.no_onset) {  // (absent from files written before it was kept: their checksums unchanged)
+    const double one = 1.0;
+    add(&one, 1);
+  }
   char out[17];
   std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
   return out;
@@ -95,6 +99,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
       h5::write_attr(g, "inserted", p.inserted ? 1.0 : 0.0);
       h5::write_attr(g, "newton_iterations", double(p.newton_iterations));
       h5::write_attr(g, "reason", p.reason);
+      if (p.no_onset) h5::write_attr(g, "no_onset", 1.0);
       h5::write_attr(g, "checksum", checksum(p));
       if (!p.P1.empty()) {
         h5::write(g, "P1", p.P1, {hsize_t(p.P1.size())});
@@ -164,6 +169,7 @@ Checkpoint read_checkpoint(const std::string& path) {
     p.inserted = h5::read_attr(g, "inserted", path) != 0.0;
     p.newton_iterations = int(h5::read_attr(g, "newton_iterations", path));
     p.reason = h5::read_attr_string(g, "reason", path);
+    p.no_onset = H5Aexists(g, "no_onset") > 0 && h5::read_attr(g, "no_onset", path) != 0.0;
     if (H5Lexists(g, "P1", H5P_DEFAULT) > 0) {
       p.P1 = h5::read(g, "P1", path);
       p.P2 = h5::read(g, "P2", path);

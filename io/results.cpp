@@ -10,6 +10,12 @@
 
 namespace hopf {
 
+namespace {
+// a point's outcome in boundary.csv and summary.json: a Hopf point, a finding (the spectral restart found
+// no crossing to start from: no flutter onset within its scan), or a solver failure
+const char* outcome(const SweepPoint& p) { return p.converged ? "converged" : p.no_onset ? "no_onset" : "failed"; }
+}  // namespace
+
 void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsorted, const SweepInfo& info) {
   namespace fs = std::filesystem;
   // the step control finishes inserted points late; a trace keeps its order along the curve
@@ -24,7 +30,7 @@ void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsor
     if (with_eq) f << ",equilibrium_alpha_deg,equilibrium_h,equilibrium_static_margin";
     f << ",plunge_pitch_ratio,plunge_phase_deg";
     if (info.trace) f << ",arclength,station";
-    f << "\n";
+    f << ",outcome\n";
     for (const SweepPoint& p : pts) {
       f << p.mach << "," << p.ubar << "," << p.omega << "," << p.omega * p.ubar / 2 << "," << p.ubar / std::sqrt(info.mu_s)
         << "," << p.newton_iterations << "," << (p.converged ? 1 : 0) << "," << p.wall_s;
@@ -39,14 +45,15 @@ void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsor
       const ModeMix mix = mode_mix(p);
       f << "," << mix.plunge_pitch_ratio << "," << mix.plunge_phase_deg;
       if (info.trace) f << "," << p.arclength << "," << (p.trace_station ? 1 : 0);
-      f << "\n";
+      f << "," << outcome(p) << "\n";
     }
   });
   Series u{"Ubar (Hopf)", {}, {}, "linespoints"}, w{"omega / omega_alpha", {}, {}, "linespoints"},
-      fail{"failed", {}, {}, "points"};
+      fail{"failed", {}, {}, "points"}, none{"no flutter onset found (NO ONSET)", {}, {}, "points pt 9 ps 1.5"};
   for (const SweepPoint& p : pts) {
     if (!p.converged) {
-      fail.x.push_back(p.mach), fail.y.push_back(0.0);
+      Series& s = p.no_onset ? none : fail;
+      s.x.push_back(p.mach), s.y.push_back(0.0);
       continue;
     }
     u.x.push_back(p.mach), u.y.push_back(p.ubar);
@@ -54,6 +61,7 @@ void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsor
   }
   std::vector<Series> top{u};
   if (!fail.x.empty()) top.push_back(fail);
+  if (!none.x.empty()) top.push_back(none);
   if (!info.folds.empty()) {
     Series folds{"folds (dMach/ds = 0)", {}, {}, "points pt 4 ps 2"};
     for (const CurveFold& x : info.folds) folds.x.push_back(x.nu), folds.y.push_back(x.mu);
@@ -79,7 +87,7 @@ void write_boundary(const std::string& dir, const std::vector<SweepPoint>& unsor
   nlohmann::json list = nlohmann::json::array();
   for (const SweepPoint& p : pts) {
     nlohmann::json j = {{"mach", p.mach}, {"ubar", p.ubar}, {"omega", p.omega}, {"converged", p.converged},
-                        {"newton_iterations", p.newton_iterations}, {"inserted", p.inserted}, {"reason", p.reason},
+                        {"outcome", outcome(p)}, {"newton_iterations", p.newton_iterations}, {"inserted", p.inserted}, {"reason", p.reason},
                         {"steady_wall_s", p.steady_wall_s}, {"hopf_wall_s", p.hopf_wall_s}, {"wall_s", p.wall_s}};
     const ModeMix mix = mode_mix(p);
     if (std::isfinite(mix.plunge_pitch_ratio)) j.update({{"plunge_pitch_ratio", mix.plunge_pitch_ratio}, {"plunge_phase_deg", mix.plunge_phase_deg}});
@@ -177,19 +185,25 @@ std::vector<BoundaryPoint> read_boundary(const std::string& path) {
   const int cm = col("mach"), cu = col("ubar"), co = col("omega"), cc = col("converged");
   std::vector<BoundaryPoint> pts;
   for (int row = 2; std::getline(in, line); ++row) {
-    std::vector<double> v;
+    std::vector<std::string> fields;
     std::istringstream r(line);
-    for (std::string f; std::getline(r, f, ',');) {
-      try {
-        v.push_back(std::stod(f));
-      } catch (...) {
-        throw Error("--check '" + path + "': line " + std::to_string(row) + ": '" + f + "' is not a number");
-      }
-    }
-    if (int(v.size()) != int(cols.size()))
-      throw Error("--check '" + path + "': line " + std::to_string(row) + " has " + std::to_string(v.size()) +
+    for (std::string f; std::getline(r, f, ',');) fields.push_back(f);
+    if (line.size() > 0 && line.back() == ',') fields.emplace_back();
+    if (int(fields.size()) != int(cols.size()))
+      throw Error("--check '" + path + "': line " + std::to_string(row) + " has " + std::to_string(fields.size()) +
                   " fields, the header " + std::to_string(cols.size()));
-    if (v[cc] == 1 && v[cu] > 0 && v[co] > 0) pts.push_back({v[cm], v[cu], v[co]});
+    // the columns used are numbers; others may be words (outcome, criticality)
+    auto number = [&](int k) {
+      try {
+        size_t used = 0;
+        const double x = std::stod(fields[k], &used);
+        if (used == fields[k].size()) return x;
+      } catch (...) {
+      }
+      throw Error("--check '" + path + "': line " + std::to_string(row) + ": '" + fields[k] + "' is not a number");
+    };
+    const double m = number(cm), u = number(cu), o = number(co), conv = number(cc);
+    if (conv == 1 && u > 0 && o > 0) pts.push_back({m, u, o});
   }
   if (pts.empty()) throw Error("--check '" + path + "': no converged point");
   return pts;

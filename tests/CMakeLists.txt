@@ -34,7 +34,7 @@ hopf_test(test_vg SOURCES test_vg.cpp test_lyapunov.cpp RANKS 1 LIBS hopf_core)
 hopf_test(test_aeroelastic SOURCES test_aeroelastic.cpp RANKS 1 2 LIBS hopf_core)
 hopf_test(test_general_hopf SOURCES test_general_hopf.cpp RANKS 1 2 LIBS hopf_core)
 hopf_test(test_march SOURCES test_march.cpp RANKS 2 LIBS hopf_core)
-hopf_test(test_io SOURCES test_case_file.cpp test_plot3d.cpp RANKS 1 LIBS hopf_io)
+hopf_test(test_io SOURCES test_case_file.cpp test_plot3d.cpp test_checkpoint.cpp RANKS 1 LIBS hopf_io)
 
 # The command line: bad input gives one clear line and a non-zero exit; good input writes results.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:hopf> ${PROJECT_SOURCE_DIR})
