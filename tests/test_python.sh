@@ -69,6 +69,7 @@ open("$work/seq.toml", "w").write(open("$case").read().replace("[hopf]", "[hopf]
 sq = hopf.point("$work/seq.toml", level="coarse")
 pc = hopf.point("$case", level="coarse")
 assert sq["converged"] and abs(sq["ubar"] / pc["ubar"] - 1) < 1e-10, (sq["ubar"], pc["ubar"])
+assert sq["sequenced"] and not pc["sequenced"], (sq["sequenced"], pc["sequenced"])  # coarse: auto keeps the usual start
 assert q["ubar"] == p["ubar"] and "lyapunov_l1" not in p, q
 assert q["criticality"] in ("supercritical", "subcritical", "undetermined") and np.isfinite(q["lyapunov_l1"]), q
 v = hopf.vg("$case", ubar=list(np.linspace(0.9, 1.1, 12) * p["ubar"]), level="vcoarse")
