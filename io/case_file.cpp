@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <cctype>
-#include <iterator>
 #include <functional>
 #include <filesystem>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>

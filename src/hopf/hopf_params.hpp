@@ -18,9 +18,6 @@ enum class Products { exact, dual, fd };
 inline constexpr const char* kProductsNames[] = {"exact", "dual", "fd"};
 inline const char* name(Products p) { return kProductsNames[int(p)]; }
 
-// Which Hopf system: automatic: the paper's reduced one (eq. 19) where the equilibrium does not move
-// with Ubar (zero incidence, a section at rest without load), the general one (the equilibrium's
-// unknowns too) otherwise; general: the general one always.
 // hopf point's start (hopf.sequenced): from the Hopf points of coarser grids (grid sequencing,
 // solve_point_sequenced), not; or auto: sequenced on grids of kSequencedFromCells cells and more (fine and
 // finer) at zero incidence, where inverse power on the grid itself costs most of the point and at M 0.9
@@ -29,6 +26,9 @@ inline const char* name(Products p) { return kProductsNames[int(p)]; }
 enum class Sequencing { off, on, automatic };
 inline constexpr const char* kSequencingNames[] = {"false", "true", "auto"};
 constexpr int kSequencedFromCells = 16384;
+// Which Hopf system: automatic: the paper's reduced one (eq. 19) where the equilibrium does not move
+// with Ubar (zero incidence, a section at rest without load), the general one (the equilibrium's
+// unknowns too) otherwise; general: the general one always.
 enum class HopfSystem { automatic, general };
 inline constexpr const char* kHopfSystemNames[] = {"auto", "general"};
 inline const char* name(HopfSystem s) { return kHopfSystemNames[int(s)]; }
