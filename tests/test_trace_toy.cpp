@@ -27,9 +27,17 @@ double F(double mu) { return std::pow(mu - 2, 3) - 0.75 * (mu - 2); }
 double dF(double mu) { return 3 * std::pow(mu - 2, 2) - 0.75; }
 
 const double kRadius = 0.5;
-// The Hopf curve H(mu, nu) = 0: the S-curve nu = F(mu), or the circle nu^2 + (mu - 2)^2 = kRadius^2 (a
-// closed curve, folds at (-0.5, 2) and (0.5, 2)).
-enum class Shape { S, Circle };
+// The spur's curves: the curve mu = m(nu) = 2 - 1.5 (sqrt(nu^2 + e^2) - nu), rising with slope 3 to a
+// bend at nu = 0 (width e) and flat at mu = 2 after it, and below it the ellipse E(mu, nu) = 0,
+// E = ((nu - nu_c) / a)^2 + ((mu - mu_c) / b)^2 - 1, whose top lies just below the flat part and whose bottom
+// below mu = 0 (no Hopf point with mu <= 0 is taken: its arc above mu = 0 has a dead end at either side).
+const double kBend = 0.02, kEllNu = 0.1, kEllA = 0.15, kEllMu = 0.9, kEllB = 1.07;
+double m_spur(double nu) { return 2 - 1.5 * (std::sqrt(nu * nu + kBend * kBend) - nu); }
+double dm_spur(double nu) { return 1.5 * (1 - nu / std::sqrt(nu * nu + kBend * kBend)); }
+double E_spur(double mu, double nu) { return std::pow((nu - kEllNu) / kEllA, 2) + std::pow((mu - kEllMu) / kEllB, 2) - 1; }
+// The Hopf curve H(mu, nu) = 0: the S-curve nu = F(mu), the circle nu^2 + (mu - 2)^2 = kRadius^2 (a
+// closed curve, folds at (-0.5, 2) and (0.5, 2)), or the curve with a spur, (mu - m(nu)) E(mu, nu) = 0.
+enum class Shape { S, Circle, Spur };
 
 class FoldToy : public EquilibriumProblem {
  public:
@@ -103,7 +111,7 @@ class FoldToy : public EquilibriumProblem {
   }
   void apply_Rmu(double mu, VectorXd& y) override {
     y = VectorXd::Zero(a_size());
-    if (z_here()) y[0] = shape_ == Shape::S ? -dF(mu) : 2 * (mu - 2);
+    if (z_here()) y[0] = H_mu(mu);
     if (comm_.root()) y.tail(2) = omega_slope_ * omega_at(mu) * Eigen::Vector2d(-y0_[1], y0_[0]);
   }
   void second_derivative(double, const VectorXd& x, const VectorXd& y, VectorXd& out) override {
@@ -126,11 +134,34 @@ class FoldToy : public EquilibriumProblem {
   bool has_nu() const override { return true; }
   double nu() const override { return nu_; }
   void set_nu(double nu) override { nu_ = nu; }
-  void apply_Rnu(double, VectorXd& y) override {
+  void apply_Rnu(double mu, VectorXd& y) override {
     y = VectorXd::Zero(a_size());
-    if (z_here()) y[0] = shape_ == Shape::S ? 1.0 : 2 * nu_;
+    if (z_here()) y[0] = H_nu(mu);
   }
-  double H(double mu) const { return shape_ == Shape::S ? nu_ - F(mu) : nu_ * nu_ + (mu - 2) * (mu - 2) - kRadius * kRadius; }
+  double H(double mu) const {
+    switch (shape_) {
+      case Shape::S: return nu_ - F(mu);
+      case Shape::Circle: return nu_ * nu_ + (mu - 2) * (mu - 2) - kRadius * kRadius;
+      case Shape::Spur: break;
+    }
+    return (mu - m_spur(nu_)) * E_spur(mu, nu_);
+  }
+  double H_mu(double mu) const {
+    switch (shape_) {
+      case Shape::S: return -dF(mu);
+      case Shape::Circle: return 2 * (mu - 2);
+      case Shape::Spur: break;
+    }
+    return E_spur(mu, nu_) + (mu - m_spur(nu_)) * 2 * (mu - kEllMu) / (kEllB * kEllB);
+  }
+  double H_nu(double mu) const {
+    switch (shape_) {
+      case Shape::S: return 1.0;
+      case Shape::Circle: return 2 * nu_;
+      case Shape::Spur: break;
+    }
+    return -dm_spur(nu_) * E_spur(mu, nu_) + (mu - m_spur(nu_)) * 2 * (nu_ - kEllNu) / (kEllA * kEllA);
+  }
   int settles = 0;
 
  private:
@@ -398,4 +429,50 @@ TEST(TraceToy, ARestartedTraceKnowsItsEarlierFoldsAndCurve) {
     EXPECT_NEAR(rest.points[k].state.nu, whole.points[n - 3 + k].state.nu, 1e-12) << "point " << n - 3 + k;
     EXPECT_NEAR(rest.points[k].state.mu, whole.points[n - 3 + k].state.mu, 1e-12) << "point " << n - 3 + k;
   }
+}
+
+// A natural step that lands on a spur: the curve rises steeply to a bend and goes on flat; at the bend
+// the arclength step fails, the natural step (fixed nu) from the steep side's Ubar converges on the arch
+// below the curve, and the trace follows the arch until its Ubar falls to 0, where no step converges.
+// That dead end is taken again from where the natural step left the curve: the trace then goes round the
+// bend on the curve and reaches the end, every point on mu = m(nu) (a trace that did not go back would
+// stop on the arch).
+TEST(TraceToy, ADeadEndAfterANaturalStepIsTakenAgainFromWhereTheStepLeftTheCurve) {
+  const Comm comm;
+  FoldToy pb(comm, Shape::Spur);
+  HopfParams hp;
+  hp.residual_drop = 10;
+  const double nu0 = -0.25;
+  CurvePoint c0 = first_point(pb, hp, nu0, m_spur(nu0) + 0.01);
+  ASSERT_TRUE(c0.newton.converged) << c0.newton.reason;
+  EXPECT_NEAR(c0.state.mu, m_spur(nu0), 1e-10);
+  TraceParams tp;
+  tp.mu_scale = 1.0;
+  tp.step = 0.05;
+  tp.max_step = 0.2;
+  tp.min_step = 1e-4;
+  int natural = 0, dead_ends = 0;
+  TraceEvents ev;
+  ev.say = [&](const std::string& s) {
+    if (s.find("a natural step") != std::string::npos) ++natural;
+    if (s.find("a dead end after a natural step") != std::string::npos) ++dead_ends;
+    if (comm.root()) std::printf("%s\n", s.c_str());
+  };
+  const TraceResult t = trace_hopf_curve(pb, {c0}, 1.0, hp, tp, ev);
+  if (comm.root()) std::printf("%zu points, %d natural steps, %d dead ends: %s\n", t.points.size(), natural, dead_ends, t.reason.c_str());
+  ASSERT_TRUE(t.reached_end) << t.reason;
+  EXPECT_GE(natural, 1);
+  EXPECT_GE(dead_ends, 1);
+  double worst = 0;
+  for (size_t k = 0; k < t.points.size(); ++k) {
+    const CurvePoint& p = t.points[k];
+    EXPECT_TRUE(p.newton.converged) << "point " << k << ": " << p.newton.reason;
+    worst = std::max(worst, std::abs(p.state.mu - m_spur(p.state.nu)));
+    if (k > 0) {
+      EXPECT_GT(p.state.nu, t.points[k - 1].state.nu) << "point " << k;
+    }
+  }
+  if (comm.root()) std::printf("largest |mu - m(nu)| %.3e\n", worst);
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_NEAR(t.points.back().state.nu, 1.0, 1e-14);
 }

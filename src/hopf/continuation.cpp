@@ -328,7 +328,29 @@ class Tracer {
     };
     double ds = pts.back().next_step > 0 ? pts.back().next_step : tp_.step;  // a restart goes on with its step
     int retakes = 0;              // loops taken again (below)
-    size_t no_natural_until = 0;  // after a loop: no natural step before the curve has this many points
+    int backtracks = 0;           // dead ends after a natural step taken again (below)
+    size_t no_natural_until = 0;  // after a loop or a dead end: no natural step before the curve has this many points
+    // The points after pts[j] dropped (and the folds on them), the step taken again from pts[j], a quarter as
+    // long as the one that left it, with no natural step for kTraceRetakePoints points
+    auto take_again = [&](size_t j, const std::string& what, const std::string& why) {
+      say("trace: " + what + format(" to nu = %.8f, mu = %.8f; its %.0f points after point %.0f dropped, the step taken again from there",
+                                    pts[j].state.nu, pts[j].state.mu, double(pts.size() - j - 1), double(j + 1)) + " (" + why + ")");
+      ds = std::max(tp_.min_step, 0.25 * dist(pts[j + 1].state, pts[j].state));
+      pts.resize(j + 1);
+      while (!out.folds.empty() && out.folds.back().near_point >= j) out.folds.pop_back(), folds_.pop_back();
+      pts.back().next_step = ds;
+      no_natural_until = pts.size() + kTraceRetakePoints;
+      pb_.set_nu(pts.back().state.nu);
+      pb_.set_equilibrium(pts.back().w0);
+      if (ev_.on_drop) ev_.on_drop(pts.size(), out.folds.size());
+    };
+    // the last natural step's point among the last kTraceDeadEndPoints points, taken at a step above the
+    // smallest (a step that can jump to another branch; not a corner's natural step), or 0
+    auto last_natural = [&](const std::vector<CurvePoint>& p) -> size_t {
+      for (size_t i = p.size(); i-- > 0 && i + kTraceDeadEndPoints >= p.size();)
+        if (p[i].natural && p[i].step > kTraceCornerSteps * tp_.min_step) return i;
+      return 0;
+    };
     if (pts.size() == 1 && !beyond_end(pts[0].state.nu)) {  // the second point, a step towards nu_end
       CurvePoint b;
       // (at most a tenth of the range: a fixed-nu step jumps whatever the curve does in between)
@@ -462,24 +484,24 @@ class Tracer {
         }
       }
       if (retake_from > 0) {
-        const size_t j = retake_from;
-        say(format("trace: a loop: the trace runs back along its curve to nu = %.8f, mu = %.8f; its %.0f points after point %.0f dropped, "
-                   "the step taken again from there",
-                   pts[j].state.nu, pts[j].state.mu, double(pts.size() - j - 1), double(j + 1)) + " (" + why + ")");
-        ds = std::max(tp_.min_step, 0.25 * dist(pts[j + 1].state, pts[j].state));
-        pts.resize(j + 1);
-        while (!out.folds.empty() && out.folds.back().near_point >= j) out.folds.pop_back(), folds_.pop_back();
-        pts.back().next_step = ds;
-        no_natural_until = pts.size() + kTraceRetakePoints;
+        take_again(retake_from, "a loop: the trace runs back along its curve", why);
         ++retakes;
-        pb_.set_nu(pts.back().state.nu);
-        pb_.set_equilibrium(pts.back().w0);
-        if (ev_.on_drop) ev_.on_drop(pts.size(), out.folds.size());
         continue;
       }
       if (!ok) {
         ds *= 0.5;
         if (ds < tp_.min_step) {
+          // a dead end soon after a natural step: that step landed on a neighbouring branch of the discrete
+          // curve, a spur that turns where the trace cannot follow (medium heavy M 0.83036: a natural step
+          // from M 0.82866 to Ubar 4.3105, omega 0.4230, where the curve passes 4.27, 0.4256; the spur turns
+          // near M 0.8324 and the trace ran back onto it). Taken again from where the natural step left the
+          // curve, as a loop is; kTraceMaxBacktracks times at most in a run
+          const size_t k = last_natural(pts);
+          if (k >= 2 && backtracks < kTraceMaxBacktracks) {
+            take_again(k - 1, "a dead end after a natural step: the trace goes back", "the step fell below trace.min_step: " + why);
+            ++backtracks;
+            continue;
+          }
           out.reason = "the step fell below trace.min_step at nu = " + format("%.8g", b.state.nu) + ": " + why;
           break;
         }

@@ -106,6 +106,12 @@ constexpr double kTraceNaturalMode = 0.95;
 // there at most this many times in a run, with no natural step for the next kTraceRetakePoints points.
 constexpr int kTraceMaxRetakes = 4;
 constexpr size_t kTraceRetakePoints = 8;
+// Where the step falls below min_step within this many points after a natural step (one taken at a step
+// above kTraceCornerSteps min_step: one that can jump to a neighbouring branch), the trace is taken
+// again from where that step left the curve (a dead end: the natural step landed on a neighbouring
+// branch), at most kTraceMaxBacktracks times in a run; then it gives up there.
+constexpr size_t kTraceDeadEndPoints = 48;
+constexpr int kTraceMaxBacktracks = 4;
 
 // A located fold within this many fold_tolerance (scaled) of an earlier located fold of the same kind is
 // the same fold reached again: the trace stops there.
