@@ -112,13 +112,15 @@ head -1 "$work/inc/boundary.csv" | grep -q "equilibrium_alpha_deg,equilibrium_h"
   && ok || { bad "boundary.csv at incidence"; cat "$work/inc/boundary.csv"; }
 # 6. step halving: on coarse M 0.9 jumps (51% from M 0.88) and is retried at 0.89, 0.895, 0.8975; the
 # converged M 0.9 point is solved once and, after each intermediate point, taken as it is where it no
-# longer jumps (here it still does at the smallest step: kept and flagged). Its Ubar is the one the same
-# points solved as a list without halving give at M 0.9 (solved from M 0.8975), to 1e-8
+# longer jumps; here it still does at the smallest step, so it is solved again from M 0.8975 (once: a
+# point kept from before may lie on another branch, medium heavy M 0.83), then kept and flagged. Its Ubar
+# is the one the same points solved as a list without halving give at M 0.9 (solved from M 0.8975), to 1e-8
 sed 's/^max_ubar_jump = .*/max_ubar_jump = 10.0/' "$case" >"$work/nojump.toml"
 "$hopf" sweep "$case" --level coarse --mach 0.85,0.88,0.9 --out "$work/halve" >"$work/halve.log" 2>&1 || bad "the halving sweep failed"
 "$hopf" sweep "$work/nojump.toml" --level coarse --mach 0.85,0.88,0.89,0.895,0.8975,0.9 --out "$work/list" >"$work/list.log" 2>&1 \
   || bad "the listed sweep failed"
 [ "$(grep -c "retrying at M" "$work/halve.log")" -eq 3 ] && [ "$(grep -c "the point solved before the intermediate ones" "$work/halve.log")" -eq 3 ] \
+  && [ "$(grep -c "^sweep M = 0.9000: solved again from M = 0.8975's point" "$work/halve.log")" -eq 1 ] \
   && [ "$(grep -c "^sweep M = 0.9000: converged" "$work/halve.log")" -eq 1 ] && ok || { bad "the halving sweep's retries"; grep "sweep M" "$work/halve.log"; }
 same_boundary "$work/list/boundary.csv" "$work/halve/boundary.csv" 1e-8 && ok || bad "the halving sweep differs from the listed points"
 finish

@@ -181,7 +181,9 @@ std::vector<SweepPoint> run_sweep(const ModelParams& base, const SweepParams& sw
     bool may_halve = true;  // until a halved attempt finds no onset: then the target is tried once more as it is
     // A converged target point rejected only for its jump: once the points in between are done it is
     // taken as it is where it no longer jumps from the last of them (it solves the same equations at the
-    // same Mach number), not solved again.
+    // same Mach number), not solved again; where it still jumps at the smallest step it is solved again
+    // from the last of them (it may lie on another branch: medium heavy M 0.83, a divergence-like point at
+    // Ubar 153.9 solved from M 0.82, where continuation from M 0.8275 gives the flutter point at 4.29).
     std::optional<SweepPoint> jumped;
     while (true) {
       const bool reuse = jumped && attempt == target;
@@ -206,6 +208,11 @@ std::vector<SweepPoint> run_sweep(const ModelParams& base, const SweepParams& sw
           if (comm.root()) std::printf("sweep M = %.4f: %s; retrying at M = %.4f\n", attempt, why.c_str(), good.mach + half);
           if (p.converged && attempt == target) jumped = p;
           attempt = good.mach + half;
+          continue;
+        }
+        if (reuse) {  // the point solved before still jumps at the smallest step: solved again from the last good point
+          if (comm.root()) std::printf("sweep M = %.4f: solved again from M = %.4f's point\n", attempt, good.mach);
+          jumped.reset();
           continue;
         }
         if (!p.converged) {  // at the smallest step: recorded as failed, the sweep goes on

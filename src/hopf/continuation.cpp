@@ -184,6 +184,8 @@ class Tracer {
     CurveFold f;
     f.near_point = k;
     f.maximum = pts[k].state.nu > pts[k - 1].state.nu;
+    // where no fixed-q solve converges, the turn is reported at the traced point where it turned
+    f.nu = pts[k].state.nu, f.mu = pts[k].state.mu, f.omega = pts[k].state.omega;
     std::vector<CurvePoint> three = {pts[k - 1], pts[k], pts[k + 1]};
     auto spread = [&](auto get) {
       const double x0 = get(three[0].state), x1 = get(three[1].state), x2 = get(three[2].state);

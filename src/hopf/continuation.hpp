@@ -129,7 +129,7 @@ struct CurvePoint {
 };
 
 struct CurveFold {
-  double nu = 0, mu = 0, omega = 0;
+  double nu = 0, mu = 0, omega = 0;  // the fold; where not located, the last solve's point or the turning point
   bool located = false;    // the vertex settled to fold_tolerance
   bool bracketed = true;   // false: nu grew past the turn's triple (no fold there: not reported)
   int solves = 0;          // fixed-mu Hopf solves spent locating it
