@@ -432,11 +432,11 @@ TEST(TraceToy, ARestartedTraceKnowsItsEarlierFoldsAndCurve) {
 }
 
 // A natural step that lands on a spur: the curve rises steeply to a bend and goes on flat; at the bend
-// the arclength step fails, the natural step (fixed nu) from the steep side's Ubar converges on the arch
-// below the curve, and the trace follows the arch until its Ubar falls to 0, where no step converges.
-// That dead end is taken again from where the natural step left the curve: the trace then goes round the
-// bend on the curve and reaches the end, every point on mu = m(nu) (a trace that did not go back would
-// stop on the arch).
+// the arclength step fails, the natural step (fixed nu) from the steep side's mu converges on the ellipse
+// below the curve, and the trace follows the ellipse round its fold (nu = 0.25) until its mu falls to 0,
+// where no step converges. Each such dead end is taken again from where the last natural step left the
+// curve (twice here: the second back to the bend); the trace then goes round the bend on the curve and
+// reaches the end, every point on mu = m(nu) (without the rule it stops on the ellipse near mu = 0).
 TEST(TraceToy, ADeadEndAfterANaturalStepIsTakenAgainFromWhereTheStepLeftTheCurve) {
   const Comm comm;
   FoldToy pb(comm, Shape::Spur);
@@ -463,6 +463,7 @@ TEST(TraceToy, ADeadEndAfterANaturalStepIsTakenAgainFromWhereTheStepLeftTheCurve
   ASSERT_TRUE(t.reached_end) << t.reason;
   EXPECT_GE(natural, 1);
   EXPECT_GE(dead_ends, 1);
+  EXPECT_TRUE(t.folds.empty()) << "the ellipse's fold (nu = 0.25) is dropped with its points";
   double worst = 0;
   for (size_t k = 0; k < t.points.size(); ++k) {
     const CurvePoint& p = t.points[k];
