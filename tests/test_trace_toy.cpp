@@ -35,9 +35,21 @@ const double kBend = 0.02, kEllNu = 0.1, kEllA = 0.15, kEllMu = 0.9, kEllB = 1.0
 double m_spur(double nu) { return 2 - 1.5 * (std::sqrt(nu * nu + kBend * kBend) - nu); }
 double dm_spur(double nu) { return 1.5 * (1 - nu / std::sqrt(nu * nu + kBend * kBend)); }
 double E_spur(double mu, double nu) { return std::pow((nu - kEllNu) / kEllA, 2) + std::pow((mu - kEllMu) / kEllB, 2) - 1; }
+// The sharp peak's curve mu = p(nu): slope 350 up to a top at nu = 0 (mu = 2, rounded over a width of 1e-7,
+// far below the trace's min_step), slope -1800 down to nu = 0.0005 (rounded over 5e-5), then flat at mu = 1.1:
+// the medium light boundary's spike at M 0.8989097 in the trace's scaled plane (Ubar / 10 rising by 3.5e-4 and
+// falling by 1.8e-3 per 1e-6 in Mach), p = 2 + a nu + b (sqrt(nu^2 + e0^2) - e0) + c (sqrt((nu - n1)^2 + e1^2) -
+// sqrt(n1^2 + e1^2)) with a - b - c = 350, a + b - c = -1800, a + b + c = 0.
+const double kPeakA = 175, kPeakB = -1075, kPeakC = 900, kPeakE0 = 1e-7, kPeakN1 = 5e-4, kPeakE1 = 5e-5;
+double m_peak(double nu) {
+  return 2 + kPeakA * nu + kPeakB * (std::hypot(nu, kPeakE0) - kPeakE0) +
+         kPeakC * (std::hypot(nu - kPeakN1, kPeakE1) - std::hypot(kPeakN1, kPeakE1));
+}
+double dm_peak(double nu) { return kPeakA + kPeakB * nu / std::hypot(nu, kPeakE0) + kPeakC * (nu - kPeakN1) / std::hypot(nu - kPeakN1, kPeakE1); }
 // The Hopf curve H(mu, nu) = 0: the S-curve nu = F(mu), the circle nu^2 + (mu - 2)^2 = kRadius^2 (a
-// closed curve, folds at (-0.5, 2) and (0.5, 2)), or the curve with a spur, (mu - m(nu)) E(mu, nu) = 0.
-enum class Shape { S, Circle, Spur };
+// closed curve, folds at (-0.5, 2) and (0.5, 2)), the curve with a spur, (mu - m(nu)) E(mu, nu) = 0, or
+// the sharp peak mu = p(nu).
+enum class Shape { S, Circle, Spur, Peak };
 
 class FoldToy : public EquilibriumProblem {
  public:
@@ -143,6 +155,7 @@ class FoldToy : public EquilibriumProblem {
       case Shape::S: return nu_ - F(mu);
       case Shape::Circle: return nu_ * nu_ + (mu - 2) * (mu - 2) - kRadius * kRadius;
       case Shape::Spur: break;
+      case Shape::Peak: return mu - m_peak(nu_);
     }
     return (mu - m_spur(nu_)) * E_spur(mu, nu_);
   }
@@ -151,6 +164,7 @@ class FoldToy : public EquilibriumProblem {
       case Shape::S: return -dF(mu);
       case Shape::Circle: return 2 * (mu - 2);
       case Shape::Spur: break;
+      case Shape::Peak: return 1.0;
     }
     return E_spur(mu, nu_) + (mu - m_spur(nu_)) * 2 * (mu - kEllMu) / (kEllB * kEllB);
   }
@@ -159,6 +173,7 @@ class FoldToy : public EquilibriumProblem {
       case Shape::S: return 1.0;
       case Shape::Circle: return 2 * nu_;
       case Shape::Spur: break;
+      case Shape::Peak: return -dm_peak(nu_);
     }
     return -dm_spur(nu_) * E_spur(mu, nu_) + (mu - m_spur(nu_)) * 2 * (nu_ - kEllNu) / (kEllA * kEllA);
   }
@@ -476,4 +491,50 @@ TEST(TraceToy, ADeadEndAfterANaturalStepIsTakenAgainFromWhereTheStepLeftTheCurve
   if (comm.root()) std::printf("largest |mu - m(nu)| %.3e\n", worst);
   EXPECT_LT(worst, 1e-10);
   EXPECT_NEAR(t.points.back().state.nu, 1.0, 1e-14);
+}
+
+TEST(TraceToy, TheTracePassesTheTopOfAPeakSharperThanItsSmallestStep) {
+  // The top turns by nearly pi within 1e-7 in nu: no arclength step of at least min_step follows it, and the
+  // falling side is so steep that a natural step kTraceCornerSteps min_step on lands 0.29 below the top (0.072,
+  // 0.018 at a quarter, a sixteenth of it); the last resort's shrinking offset (kTraceCornerShrink) lands
+  // within kTraceCornerReach at 2.5e-6 and the trace goes on down the falling side.
+  const Comm comm;
+  FoldToy pb(comm, Shape::Peak);
+  HopfParams hp;
+  hp.residual_drop = 10;
+  const double nu0 = -0.003;
+  CurvePoint c0 = first_point(pb, hp, nu0, m_peak(nu0) + 0.01);
+  ASSERT_TRUE(c0.newton.converged) << c0.newton.reason;
+  EXPECT_NEAR(c0.state.mu, m_peak(nu0), 1e-10);
+  TraceParams tp;
+  tp.mu_scale = 1.0;
+  tp.step = 0.02;
+  tp.max_step = 0.1;
+  tp.min_step = 1e-5;  // the default
+  int corners = 0;
+  TraceEvents ev;
+  ev.say = [&](const std::string& s) {
+    if (s.find("a V-shaped corner") != std::string::npos) ++corners;
+    if (comm.root()) std::printf("%s\n", s.c_str());
+  };
+  const TraceResult t = trace_hopf_curve(pb, {c0}, 0.005, hp, tp, ev);
+  if (comm.root()) std::printf("%zu points, %d V-shaped corners: %s\n", t.points.size(), corners, t.reason.c_str());
+  ASSERT_TRUE(t.reached_end) << t.reason;
+  EXPECT_GE(corners, 1);
+  EXPECT_TRUE(t.folds.empty());
+  double worst = 0, top = 0;
+  for (size_t k = 0; k < t.points.size(); ++k) {
+    const CurvePoint& p = t.points[k];
+    EXPECT_TRUE(p.newton.converged) << "point " << k << ": " << p.newton.reason;
+    worst = std::max(worst, std::abs(p.state.mu - m_peak(p.state.nu)));
+    top = std::max(top, p.state.mu);
+    if (k > 0) {
+      EXPECT_GT(p.state.nu, t.points[k - 1].state.nu) << "point " << k;
+    }
+  }
+  if (comm.root()) std::printf("largest |mu - p(nu)| %.3e, highest point mu = %.6f\n", worst, top);
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_GT(top, 2 - 0.01) << "the trace came within kTraceCornerReach of the top";
+  EXPECT_NEAR(t.points.back().state.nu, 0.005, 1e-14);
+  EXPECT_NEAR(t.points.back().state.mu, m_peak(0.005), 1e-10);
 }

@@ -438,15 +438,27 @@ class Tracer {
       // light M 0.897767, the secant points back up that side, and a step along it retraces the curve)
       std::vector<double> sides = {tn > 0 ? 1.0 : -1.0};
       if (!gentle && sides[0] != dir) sides.insert(sides.begin(), dir);
+      // As the last resort the natural step's offset in nu shrinks (kTraceCornerShrink) where it lands too far:
+      // past a sharp peak's top the falling side is far steeper than the rising one (medium light M 0.8989097:
+      // Ubar rises by 3.5e-3 and falls by 1.8e-2 per 1e-6 in Mach), so only an offset well below min_step lands
+      // within kTraceCornerReach of b. A shrunk offset's point is kept only where the chord to it turns from the
+      // secant by more than kTraceMaxCorner (a corner the arclength steps could not pass), never to creep along
+      // the curve by tiny fixed-nu steps where the trace is at a dead end.
+      const int offsets = gentle ? 1 : kTraceCornerOffsets;
+      auto sharp_corner = [&](const HopfState& x) { return along(b.state, x, tn, tm, tw) < std::cos(kTraceMaxCorner) * dist(x, b.state); };
       for (size_t i = 0; i < sides.size() && !ok && small_step && (gentle || last_resort); ++i) {
-        const double nu_n = b.state.nu + sides[i] * kTraceCornerSteps * tp_.min_step;
-        CurvePoint nat;
-        if (!beyond_end(nu_n) && fixed_nu_point(nu_n, b, b, 0.0, nat) &&
-            (gentle || dist(nat.state, b.state) <= kTraceCornerReach) && natural_keeps_mode(nat.state, b.state)) {
-          say(format(gentle ? "trace: a natural step at nu = %.8f, mu = %.8f to nu = %.8f, mu = %.8f ("
-                            : "trace: a V-shaped corner at nu = %.8f, mu = %.8f: a natural step to nu = %.8f, mu = %.8f (",
-                     b.state.nu, b.state.mu, nu_n, nat.state.mu) + why + ")");
-          s = nat.state, r = nat.newton, ok = true, natural = true;
+        double h = kTraceCornerSteps * tp_.min_step;
+        for (int o = 0; o < offsets && !ok; ++o, h *= kTraceCornerShrink) {
+          const double nu_n = b.state.nu + sides[i] * h;
+          CurvePoint nat;
+          if (!beyond_end(nu_n) && fixed_nu_point(nu_n, b, b, 0.0, nat) &&
+              (gentle || dist(nat.state, b.state) <= kTraceCornerReach) && (o == 0 || sharp_corner(nat.state)) &&
+              natural_keeps_mode(nat.state, b.state)) {
+            say(format(gentle ? "trace: a natural step at nu = %.8f, mu = %.8f to nu = %.10f, mu = %.8f ("
+                              : "trace: a V-shaped corner at nu = %.8f, mu = %.8f: a natural step to nu = %.10f, mu = %.8f (",
+                       b.state.nu, b.state.mu, nu_n, nat.state.mu) + why + ")");
+            s = nat.state, r = nat.newton, ok = true, natural = true;
+          }
         }
       }
       // a point on the part of the curve already traced (within kTraceRetrace ds, its omega within the nearest

@@ -80,6 +80,10 @@ constexpr double kTraceNaturalSlope = 0.3;
 // Before giving up (the step below 2 min_step) the natural step is tried whatever the slope, and kept
 // where it lands within this (scaled) distance: a V-shaped corner.
 constexpr double kTraceCornerReach = 0.01;
+// ... its offset in nu kTraceCornerSteps min_step first, then shrunk by kTraceCornerShrink, kTraceCornerOffsets tries
+// in all on each side (down to min_step / 16).
+constexpr double kTraceCornerShrink = 0.25;
+constexpr int kTraceCornerOffsets = 5;
 // A station (a fixed-nu point inside a step) is kept when its distances to the step's ends add up to at
 // most this many times the step's chord: one farther off lies on another branch.
 constexpr double kTraceStationReach = 1.5;
