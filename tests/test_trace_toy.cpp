@@ -49,7 +49,13 @@ double dm_peak(double nu) { return kPeakA + kPeakB * nu / std::hypot(nu, kPeakE0
 // The Hopf curve H(mu, nu) = 0: the S-curve nu = F(mu), the circle nu^2 + (mu - 2)^2 = kRadius^2 (a
 // closed curve, folds at (-0.5, 2) and (0.5, 2)), the curve with a spur, (mu - m(nu)) E(mu, nu) = 0, or
 // the sharp peak mu = p(nu).
-enum class Shape { S, Circle, Spur, Peak };
+// The valley's curve mu = v(nu) = 2 + a (sqrt(nu^2 + e^2) - e) + c nu: slope a + c = 20 up from a bottom at
+// nu = -c e / sqrt(a^2 - c^2) (rounded over e = 1e-4), slope c - a = -40 down to it: steeper coming down than
+// going up, as the medium light boundary's valley at M 0.89868.
+const double kValA = 30, kValC = -10, kValE = 1e-4;
+double m_valley(double nu) { return 2 + kValA * (std::hypot(nu, kValE) - kValE) + kValC * nu; }
+double dm_valley(double nu) { return kValA * nu / std::hypot(nu, kValE) + kValC; }
+enum class Shape { S, Circle, Spur, Peak, Valley };
 
 class FoldToy : public EquilibriumProblem {
  public:
@@ -156,6 +162,7 @@ class FoldToy : public EquilibriumProblem {
       case Shape::Circle: return nu_ * nu_ + (mu - 2) * (mu - 2) - kRadius * kRadius;
       case Shape::Spur: break;
       case Shape::Peak: return mu - m_peak(nu_);
+      case Shape::Valley: return mu - m_valley(nu_);
     }
     return (mu - m_spur(nu_)) * E_spur(mu, nu_);
   }
@@ -164,7 +171,8 @@ class FoldToy : public EquilibriumProblem {
       case Shape::S: return -dF(mu);
       case Shape::Circle: return 2 * (mu - 2);
       case Shape::Spur: break;
-      case Shape::Peak: return 1.0;
+      case Shape::Peak:
+      case Shape::Valley: return 1.0;
     }
     return E_spur(mu, nu_) + (mu - m_spur(nu_)) * 2 * (mu - kEllMu) / (kEllB * kEllB);
   }
@@ -174,6 +182,7 @@ class FoldToy : public EquilibriumProblem {
       case Shape::Circle: return 2 * nu_;
       case Shape::Spur: break;
       case Shape::Peak: return -dm_peak(nu_);
+      case Shape::Valley: return -dm_valley(nu_);
     }
     return -dm_spur(nu_) * E_spur(mu, nu_) + (mu - m_spur(nu_)) * 2 * (nu_ - kEllNu) / (kEllA * kEllA);
   }
@@ -537,4 +546,50 @@ TEST(TraceToy, TheTracePassesTheTopOfAPeakSharperThanItsSmallestStep) {
   EXPECT_GT(top, 2 - 0.01) << "the trace came within kTraceCornerReach of the top";
   EXPECT_NEAR(t.points.back().state.nu, 0.005, 1e-14);
   EXPECT_NEAR(t.points.back().state.mu, m_peak(0.005), 1e-10);
+}
+
+// Past the bottom of a valley narrower than the step: a natural step from the steep side coming down lands on
+// the far side below its start, the secant points down, and the next corrector lands on the far side between
+// the bottom and that point, back inside the natural step's nu range. Before the stepped-over test the trace
+// ran back over the bottom from there: a false fold (nu largest) reported near nu = 0.0025, then a loop
+// dropped. Now that point is refused (a fixed-nu solve from the chord lands on it) and a natural step goes on.
+TEST(TraceToy, TheTraceDoesNotRunBackOverAValleyBottomThatANaturalStepSteppedOver) {
+  const Comm comm;
+  FoldToy pb(comm, Shape::Valley);
+  HopfParams hp;
+  hp.residual_drop = 8;  // the NACA0012 traces' hopf.residual_drop
+  const double nu0 = -0.05;
+  CurvePoint c0 = first_point(pb, hp, nu0, m_valley(nu0) + 0.01);
+  ASSERT_TRUE(c0.newton.converged) << c0.newton.reason;
+  TraceParams tp;
+  tp.mu_scale = 1.0;
+  tp.step = 0.02;
+  tp.max_step = 0.1;
+  int stepped_over = 0, fold_tests = 0, folds = 0;
+  TraceEvents ev;
+  ev.say = [&](const std::string& s) {
+    if (s.find("past a natural step's chord") != std::string::npos) ++stepped_over;
+    if (s.find("a fold near") != std::string::npos) ++fold_tests;
+    if (comm.root()) std::printf("%s\n", s.c_str());
+  };
+  ev.on_fold = [&](const CurveFold&) { ++folds; };
+  const TraceResult t = trace_hopf_curve(pb, {c0}, 0.05, hp, tp, ev);
+  if (comm.root()) std::printf("%zu points, %d folds, %d stepped over: %s\n", t.points.size(), folds, stepped_over, t.reason.c_str());
+  ASSERT_TRUE(t.reached_end) << t.reason;
+  EXPECT_GE(stepped_over, 1);
+  EXPECT_EQ(fold_tests, 0);
+  EXPECT_EQ(folds, 0);
+  EXPECT_TRUE(t.folds.empty());
+  double worst = 0;
+  for (size_t k = 0; k < t.points.size(); ++k) {
+    const CurvePoint& p = t.points[k];
+    EXPECT_TRUE(p.newton.converged) << "point " << k << ": " << p.newton.reason;
+    worst = std::max(worst, std::abs(p.state.mu - m_valley(p.state.nu)));
+    if (k > 0) {
+      EXPECT_GT(p.state.nu, t.points[k - 1].state.nu) << "point " << k;
+    }
+  }
+  if (comm.root()) std::printf("largest |mu - v(nu)| %.3e\n", worst);
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_NEAR(t.points.back().state.nu, 0.05, 1e-14);
 }

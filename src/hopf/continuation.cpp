@@ -411,6 +411,30 @@ class Tracer {
         else if (corner) say(format("trace: a corner at nu = %.8f, mu = %.8f: the secant turns by %.3f rad at step %.3g (the discrete curve "
                                     "is not smooth here)", b.state.nu, b.state.mu, turn, ds));
       }
+      // A point back inside the nu range of the natural step that reached b: past the bottom of a valley
+      // narrower than the step the natural step lands on the far side below b (steeper coming down than the
+      // far side is going up), the secant then points down and the corrector's line crosses the far side
+      // below b, between the bottom and b (medium light M 0.89869: the trace ran back down to the bottom
+      // and up again, two false folds 1.9e-5 apart in Mach where fixed-Mach solves 1e-6 apart find one
+      // smooth minimum). Where a fixed-nu solve there from the chord lands on the point, the point lies on
+      // the part stepped over: refused, and the last resort's natural step forward from b taken at once.
+      bool stepped_over = false;
+      if (ok && b.natural && (s.nu - b.state.nu) * (b.state.nu - a.state.nu) < 0 &&
+          std::abs(s.nu - b.state.nu) < std::abs(b.state.nu - a.state.nu)) {
+        const double th = (s.nu - a.state.nu) / (b.state.nu - a.state.nu);
+        HopfState chord = a.state;
+        chord.nu = s.nu, chord.mu += th * (b.state.mu - a.state.mu), chord.omega += th * (b.state.omega - a.state.omega);
+        const VectorXd w_s = pb_.equilibrium();
+        CurvePoint chk;
+        if (fixed_nu_point(s.nu, a, b, th, chk) && dist(chk.state, s) <= kTraceSteppedOver * dist(chord, s)) {
+          ok = false, stepped_over = true;
+          why = format("the point found (nu = %.8f, mu = %.8f) lies on the part of the curve the natural step from nu = %.8f stepped "
+                       "over (a fixed-nu solve there from the chord lands %.3g from it): a reversal", s.nu, s.mu, a.state.nu,
+                       dist(chk.state, s));
+        }
+        pb_.set_nu(s.nu);
+        pb_.set_equilibrium(w_s);
+      }
       // at the smallest steps a natural step instead: the point at fixed nu a little further on, as a sweep
       // takes it. Away from a fold (the curve not steep in nu) it is kept (the discrete curve rough: a corner,
       // or the steady solver settling on a neighbouring branch); as the last resort before giving up, whatever
@@ -423,7 +447,7 @@ class Tracer {
       // 0.8036, |R_A| ~ 1e2, with the equilibrium settled at every step too), while at fixed Mach (as a
       // sweep solves) Newton converges. Kept where it lands within 2 ds of the predictor (near a fold, where
       // the curve is steep in nu, the fixed-nu solve fails or lands farther, and the step is halved).
-      if (!ok && !small_step && tn != 0 && pts.size() >= no_natural_until) {
+      if (!ok && !small_step && !stepped_over && tn != 0 && pts.size() >= no_natural_until) {
         const double nu_n = dir > 0 ? std::min(predicted.nu, nu_end) : std::max(predicted.nu, nu_end);
         CurvePoint nat;
         if (fixed_nu_point(nu_n, b, b, 0.0, nat) && dist(nat.state, predicted) <= 2 * ds &&
@@ -437,7 +461,7 @@ class Tracer {
       // (the last resort towards nu_end first: at the bottom of a V whose falling side leans back, coarse
       // light M 0.897767, the secant points back up that side, and a step along it retraces the curve)
       std::vector<double> sides = {tn > 0 ? 1.0 : -1.0};
-      if (!gentle && sides[0] != dir) sides.insert(sides.begin(), dir);
+      if (!gentle && !stepped_over && sides[0] != dir) sides.insert(sides.begin(), dir);  // (past a chord: on along it only)
       // As the last resort the natural step's offset in nu shrinks (kTraceCornerShrink) where it lands too far:
       // past a sharp peak's top the falling side is far steeper than the rising one (medium light M 0.8989097:
       // Ubar rises by 3.5e-3 and falls by 1.8e-2 per 1e-6 in Mach), so only an offset well below min_step lands
@@ -446,7 +470,7 @@ class Tracer {
       // the curve by tiny fixed-nu steps where the trace is at a dead end.
       const int offsets = gentle ? 1 : kTraceCornerOffsets;
       auto sharp_corner = [&](const HopfState& x) { return along(b.state, x, tn, tm, tw) < std::cos(kTraceMaxCorner) * dist(x, b.state); };
-      for (size_t i = 0; i < sides.size() && !ok && small_step && (gentle || last_resort); ++i) {
+      for (size_t i = 0; i < sides.size() && !ok && ((small_step && (gentle || last_resort)) || stepped_over); ++i) {
         double h = kTraceCornerSteps * tp_.min_step;
         for (int o = 0; o < offsets && !ok; ++o, h *= kTraceCornerShrink) {
           const double nu_n = b.state.nu + sides[i] * h;
@@ -454,8 +478,9 @@ class Tracer {
           if (!beyond_end(nu_n) && fixed_nu_point(nu_n, b, b, 0.0, nat) &&
               (gentle || dist(nat.state, b.state) <= kTraceCornerReach) && (o == 0 || sharp_corner(nat.state)) &&
               natural_keeps_mode(nat.state, b.state)) {
-            say(format(gentle ? "trace: a natural step at nu = %.8f, mu = %.8f to nu = %.10f, mu = %.8f ("
-                              : "trace: a V-shaped corner at nu = %.8f, mu = %.8f: a natural step to nu = %.10f, mu = %.8f (",
+            say(format(gentle         ? "trace: a natural step at nu = %.8f, mu = %.8f to nu = %.10f, mu = %.8f ("
+                       : stepped_over ? "trace: past a natural step's chord at nu = %.8f, mu = %.8f: a natural step on to nu = %.10f, mu = %.8f ("
+                                      : "trace: a V-shaped corner at nu = %.8f, mu = %.8f: a natural step to nu = %.10f, mu = %.8f (",
                        b.state.nu, b.state.mu, nu_n, nat.state.mu) + why + ")");
             s = nat.state, r = nat.newton, ok = true, natural = true;
           }

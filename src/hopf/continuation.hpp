@@ -93,6 +93,10 @@ constexpr double kTraceStationReach = 1.5;
 constexpr double kTraceRetrace = 0.02;
 // ... and only where its omega lies within the nearest segment's omega range widened by this (relative).
 constexpr double kTraceSameOmega = 0.02;
+// A point back inside the nu range of a natural step just taken (the chord a -> b, the curve between them
+// stepped over) lies on the part stepped over where a fixed-nu solve there from the chord lands within this
+// fraction of the chord's distance from it: the trace would run back over that part (a reversal, not a fold).
+constexpr double kTraceSteppedOver = 0.1;
 
 // A point whose structural mode shape (the border part of P) has a modal assurance criterion below this
 // with the last point's lies on another mode's Hopf curve: refused (coarse heavy M 0.82692: 0.62 where a
