@@ -219,6 +219,21 @@ CurvePoint first_point(FoldToy& pb, const HopfParams& hp, double nu = -1.0, doub
   return c;
 }
 
+// Every point of a trace along mu = m(nu) converged, Mach rising from point to point; the largest |mu - m(nu)|.
+template <class Curve>
+double offset_from_rising_curve(const TraceResult& t, Curve m) {
+  double worst = 0;
+  for (size_t k = 0; k < t.points.size(); ++k) {
+    const CurvePoint& p = t.points[k];
+    EXPECT_TRUE(p.newton.converged) << "point " << k << ": " << p.newton.reason;
+    worst = std::max(worst, std::abs(p.state.mu - m(p.state.nu)));
+    if (k > 0) {
+      EXPECT_GT(p.state.nu, t.points[k - 1].state.nu) << "point " << k;
+    }
+  }
+  return worst;
+}
+
 }  // namespace
 
 TEST(TraceToy, ParabolaVertex) {
@@ -488,15 +503,7 @@ TEST(TraceToy, ADeadEndAfterANaturalStepIsTakenAgainFromWhereTheStepLeftTheCurve
   EXPECT_GE(natural, 1);
   EXPECT_GE(dead_ends, 1);
   EXPECT_TRUE(t.folds.empty()) << "the ellipse's fold (nu = 0.25) is dropped with its points";
-  double worst = 0;
-  for (size_t k = 0; k < t.points.size(); ++k) {
-    const CurvePoint& p = t.points[k];
-    EXPECT_TRUE(p.newton.converged) << "point " << k << ": " << p.newton.reason;
-    worst = std::max(worst, std::abs(p.state.mu - m_spur(p.state.nu)));
-    if (k > 0) {
-      EXPECT_GT(p.state.nu, t.points[k - 1].state.nu) << "point " << k;
-    }
-  }
+  const double worst = offset_from_rising_curve(t, m_spur);
   if (comm.root()) std::printf("largest |mu - m(nu)| %.3e\n", worst);
   EXPECT_LT(worst, 1e-10);
   EXPECT_NEAR(t.points.back().state.nu, 1.0, 1e-14);
@@ -531,16 +538,9 @@ TEST(TraceToy, TheTracePassesTheTopOfAPeakSharperThanItsSmallestStep) {
   ASSERT_TRUE(t.reached_end) << t.reason;
   EXPECT_GE(corners, 1);
   EXPECT_TRUE(t.folds.empty());
-  double worst = 0, top = 0;
-  for (size_t k = 0; k < t.points.size(); ++k) {
-    const CurvePoint& p = t.points[k];
-    EXPECT_TRUE(p.newton.converged) << "point " << k << ": " << p.newton.reason;
-    worst = std::max(worst, std::abs(p.state.mu - m_peak(p.state.nu)));
-    top = std::max(top, p.state.mu);
-    if (k > 0) {
-      EXPECT_GT(p.state.nu, t.points[k - 1].state.nu) << "point " << k;
-    }
-  }
+  const double worst = offset_from_rising_curve(t, m_peak);
+  double top = 0;
+  for (const CurvePoint& p : t.points) top = std::max(top, p.state.mu);
   if (comm.root()) std::printf("largest |mu - p(nu)| %.3e, highest point mu = %.6f\n", worst, top);
   EXPECT_LT(worst, 1e-10);
   EXPECT_GT(top, 2 - 0.01) << "the trace came within kTraceCornerReach of the top";
@@ -580,15 +580,7 @@ TEST(TraceToy, TheTraceDoesNotRunBackOverAValleyBottomThatANaturalStepSteppedOve
   EXPECT_EQ(fold_tests, 0);
   EXPECT_EQ(folds, 0);
   EXPECT_TRUE(t.folds.empty());
-  double worst = 0;
-  for (size_t k = 0; k < t.points.size(); ++k) {
-    const CurvePoint& p = t.points[k];
-    EXPECT_TRUE(p.newton.converged) << "point " << k << ": " << p.newton.reason;
-    worst = std::max(worst, std::abs(p.state.mu - m_valley(p.state.nu)));
-    if (k > 0) {
-      EXPECT_GT(p.state.nu, t.points[k - 1].state.nu) << "point " << k;
-    }
-  }
+  const double worst = offset_from_rising_curve(t, m_valley);
   if (comm.root()) std::printf("largest |mu - v(nu)| %.3e\n", worst);
   EXPECT_LT(worst, 1e-10);
   EXPECT_NEAR(t.points.back().state.nu, 0.05, 1e-14);
