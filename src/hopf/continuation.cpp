@@ -113,13 +113,19 @@ class Tracer {
                   "point's is %.3f", s.nu, s.mu, s.omega, m);
   }
 
-  // A fixed-nu point at nu from the state interpolated between a and b (fraction f from a).
-  bool fixed_nu_point(double nu, const CurvePoint& a, const CurvePoint& b, double f, CurvePoint& out) {
+  // The state a fraction f of the way from a to b (P, omega, mu), at nu.
+  static HopfState interpolated(const CurvePoint& a, const CurvePoint& b, double f, double nu) {
     HopfState s = a.state;
     s.P1 += f * (b.state.P1 - a.state.P1), s.P2 += f * (b.state.P2 - a.state.P2);
     s.omega += f * (b.state.omega - a.state.omega);
     s.mu += f * (b.state.mu - a.state.mu);
     s.nu = nu;
+    return s;
+  }
+
+  // A fixed-nu point at nu from the state interpolated between a and b (fraction f from a).
+  bool fixed_nu_point(double nu, const CurvePoint& a, const CurvePoint& b, double f, CurvePoint& out) {
+    HopfState s = interpolated(a, b, f, nu);
     const VectorXd w0 = a.w0 + f * (b.w0 - a.w0);
     HopfResult r;
     if (!solve_at(s, ParameterLine{nu, s.mu, 0.0, 1.0}, nu, w0, a.w0, r)) return false;
@@ -422,8 +428,7 @@ class Tracer {
       if (ok && b.natural && (s.nu - b.state.nu) * (b.state.nu - a.state.nu) < 0 &&
           std::abs(s.nu - b.state.nu) < std::abs(b.state.nu - a.state.nu)) {
         const double th = (s.nu - a.state.nu) / (b.state.nu - a.state.nu);
-        HopfState chord = a.state;
-        chord.nu = s.nu, chord.mu += th * (b.state.mu - a.state.mu), chord.omega += th * (b.state.omega - a.state.omega);
+        const HopfState chord = interpolated(a, b, th, s.nu);
         const VectorXd w_s = pb_.equilibrium();
         CurvePoint chk;
         if (fixed_nu_point(s.nu, a, b, th, chk) && dist(chk.state, s) <= kTraceSteppedOver * dist(chord, s)) {
