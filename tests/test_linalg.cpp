@@ -112,6 +112,31 @@ BlockMatrix<4> chain(int n, unsigned seed) {
 
 }  // namespace
 
+// A real-form matrix of 8x8 blocks [[X, Y], [-Y, X]] (random X, Y = omega I on the diagonal blocks and random
+// elsewhere): its complex-form BILU(0), that of X - i Y, is the same map as BILU0<8>; a block off that form is
+// detected.
+TEST(BILU0, TheComplexFormIsTheSameMapAsTheRealForm) {
+  const int n = 200;
+  const BlockMatrix<4> X = chain(n, 7), Y = chain(n, 8);
+  BlockMatrix<8> C = X.same_pattern<8>();
+  for (int r = 0; r < n; ++r)
+    for (int k = C.row_ptr[r]; k < C.row_ptr[r + 1]; ++k) {
+      const BlockMatrix<4>::Block y = k == C.diag[r] ? BlockMatrix<4>::Block(0.7 * BlockMatrix<4>::Block::Identity()) : BlockMatrix<4>::Block(0.2 * Y.val[k]);
+      C.val[k] << X.val[k], y, -y, X.val[k];
+    }
+  ASSERT_TRUE(ComplexFormBILU0::has_complex_form(C));
+  const BILU0<8> real_form(C);
+  ComplexFormBILU0 complex_form;
+  complex_form.factor(C);
+  const VectorXd r = VectorXd::LinSpaced(8 * n, -1, 2).array().sin();
+  VectorXd zr(8 * n), zc(8 * n);
+  real_form.apply(r.data(), zr.data());
+  complex_form.apply(r.data(), zc.data());
+  EXPECT_LT((zc - zr).lpNorm<Eigen::Infinity>(), 1e-13 * zr.lpNorm<Eigen::Infinity>());
+  C.val[C.diag[3]](4, 0) += 1e-9;  // one entry off the form
+  EXPECT_FALSE(ComplexFormBILU0::has_complex_form(C));
+}
+
 TEST(Krylov, AllMethodsSolveANonsymmetricBlockSystem) {
   const Comm self(MPI_COMM_SELF);
   const int n = 300;

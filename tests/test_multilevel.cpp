@@ -214,6 +214,36 @@ TEST(Multilevel, AVCyclePreconditionedSteadySolveNeedsFewerIterationsAndReachesT
   }
 }
 
+// The Hopf systems' 8x8 fluid blocks [[X, w I], [-w I, X]] (X = D - Abar of a transonic steady step): the
+// cycle smoothed on every level by the complex form's BILU(0) is the same map as with BILU0<8>.
+TEST(Multilevel, TheComplexFormSmootherGivesTheSameCycleAsTheRealForm) {
+  const Comm comm;
+  const SteadySystem s(comm, 100.0);
+  BlockMatrix<8> C = s.M.same_pattern<8>();
+  for (int r = 0; r < C.rows; ++r)
+    for (int k = C.row_ptr[r]; k < C.row_ptr[r + 1]; ++k) {
+      C.val[k].topLeftCorner<4, 4>() = C.val[k].bottomRightCorner<4, 4>() = s.M.val[k];
+      if (k == C.diag[r]) C.val[k].topRightCorner<4, 4>().diagonal().setConstant(0.7), C.val[k].bottomLeftCorner<4, 4>().diagonal().setConstant(-0.7);
+    }
+  ASSERT_TRUE(ComplexFormBILU0::has_complex_form(C));
+  const Agglomeration agg(s.layout, 8);
+  MultilevelParams real_form;
+  real_form.complex_form = false;
+  Multilevel<8> mc(C, s.E.cell_global(), s.E.slot_global(), s.E.volume(), agg, comm, MultilevelParams{});
+  Multilevel<8> mr(C, s.E.cell_global(), s.E.slot_global(), s.E.volume(), agg, comm, real_form);
+  mc.update(C), mr.update(C);
+  ASSERT_GT(mc.levels(), 2);
+  for (int L = 0; L < mc.levels(); ++L) EXPECT_TRUE(mc.complex_form(L) && !mr.complex_form(L)) << "level " << L;
+  const std::vector<double> r = random_vector(size_t(C.rows) * 8, 5 + comm.rank());
+  std::vector<double> zc(r.size()), zr(r.size());
+  mc.apply(r.data(), zc.data()), mr.apply(r.data(), zr.data());
+  double diff = 0, size = 0;
+  for (size_t m = 0; m < r.size(); ++m) diff = std::max(diff, std::abs(zc[m] - zr[m])), size = std::max(size, std::abs(zr[m]));
+  diff = comm.max(diff), size = comm.max(size);
+  if (comm.root()) std::printf("complex-form cycle against the real form's: %.3e of %.3e (max norm)\n", diff, size);
+  EXPECT_LT(diff, 1e-12 * size);
+}
+
 TEST(Multilevel, TheSteadySolverWithItConvergesToTheSameFlowInFewerKrylovIterations) {
   const Comm comm;
   const Layout layout(grid(4), comm.size());

@@ -40,6 +40,9 @@ BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const V
     agg_ = std::make_unique<Agglomeration>(*cells.layout, opt.multilevel.levels);
     ml_ = std::make_unique<Multilevel<8>>(C_, *cells.row_global, *cells.slot_global, *cells.volume, *agg_, comm, opt.multilevel);
     ml_->update(C_);
+  } else if (ComplexFormBILU0::has_complex_form(C_)) {  // wu == wl: the complex ILU(0), the same map in half the bytes
+    cilu_ = std::make_unique<ComplexFormBILU0>();
+    cilu_->factor(C_);
   } else {
     ilu_.factor(C_);
   }
@@ -194,6 +197,7 @@ void BorderedSystem::apply_given_border(const VectorXd& z, const double* zb, con
 
 void BorderedSystem::fluid_solve(const double* r, double* z) const {
   if (ml_) ml_->apply(r, z);
+  else if (cilu_) cilu_->apply(r, z);
   else ilu_.apply(r, z);
 }
 

@@ -88,7 +88,8 @@ class BorderedSystem {
   bool root_;
   int ns_, nf_, nf8_, nb_;
   BlockMatrix<8> C_;
-  BILU0<8> ilu_;
+  BILU0<8> ilu_;                       // the fluid block's BILU(0) where it is not of complex form (omit_upper/lower)
+  std::unique_ptr<ComplexFormBILU0> cilu_;  // and where it is (the usual case)
   std::unique_ptr<Agglomeration> agg_;  // with the multilevel preconditioner
   std::unique_ptr<Multilevel<8>> ml_;
   void fluid_solve(const double* r, double* z) const;  // z = M^-1 r on C (BILU(0) or the cycle)

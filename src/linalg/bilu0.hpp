@@ -5,6 +5,8 @@
 //                   for each j > k in row i also in row k:   A_ij <- A_ij - A_ik A_kj
 //   D_i = A_ii (updated), stored inverted.
 // Apply: forward solve with unit lower L, backward with U (D^-1 on the diagonal).
+// Scalar: double, or std::complex<double> for ComplexFormBILU0 below.
+#include <complex>
 #include <stdexcept>
 #include <string>
 
@@ -19,23 +21,28 @@ struct SingularPivot : std::runtime_error {
   int row;
 };
 
-template <int B>
+template <int B, class Scalar = double>
 class BILU0 {
  public:
-  using Block = typename BlockMatrix<B>::Block;
-  using Vec = typename BlockMatrix<B>::Vec;
+  using Block = Eigen::Matrix<Scalar, B, B, Eigen::RowMajor>;
+  using Vec = Eigen::Matrix<Scalar, B, 1>;
 
   BILU0() = default;
   explicit BILU0(const BlockMatrix<B>& A) { factor(A); }
 
   void factor(const BlockMatrix<B>& A) {
+    factor(A, [](const typename BlockMatrix<B>::Block& b) { return Block(b); });
+  }
+  // The factorisation of the matrix whose blocks are block_of(A.val[k]) (B x B of Scalar), A's pattern.
+  template <int BA, class F>
+  void factor(const BlockMatrix<BA>& A, F&& block_of) {
     n_ = A.rows;
     row_ptr_.assign(n_ + 1, 0);
     col_.clear();
     val_.clear();
     for (int r = 0; r < n_; ++r) {  // keep the local columns only
       for (int k = A.row_ptr[r]; k < A.row_ptr[r + 1]; ++k)
-        if (A.col_local[k] >= 0) col_.push_back(A.col_local[k]), val_.push_back(A.val[k]);
+        if (A.col_local[k] >= 0) col_.push_back(A.col_local[k]), val_.push_back(block_of(A.val[k]));
       row_ptr_[r + 1] = int(col_.size());
     }
     diag_.assign(n_, -1);
@@ -64,7 +71,7 @@ class BILU0 {
   }
 
   // z = (LU)^-1 r, on local cells
-  void apply(const double* r, double* z) const {
+  void apply(const Scalar* r, Scalar* z) const {
     for (int i = 0; i < n_; ++i) {  // L y = r
       Vec acc = Eigen::Map<const Vec>(r + size_t(i) * B);
       for (int p = row_ptr_[i]; p < diag_[i]; ++p) acc.noalias() -= val_[p].lazyProduct(Eigen::Map<const Vec>(z + size_t(col_[p]) * B));
@@ -90,6 +97,45 @@ class BILU0 {
   int n_ = 0;
   std::vector<int> row_ptr_, col_, diag_;
   std::vector<Block, Eigen::aligned_allocator<Block>> val_;
+};
+
+// BILU(0) of a real-form matrix whose 8x8 blocks all have the form [[X, Y], [-Y, X]] (the bordered Hopf
+// systems' fluid block, A - i omega I in real form, and any shift of its diagonal): such blocks form an
+// algebra isomorphic to the complex 4x4 matrices, [[X, Y], [-Y, X]] (u, v) = (X u + Y v, X v - Y u) being
+// (X - i Y)(u + i v), so its ILU(0) is the complex ILU(0) of the blocks X - i Y, the same map in exact
+// arithmetic in half the memory (32 doubles a block, not 64) at the same number of operations: the
+// triangular solves, which read every factor block once, move half the bytes. Vectors as BlockMatrix<8>'s:
+// per cell the real half (4 values), then the imaginary half (4).
+class ComplexFormBILU0 {
+ public:
+  using Complex = std::complex<double>;
+  // Whether every block of A has that form (exactly: the bordered systems build it so).
+  static bool has_complex_form(const BlockMatrix<8>& A) {
+    for (const BlockMatrix<8>::Block& b : A.val)
+      if (b.topLeftCorner<4, 4>() != b.bottomRightCorner<4, 4>() || b.topRightCorner<4, 4>() != -b.bottomLeftCorner<4, 4>())
+        return false;
+    return true;
+  }
+  void factor(const BlockMatrix<8>& A) {
+    ilu_.factor(A, [](const BlockMatrix<8>::Block& b) {
+      return BILU0<4, Complex>::Block(b.topLeftCorner<4, 4>().cast<Complex>() - Complex(0, 1) * b.topRightCorner<4, 4>().cast<Complex>());
+    });
+    r_.resize(size_t(ilu_.rows()) * 4), z_.resize(r_.size());
+  }
+  // z = (LU)^-1 r, on local cells (8 values each)
+  void apply(const double* r, double* z) const {
+    const size_t n = size_t(ilu_.rows());
+    for (size_t i = 0; i < n; ++i)
+      for (int c = 0; c < 4; ++c) r_[4 * i + c] = Complex(r[8 * i + c], r[8 * i + 4 + c]);
+    ilu_.apply(r_.data(), z_.data());
+    for (size_t i = 0; i < n; ++i)
+      for (int c = 0; c < 4; ++c) z[8 * i + c] = z_[4 * i + c].real(), z[8 * i + 4 + c] = z_[4 * i + c].imag();
+  }
+  int rows() const { return ilu_.rows(); }
+
+ private:
+  BILU0<4, Complex> ilu_;
+  mutable std::vector<Complex> r_, z_;  // the complex right-hand side and solution
 };
 
 }  // namespace hopf

@@ -9,7 +9,8 @@
 //   coarse operators by Galerkin products A_1 = P^T V A_0 P, A_{L+1} = P^T A_L P: the (weighted) sums
 //   of the fine blocks between the cells of two groups.
 // Smoother on every level: block ILU(0) of that level's matrix (off-rank columns dropped, as at the
-// finest level); the coarsest level is smoothed a few times instead of solved. One V-cycle (or
+// finest level; for 8x8 blocks of complex form, the Hopf systems', its complex form, ComplexFormBILU0); the
+// coarsest level is smoothed a few times instead of solved. One V-cycle (or
 // W-cycle) is a fixed linear map, so a Krylov method that is not flexible (TFQMR) can use it.
 // Level 0 is the fine matrix itself with its columns renumbered (this rank's cells, then one ghost per
 // off-rank cell it couples to); its BILU(0) is bit for bit the one-level preconditioner.
@@ -42,6 +43,7 @@ struct MultilevelParams {
   int post_smooth = 1;    // and after it
   int coarse_sweeps = 4;  // BILU(0) sweeps on the coarsest level
   int cycles = 1;         // coarse corrections per level: 1 V-cycle, 2 W-cycle
+  bool complex_form = true;  // 8x8 blocks of complex form smoothed by ComplexFormBILU0 (false: by BILU0<8>)
 };
 
 template <int B>
@@ -98,6 +100,7 @@ class Multilevel {
   }
 
   int levels() const { return int(levels_.size()); }
+  bool complex_form(int L) const { return levels_[L]->complex_form; }  // smoothed by ComplexFormBILU0
   const BlockMatrix<B>& matrix(int L) const { return levels_[L]->A; }
   int rows(int L) const { return levels_[L]->n; }
 
@@ -115,7 +118,12 @@ class Multilevel {
           for (int k = fine.row_ptr[r]; k < fine.row_ptr[r + 1]; ++k) lev.A.val[lev.dest[k]] += volume_[r] * fine.val[k];
       }
       try {
-        lev.S.factor(lev.A);
+        lev.complex_form = false;
+        if constexpr (B == 8) {  // Galerkin sums keep the form
+          lev.complex_form = p_.complex_form && ComplexFormBILU0::has_complex_form(lev.A);
+          if (lev.complex_form) lev.CS.factor(lev.A);
+        }
+        if (!lev.complex_form) lev.S.factor(lev.A);
       } catch (const SingularPivot& e) {
         if (L == 0) throw;
         throw SingularPivot(-1 - int(L), "multilevel preconditioner: BILU(0) pivot block singular on level " +
@@ -159,6 +167,8 @@ class Multilevel {
     int n = 0;
     BlockMatrix<B> A;                    // columns: this rank's groups 0..n-1, then the ghosts
     BILU0<B> S;
+    ComplexFormBILU0 CS;                 // in S's place where the 8x8 blocks are of complex form
+    bool complex_form = false;
     std::unique_ptr<IndexHalo> halo;
     std::vector<int> dest;               // fine block k -> its block in A
     std::vector<int> parent;             // group -> its group one level coarser
@@ -168,12 +178,13 @@ class Multilevel {
   // z += S (r - A z), or z = S r from z = 0
   void smooth(Level& lev, bool from_zero) const {
     const size_t n = size_t(lev.n) * B;
+    auto S = [&](const double* r, double* z) { lev.complex_form ? lev.CS.apply(r, z) : lev.S.apply(r, z); };
     if (from_zero) {
-      lev.S.apply(lev.r.data(), lev.z.data());
+      S(lev.r.data(), lev.z.data());
       return;
     }
     residual(lev);
-    lev.S.apply(lev.t.data(), lev.dz.data());
+    S(lev.t.data(), lev.dz.data());
     for (size_t m = 0; m < n; ++m) lev.z[m] += lev.dz[m];
   }
   // t = r - A z
