@@ -294,6 +294,10 @@ TEST(Multilevel, TheHopfPointWithItIsTheSameInFewerKrylovIterations) {
   EXPECT_NEAR(pb.state.mu, pa.state.mu, 1e-10 * pa.state.mu);
   EXPECT_NEAR(pb.state.omega, pa.state.omega, 1e-10 * pa.state.omega);
   EXPECT_LT(pb.newton.linear_iterations, pa.newton.linear_iterations);
+  // the bordered systems of the start and of every Newton step (one alive at a time) share one kept cycle
+  ASSERT_NE(b.problem->cells().pool, nullptr);
+  EXPECT_EQ(b.problem->cells().pool->kept(), 1u);
+  EXPECT_GE(pb.newton.iterations, 3);
 }
 
 namespace {

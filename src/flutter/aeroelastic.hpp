@@ -17,6 +17,7 @@
 #include "src/hopf/problem.hpp"
 #include "src/discretisation/euler.hpp"
 #include "src/structure/structure_model.hpp"
+#include "src/linalg/multilevel.hpp"
 
 namespace hopf {
 
@@ -47,7 +48,7 @@ class AeroelasticProblem : public HopfProblem {
   void apply_A_ff(double ubar, const double* xf, double* yf) override;  // reductions only with products "fd"
   void apply_Abar_ff_pair(const double* x, double* y) const override;    // one halo exchange of 8 values a cell
   void apply_A_ff_pair(double ubar, const double* x, double* y) override;  // so too with products "exact"
-  Cells cells() const override { return {&E_.layout(), &E_.cell_global(), &E_.slot_global(), &E_.volume()}; }
+  Cells cells() const override { return {&E_.layout(), &E_.cell_global(), &E_.slot_global(), &E_.volume(), &pool_}; }
 
   // The coupled residual R(w_f, w_s, Ubar) (for tests and time marching): R_f on the moved grid,
   // R_s of eq. (8) with the loads about the displaced elastic axis (w_s absolute, not about ws0). Leaves
@@ -91,6 +92,7 @@ class AeroelasticProblem : public HopfProblem {
   Eigen::Vector4d dCl_ds_, dCm_ds_;
   mutable Field buf_;   // apply_Abar_ff's ghosted copy of x
   mutable Field buf2_;  // the pair applies' (8 values a cell)
+  mutable MultilevelPool<8> pool_;  // the multilevel cycles of this problem's bordered systems, kept for the next
   const double* ghosted_pair(const double* x) const;  // x (bordered layout) in buf2_, its halo exchanged
 };
 

@@ -37,8 +37,11 @@ BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const V
     }
   if (const HopfProblem::Cells cells = pb.cells();
       cells.layout && use_multilevel(opt.preconditioner, cells.layout->cells())) {
-    agg_ = std::make_unique<Agglomeration>(*cells.layout, opt.multilevel.levels);
-    ml_ = std::make_unique<Multilevel<8>>(C_, *cells.row_global, *cells.slot_global, *cells.volume, *agg_, comm, opt.multilevel);
+    auto build = [&] {
+      const Agglomeration agg(*cells.layout, opt.multilevel.levels);
+      return std::make_shared<Multilevel<8>>(C_, *cells.row_global, *cells.slot_global, *cells.volume, agg, comm, opt.multilevel);
+    };
+    ml_ = cells.pool ? cells.pool->take(C_, opt.multilevel, build) : build();  // the same on every rank
     ml_->update(C_);
   } else if (ComplexFormBILU0::has_complex_form(C_)) {  // wu == wl: the complex ILU(0), the same map in half the bytes
     cilu_ = std::make_unique<ComplexFormBILU0>();

@@ -90,8 +90,7 @@ class BorderedSystem {
   BlockMatrix<8> C_;
   BILU0<8> ilu_;                       // the fluid block's BILU(0) where it is not of complex form (omit_upper/lower)
   std::unique_ptr<ComplexFormBILU0> cilu_;  // and where it is (the usual case)
-  std::unique_ptr<Agglomeration> agg_;  // with the multilevel preconditioner
-  std::unique_ptr<Multilevel<8>> ml_;
+  std::shared_ptr<Multilevel<8>> ml_;   // the multilevel preconditioner (the problem's pool keeps it for the next system)
   void fluid_solve(const double* r, double* z) const;  // z = M^-1 r on C (BILU(0) or the cycle)
   bool split_;                         // the fluid block alone (Abar_ff, or the problem's A_ff): fused reductions
   Eigen::MatrixXd Ass_;                // A_ss(mu)

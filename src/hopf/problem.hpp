@@ -14,6 +14,9 @@
 
 namespace hopf {
 
+template <int B>
+class MultilevelPool;  // src/linalg/multilevel.hpp
+
 using Eigen::VectorXd;
 
 class HopfProblem {
@@ -67,6 +70,7 @@ class HopfProblem {
     const std::vector<int>* row_global = nullptr;
     const std::vector<int>* slot_global = nullptr;
     const std::vector<double>* volume = nullptr;
+    MultilevelPool<8>* pool = nullptr;  // the problem's kept cycles for its bordered systems (null: none kept)
   };
   virtual Cells cells() const { return {}; }
 

@@ -56,7 +56,7 @@ class Multilevel {
   // restriction from the finest level (empty: 1). Collective.
   Multilevel(const BlockMatrix<B>& fine, const std::vector<int>& row_global, const std::vector<int>& slot_global,
              const std::vector<double>& volume, const Agglomeration& agg, const Comm& comm, const MultilevelParams& p)
-      : p_(p), nnz_(fine.nnz_blocks()), volume_(volume) {
+      : p_(p), nnz_(fine.nnz_blocks()), volume_(volume), row_ptr_(fine.row_ptr), col_slot_(fine.col_slot) {
     if (volume_.empty()) volume_.assign(fine.rows, 1.0);
     const int me = comm.rank();
     const int nlev = std::min(p.levels, agg.levels());
@@ -99,6 +99,12 @@ class Multilevel {
     }
   }
 
+  // Whether this cycle serves matrices of fine's pattern with the settings p (MultilevelPool).
+  bool fits(const BlockMatrix<B>& fine, const MultilevelParams& p) const {
+    return fine.row_ptr == row_ptr_ && fine.col_slot == col_slot_ && p.levels == p_.levels && p.pre_smooth == p_.pre_smooth &&
+           p.post_smooth == p_.post_smooth && p.coarse_sweeps == p_.coarse_sweeps && p.cycles == p_.cycles &&
+           p.complex_form == p_.complex_form;
+  }
   int levels() const { return int(levels_.size()); }
   bool complex_form(int L) const { return levels_[L]->complex_form; }  // smoothed by ComplexFormBILU0
   const BlockMatrix<B>& matrix(int L) const { return levels_[L]->A; }
@@ -216,7 +222,30 @@ class Multilevel {
   MultilevelParams p_;
   int nnz_;
   std::vector<double> volume_;
+  std::vector<int> row_ptr_;       // the fine pattern (fits)
+  std::vector<size_t> col_slot_;
   std::vector<std::unique_ptr<Level>> levels_;
+};
+
+// Cycles kept for reuse by the systems of one pattern (a problem's bordered Hopf systems: one or two a
+// Newton step, the same pattern each time, the values new): building a cycle's levels (their patterns,
+// index maps and halo plans) costs about as much as updating its values (xfine: 0.34 s each a step).
+// take() gives a kept cycle that no caller holds and that fits, else builds one (build()) and keeps it; a
+// caller holds it while its shared_ptr lives and must update() it before use.
+template <int B>
+class MultilevelPool {
+ public:
+  template <class Build>
+  std::shared_ptr<Multilevel<B>> take(const BlockMatrix<B>& fine, const MultilevelParams& p, Build&& build) {
+    for (const std::shared_ptr<Multilevel<B>>& m : kept_)
+      if (m.use_count() == 1 && m->fits(fine, p)) return m;
+    kept_.push_back(build());
+    return kept_.back();
+  }
+  size_t kept() const { return kept_.size(); }
+
+ private:
+  std::vector<std::shared_ptr<Multilevel<B>>> kept_;
 };
 
 }  // namespace hopf
