@@ -135,6 +135,21 @@ TEST(BILU0, TheComplexFormIsTheSameMapAsTheRealForm) {
   EXPECT_LT((zc - zr).lpNorm<Eigen::Infinity>(), 1e-13 * zr.lpNorm<Eigen::Infinity>());
   C.val[C.diag[3]](4, 0) += 1e-9;  // one entry off the form
   EXPECT_FALSE(ComplexFormBILU0::has_complex_form(C));
+  // Y = w I on the diagonal only, X shifted by s there: the same from the 4x4 X and d = s + i w
+  const double s = 0.3, w = 0.7;
+  for (int r = 0; r < n; ++r)
+    for (int k = C.row_ptr[r]; k < C.row_ptr[r + 1]; ++k) {
+      const bool d = k == C.diag[r];
+      const BlockMatrix<4>::Block y = d ? BlockMatrix<4>::Block(w * BlockMatrix<4>::Block::Identity()) : BlockMatrix<4>::Block::Zero();
+      const BlockMatrix<4>::Block x = X.val[k] - (d ? s : 0.0) * BlockMatrix<4>::Block::Identity();
+      C.val[k] << x, y, -y, x;
+    }
+  const BILU0<8> shifted_real(C);
+  ComplexFormBILU0 shifted;
+  shifted.factor(X, {s, w});
+  shifted_real.apply(r.data(), zr.data());
+  shifted.apply(r.data(), zc.data());
+  EXPECT_LT((zc - zr).lpNorm<Eigen::Infinity>(), 1e-13 * zr.lpNorm<Eigen::Infinity>());
 }
 
 TEST(Krylov, AllMethodsSolveANonsymmetricBlockSystem) {

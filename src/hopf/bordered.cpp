@@ -20,35 +20,40 @@ BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const V
   } else if (opt.with_parameters) {
     W1_ = P2_, W2_ = -P1_;
   }
-  // C_ff: 8x8 blocks [[A_ij, wu I d_ij], [-wl I d_ij, A_ij]] on Abar_ff's pattern, every block dense
+  // C_ff: 8x8 blocks [[A_ij, wu I d_ij], [-wl I d_ij, A_ij]] on Abar_ff's pattern, every block dense; with
+  // wu == wl the complex form A_ij - (shift + i w) I d_ij (ComplexFormBILU0: BILU(0) from Abar_ff itself)
   const BlockMatrix<4>& A = pb.Abar_ff();
-  C_ = A.same_pattern<8>();
-  for (int r = 0; r < A.rows; ++r)
-    for (int k = A.row_ptr[r]; k < A.row_ptr[r + 1]; ++k) {
-      BlockMatrix<8>::Block& B = C_.val[k];
-      B.setZero();
-      B.topLeftCorner<4, 4>() = A.val[k];
-      B.bottomRightCorner<4, 4>() = A.val[k];
-      if (k == A.diag[r]) {
-        B.topRightCorner<4, 4>().diagonal().setConstant(wu);
-        B.bottomLeftCorner<4, 4>().diagonal().setConstant(-wl);
-        B.diagonal().array() -= opt.preconditioner_shift;
-      }
-    }
-  if (const HopfProblem::Cells cells = pb.cells();
-      cells.layout && use_multilevel(opt.preconditioner, cells.layout->cells())) {
-    auto build = [&] {
-      const Agglomeration agg(*cells.layout, opt.multilevel.levels);
-      return std::make_shared<Multilevel<8>>(C_, *cells.row_global, *cells.slot_global, *cells.volume, agg, comm, opt.multilevel);
-    };
-    ml_ = cells.pool ? cells.pool->take(C_, opt.multilevel, build) : build();  // the same on every rank
-    ml_->update(C_);
-  } else if (ComplexFormBILU0::has_complex_form(C_)) {  // wu == wl: the complex ILU(0), the same map in half the bytes
+  const HopfProblem::Cells cells = pb.cells();
+  const bool multilevel = cells.layout && use_multilevel(opt.preconditioner, cells.layout->cells());
+  preconditioner_blocks_ = A.nnz_blocks();
+  if (!multilevel && wu == wl) {
     cilu_ = std::make_unique<ComplexFormBILU0>();
-    cilu_->factor(C_);
+    cilu_->factor(A, {opt.preconditioner_shift, wu});
   } else {
-    ilu_.factor(C_);
-  }
+    BlockMatrix<8> C = A.same_pattern<8>();
+    for (int r = 0; r < A.rows; ++r)
+      for (int k = A.row_ptr[r]; k < A.row_ptr[r + 1]; ++k) {
+        BlockMatrix<8>::Block& B = C.val[k];
+        B.setZero();
+        B.topLeftCorner<4, 4>() = A.val[k];
+        B.bottomRightCorner<4, 4>() = A.val[k];
+        if (k == A.diag[r]) {
+          B.topRightCorner<4, 4>().diagonal().setConstant(wu);
+          B.bottomLeftCorner<4, 4>().diagonal().setConstant(-wl);
+          B.diagonal().array() -= opt.preconditioner_shift;
+        }
+      }
+    if (multilevel) {  // its levels smoothed in complex form where wu == wl
+      auto build = [&] {
+        const Agglomeration agg(*cells.layout, opt.multilevel.levels);
+        return std::make_shared<Multilevel<8>>(C, *cells.row_global, *cells.slot_global, *cells.volume, agg, comm, opt.multilevel);
+      };
+      ml_ = cells.pool ? cells.pool->take(C, opt.multilevel, build) : build();  // the same on every rank
+      ml_->update(C);
+    } else {
+      ilu_.factor(C);
+    }
+  }  // C itself is not kept: the factors and the cycle's levels hold what the solves need
   // Schur complement of the border: S = C_bb - C_bf ILU^-1 C_fb, factorised on every rank
   Y_.resize(nb_);
   std::vector<double> CY(size_t(nb_) * nb_, 0.0), part(2 * ns_);

@@ -62,7 +62,7 @@ class BorderedSystem {
   void apply(const VectorXd& z, VectorXd& y) const;        // the bordered operator
   // The preconditioner's size on this rank: 8x8 blocks of the fluid matrix C (those of its BILU(0)
   // factors: ILU(0) keeps C's pattern, no fill) and the dense Schur complement's order (rank 0).
-  int preconditioner_blocks() const { return C_.nnz_blocks(); }
+  int preconditioner_blocks() const { return preconditioner_blocks_; }
   void precondition(const VectorXd& r, VectorXd& z) const;  // BILU(0) + Schur complement
   // z = M^-1 r and y = (operator) z with one reduction in all (that of the preconditioner).
   void apply_preconditioned(const VectorXd& r, VectorXd& z, VectorXd& y) const;
@@ -87,7 +87,7 @@ class BorderedSystem {
   BorderedOptions opt_;
   bool root_;
   int ns_, nf_, nf8_, nb_;
-  BlockMatrix<8> C_;
+  int preconditioner_blocks_ = 0;
   BILU0<8> ilu_;                       // the fluid block's BILU(0) where it is not of complex form (omit_upper/lower)
   std::unique_ptr<ComplexFormBILU0> cilu_;  // and where it is (the usual case)
   std::shared_ptr<Multilevel<8>> ml_;   // the multilevel preconditioner (the problem's pool keeps it for the next system)

@@ -31,9 +31,9 @@ class BILU0 {
   explicit BILU0(const BlockMatrix<B>& A) { factor(A); }
 
   void factor(const BlockMatrix<B>& A) {
-    factor(A, [](const typename BlockMatrix<B>::Block& b) { return Block(b); });
+    factor(A, [&](int, int k) { return Block(A.val[k]); });
   }
-  // The factorisation of the matrix whose blocks are block_of(A.val[k]) (B x B of Scalar), A's pattern.
+  // The factorisation of the matrix on A's pattern whose block k (of row r) is block_of(r, k), B x B of Scalar.
   template <int BA, class F>
   void factor(const BlockMatrix<BA>& A, F&& block_of) {
     n_ = A.rows;
@@ -42,7 +42,7 @@ class BILU0 {
     val_.clear();
     for (int r = 0; r < n_; ++r) {  // keep the local columns only
       for (int k = A.row_ptr[r]; k < A.row_ptr[r + 1]; ++k)
-        if (A.col_local[k] >= 0) col_.push_back(A.col_local[k]), val_.push_back(block_of(A.val[k]));
+        if (A.col_local[k] >= 0) col_.push_back(A.col_local[k]), val_.push_back(block_of(r, k));
       row_ptr_[r + 1] = int(col_.size());
     }
     diag_.assign(n_, -1);
@@ -117,8 +117,19 @@ class ComplexFormBILU0 {
     return true;
   }
   void factor(const BlockMatrix<8>& A) {
-    ilu_.factor(A, [](const BlockMatrix<8>::Block& b) {
+    ilu_.factor(A, [&](int, int k) {
+      const BlockMatrix<8>::Block& b = A.val[k];
       return BILU0<4, Complex>::Block(b.topLeftCorner<4, 4>().cast<Complex>() - Complex(0, 1) * b.topRightCorner<4, 4>().cast<Complex>());
+    });
+    r_.resize(size_t(ilu_.rows()) * 4), z_.resize(r_.size());
+  }
+  // The same for the blocks A_ij - d I delta_ij (d = s + i w: the real form [[A - s I, w I], [-w I, A - s I]] on
+  // the diagonal), from the 4x4 matrix A without the 8x8 one.
+  void factor(const BlockMatrix<4>& A, Complex d) {
+    ilu_.factor(A, [&](int r, int k) {
+      BILU0<4, Complex>::Block b = A.val[k].cast<Complex>();
+      if (k == A.diag[r]) b.diagonal().array() -= d;
+      return b;
     });
     r_.resize(size_t(ilu_.rows()) * 4), z_.resize(r_.size());
   }
