@@ -8,7 +8,6 @@
 #include <iostream>
 
 #include "blocks/error.hpp"
-#include "blocks/error.hpp"
 #include "cases/app/commands.hpp"
 #include "io/grid_setup.hpp"
 #include "src/flutter/flutter.hpp"

@@ -61,7 +61,8 @@ class BorderedSystem {
 
   void apply(const VectorXd& z, VectorXd& y) const;        // the bordered operator
   // The preconditioner's size on this rank: 8x8 blocks of the fluid matrix C (those of its BILU(0)
-  // factors: ILU(0) keeps C's pattern, no fill) and the dense Schur complement's order (rank 0).
+  // factors: ILU(0) keeps C's pattern, no fill; stored as complex 4x4 blocks where C has the complex form)
+  // and the dense Schur complement's order (rank 0).
   int preconditioner_blocks() const { return preconditioner_blocks_; }
   void precondition(const VectorXd& r, VectorXd& z) const;  // BILU(0) + Schur complement
   // z = M^-1 r and y = (operator) z with one reduction in all (that of the preconditioner).
