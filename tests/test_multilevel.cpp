@@ -242,6 +242,25 @@ TEST(Multilevel, TheComplexFormSmootherGivesTheSameCycleAsTheRealForm) {
   diff = comm.max(diff), size = comm.max(size);
   if (comm.root()) std::printf("complex-form cycle against the real form's: %.3e of %.3e (max norm)\n", diff, size);
   EXPECT_LT(diff, 1e-12 * size);
+  // both are complex-linear, M^-1 (i r) = i M^-1 r, (u, v) -> (-v, u) per cell (BorderedSystem's
+  // Schur complement takes half its columns so)
+  auto times_i = [](const std::vector<double>& x) {
+    std::vector<double> y(x.size());
+    for (size_t c = 0; c < x.size() / 8; ++c)
+      for (int v = 0; v < 4; ++v) y[8 * c + v] = -x[8 * c + 4 + v], y[8 * c + 4 + v] = x[8 * c + v];
+    return y;
+  };
+  const std::vector<double> ir = times_i(r);
+  for (const Multilevel<8>* m : {&mc, &mr}) {
+    std::vector<double> z(r.size()), zi(r.size());
+    m->apply(r.data(), z.data()), m->apply(ir.data(), zi.data());
+    const std::vector<double> iz = times_i(z);
+    double d = 0, n = 0;
+    for (size_t k = 0; k < z.size(); ++k) d = std::max(d, std::abs(zi[k] - iz[k])), n = std::max(n, std::abs(iz[k]));
+    d = comm.max(d), n = comm.max(n);
+    if (comm.root()) std::printf("%s form: |M^-1 (i r) - i M^-1 r| %.3e of %.3e\n", m == &mc ? "complex" : "real", d, n);
+    EXPECT_LT(d, 1e-12 * n);
+  }
 }
 
 TEST(Multilevel, TheSteadySolverWithItConvergesToTheSameFlowInFewerKrylovIterations) {

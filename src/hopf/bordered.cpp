@@ -58,9 +58,17 @@ BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const V
   Y_.resize(nb_);
   std::vector<double> CY(size_t(nb_) * nb_, 0.0), part(2 * ns_);
   for (int k = 0; k < nb_; ++k) {
-    const VectorXd c = column(k);
     Y_[k].resize(nf8_);
-    fluid_solve(c.data(), Y_[k].data());
+    if (wu == wl && k >= ns_ && k < 2 * ns_) {
+      // column k is i times column k - n_s (A_fs in the second half of each cell's pair), and a
+      // preconditioner of complex form is complex-linear: Y_k = i Y_{k-n_s}, (u, v) -> (-v, u) per cell
+      const VectorXd& y = Y_[k - ns_];
+      for (int c = 0; c < nf_ / 4; ++c)
+        for (int v = 0; v < 4; ++v) Y_[k][8 * c + v] = -y[8 * c + 4 + v], Y_[k][8 * c + 4 + v] = y[8 * c + v];
+    } else {
+      const VectorXd c = column(k);
+      fluid_solve(c.data(), Y_[k].data());
+    }
     border_sums(Y_[k].data(), part.data());  // the structural equations' fluid columns
     for (int j = 0; j < 2 * ns_; ++j) CY[size_t(j) * nb_ + k] = part[j];
   }
