@@ -134,7 +134,7 @@ double polished_difference(int extended_steps) {
 TEST(Steady, PolishedStateIsTheSameWhateverThePathAndRankCount) {
   const double with = polished_difference(2), without = polished_difference(0);
   if (Comm().root()) std::printf("largest state difference: %.2e polished in binary128, %.2e in double only\n", with, without);
-  EXPECT_LT(with, 1e-15);     // at most an ulp of the largest entries (measured 2.7e-20: an ulp of a tiny one)
+  EXPECT_LT(with, 1e-15);     // at most an ulp of the largest entries (measured 2.2e-16 on 1-3 ranks, one binary128 step)
   EXPECT_GT(without, 1e-14);  // the control, so the test can tell (measured 8e-14 to 1.3e-13)
 }
 

@@ -70,7 +70,9 @@ SequencedPoint solve_point_sequenced(const ModelParams& p, const std::vector<std
     const bool last = l + 1 == levels.size();
     if (say) std::printf("grid sequencing: level %zu of %zu, %d cells%s\n", l + 1, levels.size(), levels[l]->cells(),
                          s.sequenced ? " (from the prolonged point)" : "");
-    CoupledModel m = build_model(p, levels[l], comm, progress, s.sequenced ? &w0 : nullptr);
+    ModelParams pl = p;  // a coarser grid's point is only the next one's start
+    pl.hopf.start_only = !last;
+    CoupledModel m = build_model(pl, levels[l], comm, progress, s.sequenced ? &w0 : nullptr);
     if (!m.symmetric) {  // lift at rest: the general system, which has no sequenced start
       if (!fall_back)
         throw Error("hopf.sequenced = true: the section carries lift at rest (general Hopf system), where grid sequencing is not available yet");
@@ -85,7 +87,7 @@ SequencedPoint solve_point_sequenced(const ModelParams& p, const std::vector<std
     if (s.sequenced) {
       pt.state.P1 = m.scatter(P1), pt.state.P2 = m.scatter(P2);
       pt.state.mu = s.ubar.back(), pt.state.omega = s.point.state.omega;
-      pt.newton = solve_hopf(*m.problem, pt.state, p.hopf, [&](const HopfStep& h) {
+      pt.newton = solve_hopf(*m.problem, pt.state, pl.hopf, [&](const HopfStep& h) {
         if (say) print_hopf_step(h);
       });
     } else {

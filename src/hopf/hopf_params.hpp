@@ -54,7 +54,14 @@ struct HopfParams {
   double lyapunov_step = 1e-3;    // difference step of l1's second and third derivatives (state units, radians)
   Sequencing sequenced = Sequencing::automatic;  // hopf point: start from the points of coarser grids
   HopfSystem system = HopfSystem::automatic;
+  // Not a case key: a point solved only as the start of a finer grid's (the coarser grids of a
+  // sequenced point, solve_point_sequenced): |R_A| down by kStartResidualDrop orders at most and Ubar's
+  // remaining error, estimated as its last change times the last fall of |R_A|, below kStartSettled
+  // relative; not polished to round-off (successive grids' points differ by 1e-4 to 1e-3).
+  bool start_only = false;
 };
+constexpr double kStartResidualDrop = 6.0;
+constexpr double kStartSettled = 1e-6;
 
 template <class V>
 void visit_keys(HopfParams& p, V& v) {  // [hopf]

@@ -96,6 +96,14 @@ bool parameters_settled(const std::vector<HopfStep>& h, const HopfState& s, bool
   return std::abs(x.mu - y.mu) <= 1e-10 * std::abs(s.mu) && (!with_nu || std::abs(x.nu - y.nu) <= 1e-10 * std::abs(s.nu));
 }
 
+// A start's test (HopfParams::start_only): the error left in Ubar, the last change times the last
+// fall of |R_A| (Newton's contraction), below kStartSettled relative.
+bool start_settled(const std::vector<HopfStep>& h, const HopfState& s) {
+  if (h.size() < 2) return false;
+  const HopfStep &x = h[h.size() - 1], &y = h[h.size() - 2];
+  return std::abs(x.mu - y.mu) * std::min(1.0, x.residual / y.residual) <= kStartSettled * std::abs(s.mu);
+}
+
 // The linear tolerance of a Newton step (inexact Newton, Eisenstat and Walker's choice 2, SIAM J. Sci.
 // Comput. 17, 1996): no tighter than the fall of |R_A| can use, eta = 0.9 (|R_A| / |R_A| one step
 // before)^2 within [tightest, kMaxForcing] (tightest alone where that is looser); kMaxForcing at the first
@@ -132,7 +140,7 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
   // round-off then converges rather than never falling 8 orders below itself.
   const double scale = line ? std::max(res.residual_initial, std::abs(s.omega) * std::sqrt(sq_norm(pb.comm(), s.P1) + sq_norm(pb.comm(), s.P2)))
                             : res.residual_initial;
-  const double target = scale * std::pow(10.0, -p.residual_drop);
+  const double target = scale * std::pow(10.0, -(p.start_only ? std::min(p.residual_drop, kStartResidualDrop) : p.residual_drop));
   int stalled = 0, polished = 0;
   double r_prev = NAN;  // |R_A| one step before (the forcing term)
   double best = rn;  // the smallest |R_A| so far and its step: a run that stops improving is given up early
@@ -143,9 +151,10 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
       break;
     }
     // converged: R_A down by the orders asked for, and the last Ubar update below 1e-10 relative
-    if (rn <= target && parameters_settled(res.history, s, line != nullptr)) {
+    if (rn <= target && (p.start_only ? start_settled(res.history, s) : parameters_settled(res.history, s, line != nullptr))) {
       res.converged = true;
       res.reason = "converged";
+      if (p.start_only) break;  // a start for a finer grid: no polish
       // then on to round-off while a step still halves |R_A| (results independent of the rank count)
       // (a step that moved Ubar and omega by under kPolishedChange leaves the next one below round-off:
       // each step cuts the error by the linear tolerance at least, 1e-3)
@@ -283,7 +292,8 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
     }
   }
   if (res.reason.empty()) {
-    res.converged = rn <= target && res.history.size() > 1 && parameters_settled(res.history, s, line != nullptr);
+    res.converged = rn <= target && res.history.size() > 1 &&
+                    (p.start_only ? start_settled(res.history, s) : parameters_settled(res.history, s, line != nullptr));
     res.reason = res.converged ? "converged" : "max_iterations reached";
   }
   res.residual_final = rn;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "src/discretisation/loads.hpp"
 #include "src/linalg/step_control.hpp"
@@ -111,6 +112,7 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
   StepControl damping{1.0, 0.25, 2.0, 1.0, 1e-2};
   int polished = 0;
   bool extended = false;  // the polish's residual in binary128 (physics/quad.hpp, Euler::residual)
+  bool landed = false;    // the last extended step's update exact to within an ulp of the state
   int retries = 0;  // rejected updates since the last accepted one
   std::string retry_reason;
   for (int step = 1; step <= p.max_steps; ++step) {
@@ -139,7 +141,7 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
         extended = true, polished = 0;
         rnorm = residual_norm(E, w, R, true);
         sys.set_tolerance(std::min(p.linear_tolerance, 1e-6));  // each step then lands on the root
-      } else if (extended && ++polished >= p.extended_polish_steps) {
+      } else if (extended && (landed || ++polished >= p.extended_polish_steps)) {
         break;
       } else if (!extended) {
         ++polished;
@@ -179,6 +181,13 @@ SteadyResult solve_steady(Euler& E, Field& w, const SteadyParams& p, const Stead
     }
     damping.accept();
     w = wnew;
+    if (extended) {
+      // the update's own error, at most its linear solve's relative residual times its size (times the
+      // Jacobian's conditioning, hence the margin of 1e-2), below an ulp of the state: the state is then
+      // the double nearest the root to an ulp, and a further step would not move it
+      const double ex = E.comm().max(x.lpNorm<Eigen::Infinity>()), ew = E.comm().max(wv.lpNorm<Eigen::Infinity>());
+      landed = kr.true_residual * ex <= 1e-2 * std::numeric_limits<double>::epsilon() * ew;
+    }
     if (E.config().farfield_vortex) {
       update_vortex();
       rnew = residual_norm(E, w, R, extended);

@@ -22,7 +22,8 @@ struct SteadyParams {
   Preconditioner preconditioner = Preconditioner::automatic;  // of the linear solves (src/linalg/multilevel.hpp)
   int multilevel_levels = 5;      // levels of the multilevel cycle, the cells included
   bool polish = false;            // once converged, go on while a step still halves |R| (to round-off),
-  int extended_polish_steps = 2;  // then this many Newton steps on the binary128 residual (0: none)
+  int extended_polish_steps = 2;  // then at most this many Newton steps on the binary128 residual (0: none),
+                                  // fewer once a step's update is exact to an ulp (solve_steady)
 };
 
 template <class V>
