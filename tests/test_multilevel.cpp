@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numeric>
 #include <random>
 
@@ -260,6 +261,41 @@ TEST(Multilevel, TheComplexFormSmootherGivesTheSameCycleAsTheRealForm) {
     d = comm.max(d), n = comm.max(n);
     if (comm.root()) std::printf("%s form: |M^-1 (i r) - i M^-1 r| %.3e of %.3e\n", m == &mc ? "complex" : "real", d, n);
     EXPECT_LT(d, 1e-12 * n);
+  }
+}
+
+// The Hopf systems' cycle kept on the 4x4 blocks (update_shifted, apply_pair): the same map as the 8x8
+// cycle of the real form [[A - s I, w I], [-w I, A - s I]], level by level (v_L's weights in the Galerkin
+// sums of the diagonal), with a shift and without.
+TEST(Multilevel, TheShiftedCycleOnTheFourByFourBlocksIsTheEightByEightOne) {
+  const Comm comm;
+  const SteadySystem s(comm, 100.0);
+  const Agglomeration agg(s.layout, 8);
+  for (const std::complex<double> d : {std::complex<double>(0.0, 0.7), std::complex<double>(0.3, 0.7)}) {
+    BlockMatrix<8> C = s.M.same_pattern<8>();
+    for (int r = 0; r < C.rows; ++r)
+      for (int k = C.row_ptr[r]; k < C.row_ptr[r + 1]; ++k) {
+        C.val[k].setZero();
+        C.val[k].topLeftCorner<4, 4>() = C.val[k].bottomRightCorner<4, 4>() = s.M.val[k];
+        if (k == C.diag[r]) {
+          C.val[k].topRightCorner<4, 4>().diagonal().setConstant(d.imag());
+          C.val[k].bottomLeftCorner<4, 4>().diagonal().setConstant(-d.imag());
+          C.val[k].diagonal().array() -= d.real();
+        }
+      }
+    Multilevel<8> m8(C, s.E.cell_global(), s.E.slot_global(), s.E.volume(), agg, comm, MultilevelParams{});
+    Multilevel<4> m4(s.M, s.E.cell_global(), s.E.slot_global(), s.E.volume(), agg, comm, MultilevelParams{});
+    m8.update(C), m4.update_shifted(s.M, d);
+    ASSERT_GT(m4.levels(), 2);
+    const std::vector<double> r = random_vector(size_t(C.rows) * 8, 11 + comm.rank());
+    std::vector<double> z8(r.size()), z4(r.size());
+    m8.apply(r.data(), z8.data()), m4.apply_pair(r.data(), z4.data());
+    double diff = 0, size = 0;
+    for (size_t m = 0; m < r.size(); ++m) diff = std::max(diff, std::abs(z8[m] - z4[m])), size = std::max(size, std::abs(z8[m]));
+    diff = comm.max(diff), size = comm.max(size);
+    if (comm.root()) std::printf("d = %g%+gi: the 4x4 shifted cycle against the 8x8 one: %.3e of %.3e (max norm)\n", d.real(), d.imag(), diff, size);
+    EXPECT_LT(diff, 1e-12 * size);
+    EXPECT_THROW(m4.apply(r.data(), z4.data()), std::logic_error);  // its values are the shifted ones
   }
 }
 

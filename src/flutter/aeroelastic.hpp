@@ -92,7 +92,7 @@ class AeroelasticProblem : public HopfProblem {
   Eigen::Vector4d dCl_ds_, dCm_ds_;
   mutable Field buf_;   // apply_Abar_ff's ghosted copy of x
   mutable Field buf2_;  // the pair applies' (8 values a cell)
-  mutable MultilevelPool<8> pool_;  // the multilevel cycles of this problem's bordered systems, kept for the next
+  mutable MultilevelPool<4> pool_;  // the multilevel cycles of this problem's bordered systems, kept for the next
   const double* ghosted_pair(const double* x) const;  // x (bordered layout) in buf2_, its halo exchanged
 };
 

@@ -29,6 +29,13 @@ BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const V
   if (!multilevel && wu == wl) {
     cilu_ = std::make_unique<ComplexFormBILU0>();
     cilu_->factor(A, {opt.preconditioner_shift, wu});
+  } else if (multilevel && wu == wl && opt.multilevel.complex_form) {  // the cycle on Abar_ff and d itself
+    auto build = [&] {
+      const Agglomeration agg(*cells.layout, opt.multilevel.levels);
+      return std::make_shared<Multilevel<4>>(A, *cells.row_global, *cells.slot_global, *cells.volume, agg, comm, opt.multilevel);
+    };
+    ml4_ = cells.pool ? cells.pool->take(A, opt.multilevel, build) : build();  // the same on every rank
+    ml4_->update_shifted(A, {opt.preconditioner_shift, wu});
   } else {
     BlockMatrix<8> C = A.same_pattern<8>();
     for (int r = 0; r < A.rows; ++r)
@@ -43,12 +50,9 @@ BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const V
           B.diagonal().array() -= opt.preconditioner_shift;
         }
       }
-    if (multilevel) {  // its levels smoothed in complex form where wu == wl
-      auto build = [&] {
-        const Agglomeration agg(*cells.layout, opt.multilevel.levels);
-        return std::make_shared<Multilevel<8>>(C, *cells.row_global, *cells.slot_global, *cells.volume, agg, comm, opt.multilevel);
-      };
-      ml_ = cells.pool ? cells.pool->take(C, opt.multilevel, build) : build();  // the same on every rank
+    if (multilevel) {  // its levels smoothed in complex form where they have it (complex_form)
+      const Agglomeration agg(*cells.layout, opt.multilevel.levels);
+      ml_ = std::make_unique<Multilevel<8>>(C, *cells.row_global, *cells.slot_global, *cells.volume, agg, comm, opt.multilevel);
       ml_->update(C);
     } else {
       ilu_.factor(C);
@@ -212,7 +216,8 @@ void BorderedSystem::apply_given_border(const VectorXd& z, const double* zb, con
 }
 
 void BorderedSystem::fluid_solve(const double* r, double* z) const {
-  if (ml_) ml_->apply(r, z);
+  if (ml4_) ml4_->apply_pair(r, z);
+  else if (ml_) ml_->apply(r, z);
   else if (cilu_) cilu_->apply(r, z);
   else ilu_.apply(r, z);
 }

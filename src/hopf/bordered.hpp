@@ -91,7 +91,9 @@ class BorderedSystem {
   int preconditioner_blocks_ = 0;
   BILU0<8> ilu_;                       // the fluid block's BILU(0) where it is not of complex form (omit_upper/lower)
   std::unique_ptr<ComplexFormBILU0> cilu_;  // and where it is (the usual case)
-  std::shared_ptr<Multilevel<8>> ml_;   // the multilevel preconditioner (the problem's pool keeps it for the next system)
+  std::shared_ptr<Multilevel<4>> ml4_;  // the multilevel preconditioner of complex form, on Abar_ff's 4x4 blocks
+                                        // (the problem's pool keeps it for the next system)
+  std::unique_ptr<Multilevel<8>> ml_;   // the real-form cycle where the form does not hold (omit_upper/lower)
   void fluid_solve(const double* r, double* z) const;  // z = M^-1 r on C (BILU(0) or the cycle)
   bool split_;                         // the fluid block alone (Abar_ff, or the problem's A_ff): fused reductions
   Eigen::MatrixXd Ass_;                // A_ss(mu)

@@ -70,7 +70,7 @@ class HopfProblem {
     const std::vector<int>* row_global = nullptr;
     const std::vector<int>* slot_global = nullptr;
     const std::vector<double>* volume = nullptr;
-    MultilevelPool<8>* pool = nullptr;  // the problem's kept cycles for its bordered systems (null: none kept)
+    MultilevelPool<4>* pool = nullptr;  // the problem's kept cycles for its bordered systems (null: none kept)
   };
   virtual Cells cells() const { return {}; }
 

@@ -125,10 +125,11 @@ class ComplexFormBILU0 {
   }
   // The same for the blocks A_ij - d I delta_ij (d = s + i w: the real form [[A - s I, w I], [-w I, A - s I]] on
   // the diagonal), from the 4x4 matrix A without the 8x8 one.
-  void factor(const BlockMatrix<4>& A, Complex d) {
+  // (weight: row r's diagonal takes d weight[r], a multilevel cycle's coarse levels; empty: 1)
+  void factor(const BlockMatrix<4>& A, Complex d, const std::vector<double>& weight = {}) {
     ilu_.factor(A, [&](int r, int k) {
       BILU0<4, Complex>::Block b = A.val[k].cast<Complex>();
-      if (k == A.diag[r]) b.diagonal().array() -= d;
+      if (k == A.diag[r]) b.diagonal().array() -= weight.empty() ? d : d * weight[size_t(r)];
       return b;
     });
     r_.resize(size_t(ilu_.rows()) * 4), z_.resize(r_.size());

@@ -14,8 +14,15 @@
 // W-cycle) is a fixed linear map, so a Krylov method that is not flexible (TFQMR) can use it.
 // Level 0 is the fine matrix itself with its columns renumbered (this rank's cells, then one ghost per
 // off-rank cell it couples to); its BILU(0) is bit for bit the one-level preconditioner.
+// The Hopf systems' cycle from the 4x4 fluid matrix (update_shifted, apply_pair): the 8x8 real form of
+// A - d I (d = s + i omega) has Galerkin sums X_L - d v_L I, X_L those of A and v_L the groups' summed
+// volume weights, so its levels are kept as 4x4 blocks, applied to pairs and smoothed by the complex
+// ILU(0) of X_L - d v_L: the 8x8 cycle's map, from a quarter of the bytes in each level's residual.
+#include <complex>
 #include <map>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -88,13 +95,16 @@ class Multilevel {
       for (int r = 0; r < fine.rows; ++r)
         for (int k = fine.row_ptr[r]; k < fine.row_ptr[r + 1]; ++k) lev->dest[k] = lev->A.find(row[r], size_t(col[k]));
       lev->halo = std::make_unique<IndexHalo>(comm, ghosts);
+      lev->weight.assign(lev->n, L == 0 ? 1.0 : 0.0);  // v_L: the weight a fine diagonal block has in A_L
+      if (L > 0)
+        for (int r = 0; r < fine.rows; ++r) lev->weight[row[r]] += volume_[r];
       if (L + 1 < nlev) {
         lev->parent.resize(lev->n);
         for (int i = 0; i < lev->n; ++i) lev->parent[i] = agg.parent(L, me, i);
       }
       const size_t with_ghosts = size_t(lev->n + lev->halo->ghosts()) * B;
-      lev->z.assign(with_ghosts, 0.0), lev->t.assign(size_t(lev->n) * B, 0.0), lev->r.assign(size_t(lev->n) * B, 0.0);
-      lev->dz.assign(size_t(lev->n) * B, 0.0);
+      lev->one.z.assign(with_ghosts, 0.0), lev->one.t.assign(size_t(lev->n) * B, 0.0), lev->one.r.assign(size_t(lev->n) * B, 0.0);
+      lev->one.dz.assign(size_t(lev->n) * B, 0.0);
       levels_.push_back(std::move(lev));
     }
   }
@@ -116,14 +126,9 @@ class Multilevel {
   void update(const BlockMatrix<B>& fine) {
     for (size_t L = 0; L < levels_.size(); ++L) {
       Level& lev = *levels_[L];
-      lev.A.set_zero();
-      if (L == 0) {
-        for (int k = 0; k < nnz_; ++k) lev.A.val[lev.dest[k]] += fine.val[k];
-      } else {
-        for (int r = 0; r < fine.rows; ++r)
-          for (int k = fine.row_ptr[r]; k < fine.row_ptr[r + 1]; ++k) lev.A.val[lev.dest[k]] += volume_[r] * fine.val[k];
-      }
+      sum_level(lev, L, fine);
       try {
+        shifted_ = false;
         lev.complex_form = false;
         if constexpr (B == 8) {  // Galerkin sums keep the form
           lev.complex_form = p_.complex_form && ComplexFormBILU0::has_complex_form(lev.A);
@@ -138,28 +143,51 @@ class Multilevel {
     }
   }
 
+  // The shifted systems' values (B == 4, the pattern as at construction): every level's X_L (as update)
+  // and the complex ILU(0) of X_L - d v_L; then apply_pair, not apply. Not collective.
+  void update_shifted(const BlockMatrix<B>& fine, std::complex<double> d) {
+    static_assert(B == 4, "the shifted cycle is of 4x4 blocks");
+    for (size_t L = 0; L < levels_.size(); ++L) {
+      Level& lev = *levels_[L];
+      sum_level(lev, L, fine);
+      try {
+        lev.CS.factor(lev.A, d, lev.weight);
+        lev.complex_form = true;
+      } catch (const SingularPivot& e) {
+        if (L == 0) throw;
+        throw SingularPivot(-1 - int(L), "multilevel preconditioner: BILU(0) pivot block singular on level " +
+                                             std::to_string(L) + " (group " + std::to_string(e.row) + " of this rank)");
+      }
+      if (lev.pair.r.empty()) {
+        lev.pair.z.assign(size_t(lev.n + lev.halo->ghosts()) * 2 * B, 0.0);
+        lev.pair.r.assign(size_t(lev.n) * 2 * B, 0.0), lev.pair.t = lev.pair.dz = lev.pair.r;
+      }
+    }
+    shift_ = d, shifted_ = true;
+  }
+
   // z = M^-1 r over this rank's fine rows (B values each). Collective (halo exchanges on every level).
   void apply(const double* r, double* z) const {
+    if (shifted_) throw std::logic_error("Multilevel::apply after update_shifted: apply_pair");
     Level& top = *levels_[0];
-    std::copy(r, r + size_t(top.n) * B, top.r.begin());
-    cycle(0);
-    std::copy(top.z.begin(), top.z.begin() + size_t(top.n) * B, z);
+    std::copy(r, r + size_t(top.n) * B, top.one.r.begin());
+    cycle<false>(0);
+    std::copy(top.one.z.begin(), top.one.z.begin() + size_t(top.n) * B, z);
+  }
+  // The same for the real form of the shifted matrices on pairs (2 B values a row, x1 then x2), after
+  // update_shifted. Collective.
+  void apply_pair(const double* r, double* z) const {
+    if (!shifted_) throw std::logic_error("Multilevel::apply_pair without update_shifted");
+    Level& top = *levels_[0];
+    std::copy(r, r + size_t(top.n) * 2 * B, top.pair.r.begin());
+    cycle<true>(0);
+    std::copy(top.pair.z.begin(), top.pair.z.begin() + size_t(top.n) * 2 * B, z);
   }
 
   // Between levels L and L + 1: coarse = P^T V fine (L = 0) or P^T fine (sums over each group), and
   // fine += P coarse.
-  void restrict_residual(int L, const double* fine, double* coarse) const {
-    const Level& f = *levels_[L];
-    std::fill(coarse, coarse + size_t(levels_[L + 1]->n) * B, 0.0);
-    for (int i = 0; i < f.n; ++i)
-      Eigen::Map<Vec>(coarse + size_t(f.parent[i]) * B) +=
-          (L == 0 ? volume_[i] : 1.0) * Eigen::Map<const Vec>(fine + size_t(i) * B);
-  }
-  void prolong_add(int L, const double* coarse, double* fine) const {
-    const Level& f = *levels_[L];
-    for (int i = 0; i < f.n; ++i)
-      Eigen::Map<Vec>(fine + size_t(i) * B) += Eigen::Map<const Vec>(coarse + size_t(f.parent[i]) * B);
-  }
+  void restrict_residual(int L, const double* fine, double* coarse) const { restrict_width<B>(L, fine, coarse); }
+  void prolong_add(int L, const double* coarse, double* fine) const { prolong_width<B>(L, coarse, fine); }
   // y = A_L x over level L's rows; x holds room for the ghosts (filled here). Collective.
   void multiply_level(int L, double* x_with_ghosts, double* y) const {
     const Level& lev = *levels_[L];
@@ -169,57 +197,112 @@ class Multilevel {
   int ghosts(int L) const { return levels_[L]->halo->ghosts(); }
 
  private:
+  struct Vectors {
+    std::vector<double> r, z, t, dz;  // right-hand side, iterate (with ghosts), scratch
+  };
   struct Level {
     int n = 0;
     BlockMatrix<B> A;                    // columns: this rank's groups 0..n-1, then the ghosts
     BILU0<B> S;
-    ComplexFormBILU0 CS;                 // in S's place where the 8x8 blocks are of complex form
+    ComplexFormBILU0 CS;                 // in S's place where the 8x8 blocks are of complex form (or shifted)
     bool complex_form = false;
     std::unique_ptr<IndexHalo> halo;
     std::vector<int> dest;               // fine block k -> its block in A
     std::vector<int> parent;             // group -> its group one level coarser
-    mutable std::vector<double> r, z, t, dz;  // right-hand side, iterate (with ghosts), scratch
+    std::vector<double> weight;          // v_L: 1 on level 0, the groups' summed volumes above
+    mutable Vectors one, pair;           // B values a row (apply), 2 B (apply_pair)
   };
 
-  // z += S (r - A z), or z = S r from z = 0
-  void smooth(Level& lev, bool from_zero) const {
-    const size_t n = size_t(lev.n) * B;
-    auto S = [&](const double* r, double* z) { lev.complex_form ? lev.CS.apply(r, z) : lev.S.apply(r, z); };
-    if (from_zero) {
-      S(lev.r.data(), lev.z.data());
-      return;
+  // A_L's values: level 0 the fine blocks, level L > 0 their volume-weighted sums over the groups
+  void sum_level(Level& lev, size_t L, const BlockMatrix<B>& fine) const {
+    lev.A.set_zero();
+    if (L == 0) {
+      for (int k = 0; k < nnz_; ++k) lev.A.val[lev.dest[k]] += fine.val[k];
+    } else {
+      for (int r = 0; r < fine.rows; ++r)
+        for (int k = fine.row_ptr[r]; k < fine.row_ptr[r + 1]; ++k) lev.A.val[lev.dest[k]] += volume_[r] * fine.val[k];
     }
-    residual(lev);
-    S(lev.t.data(), lev.dz.data());
-    for (size_t m = 0; m < n; ++m) lev.z[m] += lev.dz[m];
-  }
-  // t = r - A z
-  void residual(Level& lev) const {
-    lev.halo->exchange(lev.z.data(), lev.n, B);
-    multiply(lev.A, lev.z.data(), lev.t.data());
-    const size_t n = size_t(lev.n) * B;
-    for (size_t m = 0; m < n; ++m) lev.t[m] = lev.r[m] - lev.t[m];
   }
 
-  // Solves approximately A_L z = r on level L (r in lev.r, result in lev.z).
+  template <int W>
+  void restrict_width(int L, const double* fine, double* coarse) const {
+    using V = Eigen::Matrix<double, W, 1>;
+    const Level& f = *levels_[L];
+    std::fill(coarse, coarse + size_t(levels_[L + 1]->n) * W, 0.0);
+    for (int i = 0; i < f.n; ++i)
+      Eigen::Map<V>(coarse + size_t(f.parent[i]) * W) += (L == 0 ? volume_[i] : 1.0) * Eigen::Map<const V>(fine + size_t(i) * W);
+  }
+  template <int W>
+  void prolong_width(int L, const double* coarse, double* fine) const {
+    using V = Eigen::Matrix<double, W, 1>;
+    const Level& f = *levels_[L];
+    for (int i = 0; i < f.n; ++i) Eigen::Map<V>(fine + size_t(i) * W) += Eigen::Map<const V>(coarse + size_t(f.parent[i]) * W);
+  }
+
+  // z += S (r - A z), or z = S r from z = 0
+  template <bool Pair>
+  void smooth(Level& lev, bool from_zero) const {
+    Vectors& v = Pair ? lev.pair : lev.one;
+    const size_t n = size_t(lev.n) * (Pair ? 2 * B : B);
+    auto S = [&](const double* r, double* z) { lev.complex_form ? lev.CS.apply(r, z) : lev.S.apply(r, z); };
+    if (from_zero) {
+      S(v.r.data(), v.z.data());
+      return;
+    }
+    residual<Pair>(lev);
+    S(v.t.data(), v.dz.data());
+    for (size_t m = 0; m < n; ++m) v.z[m] += v.dz[m];
+  }
+  // t = r - A z (Pair: the real form of X_L - d v_L on pairs, [[X - s v, w v], [-w v, X - s v]])
+  template <bool Pair>
+  void residual(Level& lev) const {
+    Vectors& v = Pair ? lev.pair : lev.one;
+    if constexpr (Pair) {
+      lev.halo->exchange(v.z.data(), lev.n, 2 * B);
+      multiply_pair(lev.A, v.z.data(), v.t.data());
+      const double s = shift_.real(), w = shift_.imag();
+      for (int i = 0; i < lev.n; ++i) {
+        const double g = lev.weight[i];
+        double* t = v.t.data() + size_t(i) * 2 * B;
+        const double *z = v.z.data() + size_t(i) * 2 * B, *r = v.r.data() + size_t(i) * 2 * B;
+        for (int c = 0; c < B; ++c) {
+          const double y1 = t[c] + g * (w * z[B + c] - s * z[c]), y2 = t[B + c] - g * (w * z[c] + s * z[B + c]);
+          t[c] = r[c] - y1, t[B + c] = r[B + c] - y2;
+        }
+      }
+    } else {
+      lev.halo->exchange(v.z.data(), lev.n, B);
+      multiply(lev.A, v.z.data(), v.t.data());
+      const size_t n = size_t(lev.n) * B;
+      for (size_t m = 0; m < n; ++m) v.t[m] = v.r[m] - v.t[m];
+    }
+  }
+
+  // Solves approximately A_L z = r on level L (r in the level's r, result in its z).
+  template <bool Pair>
   void cycle(int L) const {
+    constexpr int W = Pair ? 2 * B : B;
     Level& lev = *levels_[L];
+    Vectors& v = Pair ? lev.pair : lev.one;
     const bool coarsest = L + 1 == int(levels_.size());
     const int first = coarsest ? p_.coarse_sweeps : p_.pre_smooth;
-    smooth(lev, true);
-    for (int s = 1; s < first; ++s) smooth(lev, false);
+    smooth<Pair>(lev, true);
+    for (int s = 1; s < first; ++s) smooth<Pair>(lev, false);
     if (coarsest) return;
     Level& c = *levels_[L + 1];
+    Vectors& cv = Pair ? c.pair : c.one;
     for (int k = 0; k < p_.cycles; ++k) {
-      residual(lev);
-      restrict_residual(L, lev.t.data(), c.r.data());
-      cycle(L + 1);
-      prolong_add(L, c.z.data(), lev.z.data());
+      residual<Pair>(lev);
+      restrict_width<W>(L, v.t.data(), cv.r.data());
+      cycle<Pair>(L + 1);
+      prolong_width<W>(L, cv.z.data(), v.z.data());
     }
-    for (int s = 0; s < p_.post_smooth; ++s) smooth(lev, false);
+    for (int s = 0; s < p_.post_smooth; ++s) smooth<Pair>(lev, false);
   }
 
   MultilevelParams p_;
+  bool shifted_ = false;           // the values of update_shifted (apply_pair), not of update (apply)
+  std::complex<double> shift_;     // their d
   int nnz_;
   std::vector<double> volume_;
   std::vector<int> row_ptr_;       // the fine pattern (fits)
