@@ -155,12 +155,13 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
       res.converged = true;
       res.reason = "converged";
       if (p.start_only) break;  // a start for a finer grid: no polish
-      // then on to round-off while a step still halves |R_A| (results independent of the rank count)
-      // (a step that moved Ubar and omega by under kPolishedChange leaves the next one below round-off:
-      // each step cuts the error by the linear tolerance at least, 1e-3)
+      // then on to round-off while a step still halves |R_A| (results independent of the rank count),
+      // until the next step's change of Ubar and omega, estimated as the last change times the last fall
+      // of |R_A| (Newton's contraction), is under kPolishedChange
       const size_t n = res.history.size();
       if (n < 2 || !(res.history[n - 1].residual < 0.5 * res.history[n - 2].residual) || ++polished > 3) break;
-      if (relative_change(res.history[n - 1], res.history[n - 2]) < kPolishedChange) break;
+      const double fall = res.history[n - 1].residual / res.history[n - 2].residual;
+      if (relative_change(res.history[n - 1], res.history[n - 2]) * fall < kPolishedChange) break;
     }
     // the general system: dw0 = a + dmu b, A a = -R, A b = -R_mu (the two halves of one real-form solve)
     // (on a plane, line->plane(): c = dw0/dtau, A c = -(tmu R_mu + tnu R_nu), one more solve)

@@ -49,8 +49,8 @@ double hopf_residual(HopfProblem& pb, const HopfState& s, VectorXd* r1 = nullptr
 // A Newton run whose |R_A| has not fallen below its smallest value so far for this many steps stops
 // (wandering: the start is outside the basin), so that a failing run costs a fraction of max_iterations.
 constexpr int kNewtonNoProgressSteps = 10;
-// The loosest linear tolerance of a Newton step (forcing_term in hopf_solver.cpp), and the change of
-// Ubar and omega below which the polish to round-off stops.
+// The loosest linear tolerance of a Newton step (forcing_term in hopf_solver.cpp), and the next step's
+// estimated change of Ubar and omega (relative) below which the polish to round-off stops.
 constexpr double kMaxForcing = 0.1;
 constexpr double kPolishedChange = 1e-13;
 

@@ -92,6 +92,13 @@ class BILU0 {
     throw std::runtime_error("BILU0: no block there");
   }
   int rows() const { return n_; }
+  // The factors' structure and blocks (row by row, local columns sorted; D^-1 at diag(i)).
+  const std::vector<int>& row_ptr() const { return row_ptr_; }
+  const std::vector<int>& col() const { return col_; }
+  const std::vector<int>& diag() const { return diag_; }
+  const Block& value(int p) const { return val_[size_t(p)]; }
+  // Frees the blocks (a caller that has copied them in another layout).
+  void release_values() { val_ = {}; }
 
  private:
   int n_ = 0;
@@ -117,37 +124,67 @@ class ComplexFormBILU0 {
     return true;
   }
   void factor(const BlockMatrix<8>& A) {
+    re_ = {}, im_ = {};  // the last factors freed first
     ilu_.factor(A, [&](int, int k) {
       const BlockMatrix<8>::Block& b = A.val[k];
       return BILU0<4, Complex>::Block(b.topLeftCorner<4, 4>().cast<Complex>() - Complex(0, 1) * b.topRightCorner<4, 4>().cast<Complex>());
     });
-    r_.resize(size_t(ilu_.rows()) * 4), z_.resize(r_.size());
+    split();
   }
   // The same for the blocks A_ij - d I delta_ij (d = s + i w: the real form [[A - s I, w I], [-w I, A - s I]] on
   // the diagonal), from the 4x4 matrix A without the 8x8 one.
   // (weight: row r's diagonal takes d weight[r], a multilevel cycle's coarse levels; empty: 1)
   void factor(const BlockMatrix<4>& A, Complex d, const std::vector<double>& weight = {}) {
+    re_ = {}, im_ = {};  // the last factors freed first
     ilu_.factor(A, [&](int r, int k) {
       BILU0<4, Complex>::Block b = A.val[k].cast<Complex>();
       if (k == A.diag[r]) b.diagonal().array() -= weight.empty() ? d : d * weight[size_t(r)];
       return b;
     });
-    r_.resize(size_t(ilu_.rows()) * 4), z_.resize(r_.size());
+    split();
   }
-  // z = (LU)^-1 r, on local cells (8 values each)
+  // z = (LU)^-1 r, on local cells (8 values each: the real half u, then the imaginary half v). The
+  // complex block products in real arithmetic on the blocks' real and imaginary parts, which the
+  // pairs' layout needs no conversion for: (Re + i Im)(u + i v) = (Re u - Im v) + i (Re v + Im u).
   void apply(const double* r, double* z) const {
-    const size_t n = size_t(ilu_.rows());
-    for (size_t i = 0; i < n; ++i)
-      for (int c = 0; c < 4; ++c) r_[4 * i + c] = Complex(r[8 * i + c], r[8 * i + 4 + c]);
-    ilu_.apply(r_.data(), z_.data());
-    for (size_t i = 0; i < n; ++i)
-      for (int c = 0; c < 4; ++c) z[8 * i + c] = z_[4 * i + c].real(), z[8 * i + 4 + c] = z_[4 * i + c].imag();
+    using Vec4 = Eigen::Vector4d;
+    const int n = ilu_.rows();
+    const std::vector<int>&row_ptr = ilu_.row_ptr(), &col = ilu_.col(), &diag = ilu_.diag();
+    for (int i = 0; i < n; ++i) {  // L y = r
+      Vec4 au = Eigen::Map<const Vec4>(r + size_t(i) * 8), av = Eigen::Map<const Vec4>(r + size_t(i) * 8 + 4);
+      for (int p = row_ptr[i]; p < diag[i]; ++p) {
+        const Eigen::Map<const Vec4> u(z + size_t(col[p]) * 8), v(z + size_t(col[p]) * 8 + 4);
+        au.noalias() -= re_[p].lazyProduct(u) - im_[p].lazyProduct(v);
+        av.noalias() -= re_[p].lazyProduct(v) + im_[p].lazyProduct(u);
+      }
+      Eigen::Map<Vec4>(z + size_t(i) * 8) = au, Eigen::Map<Vec4>(z + size_t(i) * 8 + 4) = av;
+    }
+    for (int i = n - 1; i >= 0; --i) {  // U z = y
+      Vec4 au = Eigen::Map<const Vec4>(z + size_t(i) * 8), av = Eigen::Map<const Vec4>(z + size_t(i) * 8 + 4);
+      for (int p = diag[i] + 1; p < row_ptr[i + 1]; ++p) {
+        const Eigen::Map<const Vec4> u(z + size_t(col[p]) * 8), v(z + size_t(col[p]) * 8 + 4);
+        au.noalias() -= re_[p].lazyProduct(u) - im_[p].lazyProduct(v);
+        av.noalias() -= re_[p].lazyProduct(v) + im_[p].lazyProduct(u);
+      }
+      const int d = diag[i];
+      Eigen::Map<Vec4>(z + size_t(i) * 8) = re_[d].lazyProduct(au) - im_[d].lazyProduct(av);
+      Eigen::Map<Vec4>(z + size_t(i) * 8 + 4) = re_[d].lazyProduct(av) + im_[d].lazyProduct(au);
+    }
   }
   int rows() const { return ilu_.rows(); }
 
  private:
-  BILU0<4, Complex> ilu_;
-  mutable std::vector<Complex> r_, z_;  // the complex right-hand side and solution
+  // The factor blocks split into real and imaginary parts (column-major: a product is four columns'
+  // multiply-adds) and the complex ones freed. (Rewriting each complex block in its own place as the two
+  // parts, which saves the moment both are held, ran 1.4x slower: measured, not understood.)
+  void split() {
+    const size_t nb = ilu_.col().size();
+    re_.resize(nb), im_.resize(nb);
+    for (size_t p = 0; p < nb; ++p) re_[p] = ilu_.value(int(p)).real(), im_[p] = ilu_.value(int(p)).imag();
+    ilu_.release_values();
+  }
+  BILU0<4, Complex> ilu_;  // the factorisation (its structure; the blocks are in re_, im_)
+  std::vector<Eigen::Matrix4d, Eigen::aligned_allocator<Eigen::Matrix4d>> re_, im_;
 };
 
 }  // namespace hopf
