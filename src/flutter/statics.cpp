@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "blocks/error.hpp"
 #include "src/discretisation/loads.hpp"
@@ -228,12 +229,17 @@ StaticResult solve_static(CoupledModel& m, double ubar, bool progress, bool stif
                 direct.margin, direct.ws[kAlpha] * 180 / M_PI, 0.5 * ubar);
   const Field w_direct = *m.w0;
   restore();
+  std::string why;
   try {
     StaticResult cont = by_continuation();
     if (cont.margin > 0) return cont;
-  } catch (const Error&) {
+    why = "it is statically unstable too (margin " + std::to_string(cont.margin) + ")";
+  } catch (const Error& e) {
+    why = std::string("it failed: ") + e.what();
   }
   // both unstable (past divergence) or continuation failing: the direct solve's equilibrium
+  if (say) std::printf("static equilibrium: continuation from %.6g kept nothing (%s); the statically unstable one at alpha %.4f deg\n",
+                       0.5 * ubar, why.c_str(), direct.ws[kAlpha] * 180 / M_PI);
   *m.w0 = w_direct;
   m.ws0 = direct.ws;
   StaticResult again = solve_static_once(m, ubar, false, stiffness);  // converged at once: rebuilds m.problem there
