@@ -50,6 +50,9 @@ CoupledModel build_model(const ModelParams& p, std::shared_ptr<const Layout> lay
   SteadyParams sp = p.solver;
   sp.residual_drop = std::max(sp.residual_drop, 12.0);
   sp.polish = true;
+  // a start for a finer grid's point (hopf.start_only): to the double floor, without the binary128 step
+  // that makes the state independent of the rank count (the finer grid's point is, whatever its start)
+  if (p.hopf.start_only) sp.extended_polish_steps = 0;
   if (progress && comm.root())
     std::printf("steady state: M = %g, %d cells, %d ranks\n", p.flow.mach, m.layout->cells(), comm.size());
   auto monitor = [&](const SteadyStep& st, double r0) {
