@@ -61,7 +61,7 @@ class BorderedSystem {
 
   void apply(const VectorXd& z, VectorXd& y) const;        // the bordered operator
   // The preconditioner's size on this rank: 8x8 blocks of the fluid matrix C (those of its BILU(0)
-  // factors: ILU(0) keeps C's pattern, no fill; stored as complex 4x4 blocks where C has the complex form)
+  // factors: ILU(0) keeps C's pattern, no fill; stored as complex 4x4 blocks, as their real and imaginary parts, where C has the complex form)
   // and the dense Schur complement's order (rank 0).
   int preconditioner_blocks() const { return preconditioner_blocks_; }
   void precondition(const VectorXd& r, VectorXd& z) const;  // BILU(0) + Schur complement
@@ -93,7 +93,7 @@ class BorderedSystem {
   std::unique_ptr<ComplexFormBILU0> cilu_;  // and where it is (the usual case)
   std::shared_ptr<Multilevel<4>> ml4_;  // the multilevel preconditioner of complex form, on Abar_ff's 4x4 blocks
                                         // (the problem's pool keeps it for the next system)
-  std::unique_ptr<Multilevel<8>> ml_;   // the real-form cycle where the form does not hold (omit_upper/lower)
+  std::unique_ptr<Multilevel<8>> ml_;   // the real-form 8x8 cycle otherwise (omit_upper/lower, multilevel.complex_form false)
   void fluid_solve(const double* r, double* z) const;  // z = M^-1 r on C (BILU(0) or the cycle)
   bool split_;                         // the fluid block alone (Abar_ff, or the problem's A_ff): fused reductions
   Eigen::MatrixXd Ass_;                // A_ss(mu)

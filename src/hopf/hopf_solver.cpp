@@ -104,6 +104,11 @@ bool start_settled(const std::vector<HopfStep>& h, const HopfState& s) {
   return std::abs(x.mu - y.mu) * std::min(1.0, x.residual / y.residual) <= kStartSettled * std::abs(s.mu);
 }
 
+// The parameters' part of the convergence test: a start's, or the full one (on a line, nu's too).
+bool settled(const std::vector<HopfStep>& h, const HopfState& s, const HopfParams& p, bool on_line) {
+  return p.start_only ? start_settled(h, s) : parameters_settled(h, s, on_line);
+}
+
 // The linear tolerance of a Newton step (inexact Newton, Eisenstat and Walker's choice 2, SIAM J. Sci.
 // Comput. 17, 1996): no tighter than the fall of |R_A| can use, eta = 0.9 (|R_A| / |R_A| one step
 // before)^2 within [tightest, kMaxForcing] (tightest alone where that is looser); kMaxForcing at the first
@@ -151,7 +156,7 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
       break;
     }
     // converged: R_A down by the orders asked for, and the last Ubar update below 1e-10 relative
-    if (rn <= target && (p.start_only ? start_settled(res.history, s) : parameters_settled(res.history, s, line != nullptr))) {
+    if (rn <= target && settled(res.history, s, p, line != nullptr)) {
       res.converged = true;
       res.reason = "converged";
       if (p.start_only) break;  // a start for a finer grid: no polish
@@ -293,8 +298,7 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
     }
   }
   if (res.reason.empty()) {
-    res.converged = rn <= target && res.history.size() > 1 &&
-                    (p.start_only ? start_settled(res.history, s) : parameters_settled(res.history, s, line != nullptr));
+    res.converged = rn <= target && res.history.size() > 1 && settled(res.history, s, p, line != nullptr);
     res.reason = res.converged ? "converged" : "max_iterations reached";
   }
   res.residual_final = rn;

@@ -152,20 +152,12 @@ class ComplexFormBILU0 {
     const std::vector<int>&row_ptr = ilu_.row_ptr(), &col = ilu_.col(), &diag = ilu_.diag();
     for (int i = 0; i < n; ++i) {  // L y = r
       Vec4 au = Eigen::Map<const Vec4>(r + size_t(i) * 8), av = Eigen::Map<const Vec4>(r + size_t(i) * 8 + 4);
-      for (int p = row_ptr[i]; p < diag[i]; ++p) {
-        const Eigen::Map<const Vec4> u(z + size_t(col[p]) * 8), v(z + size_t(col[p]) * 8 + 4);
-        au.noalias() -= re_[p].lazyProduct(u) - im_[p].lazyProduct(v);
-        av.noalias() -= re_[p].lazyProduct(v) + im_[p].lazyProduct(u);
-      }
+      for (int p = row_ptr[i]; p < diag[i]; ++p) subtract_product(p, z + size_t(col[p]) * 8, au, av);
       Eigen::Map<Vec4>(z + size_t(i) * 8) = au, Eigen::Map<Vec4>(z + size_t(i) * 8 + 4) = av;
     }
     for (int i = n - 1; i >= 0; --i) {  // U z = y
       Vec4 au = Eigen::Map<const Vec4>(z + size_t(i) * 8), av = Eigen::Map<const Vec4>(z + size_t(i) * 8 + 4);
-      for (int p = diag[i] + 1; p < row_ptr[i + 1]; ++p) {
-        const Eigen::Map<const Vec4> u(z + size_t(col[p]) * 8), v(z + size_t(col[p]) * 8 + 4);
-        au.noalias() -= re_[p].lazyProduct(u) - im_[p].lazyProduct(v);
-        av.noalias() -= re_[p].lazyProduct(v) + im_[p].lazyProduct(u);
-      }
+      for (int p = diag[i] + 1; p < row_ptr[i + 1]; ++p) subtract_product(p, z + size_t(col[p]) * 8, au, av);
       const int d = diag[i];
       Eigen::Map<Vec4>(z + size_t(i) * 8) = re_[d].lazyProduct(au) - im_[d].lazyProduct(av);
       Eigen::Map<Vec4>(z + size_t(i) * 8 + 4) = re_[d].lazyProduct(av) + im_[d].lazyProduct(au);
@@ -174,6 +166,12 @@ class ComplexFormBILU0 {
   int rows() const { return ilu_.rows(); }
 
  private:
+  // (au, av) -= block p times the pair x (its real half, then its imaginary half)
+  void subtract_product(int p, const double* x, Eigen::Vector4d& au, Eigen::Vector4d& av) const {
+    const Eigen::Map<const Eigen::Vector4d> u(x), v(x + 4);
+    au.noalias() -= re_[p].lazyProduct(u) - im_[p].lazyProduct(v);
+    av.noalias() -= re_[p].lazyProduct(v) + im_[p].lazyProduct(u);
+  }
   // The factor blocks split into real and imaginary parts (column-major: a product is four columns'
   // multiply-adds) and the complex ones freed. (Rewriting each complex block in its own place as the two
   // parts, which saves the moment both are held, ran 1.4x slower: measured, not understood.)

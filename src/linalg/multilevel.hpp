@@ -127,19 +127,15 @@ class Multilevel {
     for (size_t L = 0; L < levels_.size(); ++L) {
       Level& lev = *levels_[L];
       sum_level(lev, L, fine);
-      try {
-        shifted_ = false;
+      shifted_ = false;
+      factor_level(L, [&] {
         lev.complex_form = false;
         if constexpr (B == 8) {  // Galerkin sums keep the form
           lev.complex_form = p_.complex_form && ComplexFormBILU0::has_complex_form(lev.A);
           if (lev.complex_form) lev.CS.factor(lev.A);
         }
         if (!lev.complex_form) lev.S.factor(lev.A);
-      } catch (const SingularPivot& e) {
-        if (L == 0) throw;
-        throw SingularPivot(-1 - int(L), "multilevel preconditioner: BILU(0) pivot block singular on level " +
-                                             std::to_string(L) + " (group " + std::to_string(e.row) + " of this rank)");
-      }
+      });
     }
   }
 
@@ -150,14 +146,10 @@ class Multilevel {
     for (size_t L = 0; L < levels_.size(); ++L) {
       Level& lev = *levels_[L];
       sum_level(lev, L, fine);
-      try {
+      factor_level(L, [&] {
         lev.CS.factor(lev.A, d, lev.weight);
         lev.complex_form = true;
-      } catch (const SingularPivot& e) {
-        if (L == 0) throw;
-        throw SingularPivot(-1 - int(L), "multilevel preconditioner: BILU(0) pivot block singular on level " +
-                                             std::to_string(L) + " (group " + std::to_string(e.row) + " of this rank)");
-      }
+      });
       if (lev.pair.r.empty()) {
         lev.pair.z.assign(size_t(lev.n + lev.halo->ghosts()) * 2 * B, 0.0);
         lev.pair.r.assign(size_t(lev.n) * 2 * B, 0.0), lev.pair.t = lev.pair.dz = lev.pair.r;
@@ -212,6 +204,18 @@ class Multilevel {
     std::vector<double> weight;          // v_L: 1 on level 0, the groups' summed volumes above
     mutable Vectors one, pair;           // B values a row (apply), 2 B (apply_pair)
   };
+
+  // factor() on level L; a singular pivot there rethrown naming the level (level 0's as it came)
+  template <class F>
+  static void factor_level(size_t L, F&& factor) {
+    try {
+      factor();
+    } catch (const SingularPivot& e) {
+      if (L == 0) throw;
+      throw SingularPivot(-1 - int(L), "multilevel preconditioner: BILU(0) pivot block singular on level " +
+                                           std::to_string(L) + " (group " + std::to_string(e.row) + " of this rank)");
+    }
+  }
 
   // A_L's values: level 0 the fine blocks, level L > 0 their volume-weighted sums over the groups
   void sum_level(Level& lev, size_t L, const BlockMatrix<B>& fine) const {
