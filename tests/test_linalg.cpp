@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <vector>
 
 #include "src/linalg/bilu0.hpp"
 #include "src/linalg/krylov.hpp"
@@ -184,4 +185,31 @@ TEST(Krylov, AllMethodsSolveANonsymmetricBlockSystem) {
     EXPECT_TRUE(r2.converged) << method << " unpreconditioned: " << r2.reason;
     EXPECT_LT(r.iterations, r2.iterations) << method << ": BILU(0) should cut the iterations";
   }
+}
+
+TEST(Krylov, GmresKeepsAsManyVectorsAsItsRestartSays) {
+  // GMRES(m): a basis kept longer never needs more iterations, and on a system of spread spectrum
+  // (eigenvalues 1 .. 1000) a short one needs many more (the restart is honoured); the same solution.
+  const Comm self(MPI_COMM_SELF);
+  const int n = 1200;
+  const VectorXd d = VectorXd::LinSpaced(n, 1.0, 1000.0);
+  auto op = [&](const VectorXd& x, VectorXd& y) { y = d.cwiseProduct(x); };
+  auto none = [](const VectorXd& r, VectorXd& z) { z = r; };
+  VectorXd xref = VectorXd::LinSpaced(n, -1, 2), b(n);
+  op(xref, b);
+  std::vector<int> its;
+  for (int m : {5, 30, 400}) {
+    KrylovParams p;
+    p.method = KrylovMethod::gmres;
+    p.rtol = 1e-10;
+    p.max_iterations = 20000;
+    p.restart = m;
+    VectorXd x = VectorXd::Zero(n);
+    const KrylovResult r = krylov_solve(op, none, b, x, p, self);
+    EXPECT_TRUE(r.converged) << "GMRES(" << m << "): " << r.reason;
+    EXPECT_LT((x - xref).norm() / xref.norm(), 1e-6) << "GMRES(" << m << ")";  // condition 1000 x rtol
+    its.push_back(r.iterations);
+  }
+  EXPECT_GT(its[0], 2 * its[2]) << its[0] << " " << its[1] << " " << its[2];
+  EXPECT_LE(its[2], its[1]);
 }

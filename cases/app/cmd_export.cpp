@@ -69,6 +69,7 @@ int run_export(const Options& o, const Comm& comm) {
   for (double tol : {1e-2, 1e-4, 1e-6}) {
     KrylovParams kp;
     kp.method = c.hopf.krylov;
+    kp.restart = c.hopf.gmres_restart;
     kp.rtol = tol;
     kp.max_iterations = 5000;
     VectorXd z;

@@ -34,6 +34,7 @@ VectorXd solve_fluid(HopfProblem& pb, const VectorXd& b, const HopfParams& hp) {
   };
   KrylovParams kp;
   kp.method = hp.krylov;
+  kp.restart = hp.gmres_restart;
   kp.rtol = 1e-10;
   kp.max_iterations = hp.max_linear_iterations;
   VectorXd x = VectorXd::Zero(nf);
@@ -134,6 +135,7 @@ StaticResult solve_static_once(CoupledModel& m, double ubar, bool progress, bool
     if (comm.root()) b.tail(4) = -Rs;
     KrylovParams kp;
     kp.method = p.hopf.krylov;
+    kp.restart = p.hopf.gmres_restart;
     kp.rtol = 1e-10;
     kp.max_iterations = p.hopf.max_linear_iterations;
     VectorXd z, d, d2;

@@ -45,6 +45,7 @@ struct HopfParams {
   bool forcing = true;            // inexact Newton: looser linear solves while |R_A| is large (forcing_term)
   int max_linear_iterations = 400;
   KrylovMethod krylov = KrylovMethod::tfqmr;
+  int gmres_restart = 100;        // GMRES(m) of the bordered solves (krylov = gmres): 40 stalls xfine's inverse power
   Preconditioner preconditioner = Preconditioner::automatic;  // of the fluid part of the bordered solves
   int multilevel_levels = 5;
   int power_iterations = 3;       // inverse power steps (eq. 29-30) at most: a start for Newton (bench_solvers)
@@ -81,6 +82,8 @@ void visit_keys(HopfParams& p, V& v) {  // [hopf]
             kNoFingerprint);
   v.integer("max_linear_iterations", p.max_linear_iterations, "Krylov iterations per solve at most", at_least(1));
   v.choice("krylov", p.krylov, "Krylov method of the bordered solves", kKrylovNames);
+  v.integer("gmres_restart", p.gmres_restart, "krylov = gmres: Krylov vectors kept before GMRES restarts (m of GMRES(m))",
+            at_least(1), kNoFingerprint);
   v.choice("preconditioner", p.preconditioner,
            "of the bordered solves' fluid part (the border by its Schur complement either way): bilu0, multilevel, auto (multilevel from 32768 cells: xfine and finer)",
            kPreconditionerNames, kNoFingerprint);

@@ -138,6 +138,7 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
   opt.omit_lower = p.omit_lower;
   KrylovParams kp;
   kp.method = p.krylov;
+  kp.restart = p.gmres_restart;
   kp.rtol = p.linear_tolerance;
   kp.max_iterations = p.max_linear_iterations;
   // On a line (a trace's corrector, whose predictor may already be close) |R| is measured against the
@@ -387,6 +388,7 @@ PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, con
   else if (pb.comm().root()) x1[pb.fluid_size() + pb.normalisation_index()] = 1.0;  // a pure pitch start
   KrylovParams kp;
   kp.method = p.krylov;
+  kp.restart = p.gmres_restart;
   kp.rtol = p.power_tolerance;
   kp.max_iterations = p.max_linear_iterations;
   cplx lambda;

@@ -167,7 +167,7 @@ KrylovResult gmres(const Op& A, const Prec& M, const OpPrec& AM, const VectorXd&
   const double bnorm = norm(comm, b);
   if (zero_rhs(bnorm, x, res)) return res;
   VectorXd t(n), z(n);
-  std::vector<VectorXd> V(m + 1, VectorXd(n));
+  std::vector<VectorXd> V(1, VectorXd(n));  // the basis grows as used (m + 1 vectors at most)
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(m + 1, m);
   Eigen::VectorXd cs(m), sn(m), g(m + 1);
   res.reason = "max_iterations";
@@ -184,6 +184,7 @@ KrylovResult gmres(const Op& A, const Prec& M, const OpPrec& AM, const VectorXd&
     g(0) = beta;
     int k = 0;
     for (; k < m && res.iterations < p.max_iterations; ++k) {
+      if (int(V.size()) < k + 2) V.emplace_back(n);
       AM(V[k], z, V[k + 1]);
       ++res.iterations;
       for (int i = 0; i <= k; ++i) {  // modified Gram-Schmidt

@@ -13,6 +13,7 @@ ImplicitSystem::ImplicitSystem(const Euler& E, const SteadyParams& p)
   mlp_.levels = p.multilevel_levels;
   if (newton_krylov_) A_ = E.pattern_exact();
   kp_.method = p.krylov;
+  kp_.restart = p.gmres_restart;
   kp_.rtol = p.linear_tolerance;
   kp_.max_iterations = p.max_linear_iterations;
 }

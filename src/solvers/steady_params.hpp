@@ -12,6 +12,7 @@ struct SteadyParams {
   double residual_drop = 10.0;    // orders of magnitude to converge the residual by
   int max_steps = 300;            // nonlinear steps at most
   KrylovMethod krylov = KrylovMethod::tfqmr;
+  int gmres_restart = 30;         // GMRES(m) (krylov = gmres)
   double linear_tolerance = 0.1;  // relative residual of each linear solve
   int max_linear_iterations = 200;
   double muscl_kappa = 1.0 / 3.0; // 1/3 (third-order upwind-biased, the default: README) or 0 (Fromm)
@@ -34,6 +35,8 @@ void visit_keys(SteadyParams& p, V& v) {  // [solver]
          half_open(0, 16));
   v.integer("max_steps", p.max_steps, "nonlinear steps at most", at_least(1));
   v.choice("krylov", p.krylov, "Krylov method of the linear solves", kKrylovNames);
+  v.integer("gmres_restart", p.gmres_restart, "krylov = gmres: Krylov vectors kept before GMRES restarts (m of GMRES(m))",
+            at_least(1), kNoFingerprint);
   v.real("linear_tolerance", p.linear_tolerance, "relative residual of each linear solve", open(0, 1));
   v.integer("max_linear_iterations", p.max_linear_iterations, "Krylov iterations per solve at most", at_least(1));
   v.real("muscl_kappa", p.muscl_kappa, "MUSCL kappa: 1/3 third-order upwind-biased, 0 Fromm", closed(-1, 1));
