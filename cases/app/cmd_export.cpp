@@ -67,10 +67,7 @@ int run_export(const Options& o, const Comm& comm) {
   sys.apply(ones, b);
   nlohmann::json krylov = nlohmann::json::array();
   for (double tol : {1e-2, 1e-4, 1e-6}) {
-    KrylovParams kp;
-    kp.method = c.hopf.krylov;
-    kp.restart = c.hopf.gmres_restart;
-    kp.rtol = tol;
+    KrylovParams kp = krylov_params(c.hopf, tol);
     kp.max_iterations = 5000;
     VectorXd z;
     const auto tk = std::chrono::steady_clock::now();

@@ -32,11 +32,7 @@ VectorXd solve_fluid(HopfProblem& pb, const VectorXd& b, const HopfParams& hp) {
     z.resize(nf);
     ilu.apply(r.data(), z.data());
   };
-  KrylovParams kp;
-  kp.method = hp.krylov;
-  kp.restart = hp.gmres_restart;
-  kp.rtol = 1e-10;
-  kp.max_iterations = hp.max_linear_iterations;
+  const KrylovParams kp = krylov_params(hp, 1e-10);
   VectorXd x = VectorXd::Zero(nf);
   krylov_solve(op, prec, b, x, kp, pb.comm());
   return x;
@@ -133,11 +129,7 @@ StaticResult solve_static_once(CoupledModel& m, double ubar, bool progress, bool
     const BorderedSystem sys(*m.problem, ubar, 0.0, none, none, opt);
     VectorXd b = VectorXd::Zero(m.problem->a_size());
     if (comm.root()) b.tail(4) = -Rs;
-    KrylovParams kp;
-    kp.method = p.hopf.krylov;
-    kp.restart = p.hopf.gmres_restart;
-    kp.rtol = 1e-10;
-    kp.max_iterations = p.hopf.max_linear_iterations;
+    const KrylovParams kp = krylov_params(p.hopf, 1e-10);
     VectorXd z, d, d2;
     double u1, u2;
     const KrylovResult kr = solve_bordered(sys, sys.join(b, VectorXd::Zero(b.size()), 0, 0), z, kp, comm);

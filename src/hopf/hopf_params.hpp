@@ -61,6 +61,16 @@ struct HopfParams {
   // relative; not polished to round-off (successive grids' points differ by 1e-4 to 1e-3).
   bool start_only = false;
 };
+// The Krylov settings of a bordered (or fluid) solve to relative residual rtol: method, GMRES restart, iteration limit.
+inline KrylovParams krylov_params(const HopfParams& p, double rtol) {
+  KrylovParams k;
+  k.method = p.krylov;
+  k.restart = p.gmres_restart;
+  k.rtol = rtol;
+  k.max_iterations = p.max_linear_iterations;
+  return k;
+}
+
 constexpr double kStartResidualDrop = 6.0;
 constexpr double kStartSettled = 1e-6;
 

@@ -136,11 +136,7 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
   opt.multilevel.levels = p.multilevel_levels;
   opt.omit_upper = p.omit_upper;
   opt.omit_lower = p.omit_lower;
-  KrylovParams kp;
-  kp.method = p.krylov;
-  kp.restart = p.gmres_restart;
-  kp.rtol = p.linear_tolerance;
-  kp.max_iterations = p.max_linear_iterations;
+  KrylovParams kp = krylov_params(p, p.linear_tolerance);
   // On a line (a trace's corrector, whose predictor may already be close) |R| is measured against the
   // larger of its start and the system's own scale omega |P| (A P1 = -omega P2 at the point): a start near
   // round-off then converges rather than never falling 8 orders below itself.
@@ -386,11 +382,7 @@ PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, con
   VectorXd x1 = VectorXd::Zero(na), x2 = VectorXd::Zero(na);
   if (s.P1.size() == na && std::sqrt(sq_norm(pb.comm(), s.P1) + sq_norm(pb.comm(), s.P2)) > 0) x1 = s.P1, x2 = s.P2;
   else if (pb.comm().root()) x1[pb.fluid_size() + pb.normalisation_index()] = 1.0;  // a pure pitch start
-  KrylovParams kp;
-  kp.method = p.krylov;
-  kp.restart = p.gmres_restart;
-  kp.rtol = p.power_tolerance;
-  kp.max_iterations = p.max_linear_iterations;
+  const KrylovParams kp = krylov_params(p, p.power_tolerance);
   cplx lambda;
   for (int m = 1; m <= p.power_iterations; ++m) {
     // (Abar - i w_s I) P^m = x^{m-1}, in real form (eq. 29)
