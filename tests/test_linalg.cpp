@@ -190,6 +190,8 @@ TEST(Krylov, AllMethodsSolveANonsymmetricBlockSystem) {
 TEST(Krylov, GmresKeepsAsManyVectorsAsItsRestartSays) {
   // GMRES(m): a basis kept longer never needs more iterations, and on a system of spread spectrum
   // (eigenvalues 1 .. 1000) a short one needs many more (the restart is honoured); the same solution.
+  // A restart past the iterations needed (20000: full GMRES) takes GMRES(400)'s iterations exactly,
+  // its Hessenberg matrix grown as used (from 64 columns) instead of 20000 x 20000 allocated.
   const Comm self(MPI_COMM_SELF);
   const int n = 1200;
   const VectorXd d = VectorXd::LinSpaced(n, 1.0, 1000.0);
@@ -198,7 +200,7 @@ TEST(Krylov, GmresKeepsAsManyVectorsAsItsRestartSays) {
   VectorXd xref = VectorXd::LinSpaced(n, -1, 2), b(n);
   op(xref, b);
   std::vector<int> its;
-  for (int m : {5, 30, 400}) {
+  for (int m : {5, 30, 400, 20000}) {
     KrylovParams p;
     p.method = KrylovMethod::gmres;
     p.rtol = 1e-10;
@@ -212,4 +214,7 @@ TEST(Krylov, GmresKeepsAsManyVectorsAsItsRestartSays) {
   }
   EXPECT_GT(its[0], 2 * its[2]) << its[0] << " " << its[1] << " " << its[2];
   EXPECT_LE(its[2], its[1]);
+  EXPECT_GT(its[2], 128);  // past two growths of the Hessenberg matrix
+  EXPECT_LT(its[2], 400);
+  EXPECT_EQ(its[3], its[2]);
 }

@@ -168,8 +168,9 @@ KrylovResult gmres(const Op& A, const Prec& M, const OpPrec& AM, const VectorXd&
   if (zero_rhs(bnorm, x, res)) return res;
   VectorXd t(n), z(n);
   std::vector<VectorXd> V(1, VectorXd(n));  // the basis grows as used (m + 1 vectors at most)
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(m + 1, m);
-  Eigen::VectorXd cs(m), sn(m), g(m + 1);
+  int cap = std::min(m, 64);                 // and the Hessenberg matrix with it (m large: full GMRES)
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(cap + 1, cap);
+  Eigen::VectorXd cs(cap), sn(cap), g(cap + 1);
   res.reason = "max_iterations";
   while (res.iterations < p.max_iterations) {
     A(x, t);
@@ -185,6 +186,14 @@ KrylovResult gmres(const Op& A, const Prec& M, const OpPrec& AM, const VectorXd&
     int k = 0;
     for (; k < m && res.iterations < p.max_iterations; ++k) {
       if (int(V.size()) < k + 2) V.emplace_back(n);
+      if (k == cap) {
+        const int grown = std::min(m, 2 * cap);
+        H.conservativeResize(grown + 1, grown);
+        H.bottomRows(grown - cap).setZero(), H.rightCols(grown - cap).setZero();
+        cs.conservativeResize(grown), sn.conservativeResize(grown), g.conservativeResize(grown + 1);
+        g.tail(grown - cap).setZero();
+        cap = grown;
+      }
       AM(V[k], z, V[k + 1]);
       ++res.iterations;
       for (int i = 0; i <= k; ++i) {  // modified Gram-Schmidt
