@@ -103,6 +103,15 @@ sed -n 3p "$work/ex/A.mtx" | grep -q "^1028 1028 " && ok || bad "A.mtx size (256
 # at the converged point the right-hand side -R_A vanishes
 awk 'NR > 3 { if ($1 > m) m = $1; if (-$1 > m) m = -$1 } END { exit !(m < 1e-8) }' "$work/ex/hopf_rhs.mtx" && ok \
   || bad "hopf_rhs.mtx is not ~0 at the converged point"
+# export reports the case's preconditioner: the multilevel cycle's full GMRES iterations to 1e-6 on the same
+# system fewer than BILU(0)'s (very coarse: 22 against 31), both solves converged
+printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 10\n[hopf]\nubar_start = 1.6311\nomega_start = 0.75\npreconditioner = "multilevel"\n' >"$work/exml.toml"
+"$hopf" export "$work/exml.toml" --level vcoarse --out "$work/exml" >"$work/log" 2>&1 || { bad "export (multilevel) failed"; tail -5 "$work/log"; }
+grep -q '"kind": "multilevel cycle' "$work/exml/summary.json" && ok || bad "export summary does not name the multilevel cycle"
+gm_its() { awk '/"gmres_full": \[/ { on = 1 } on && /"iterations"/ { gsub(/[^0-9]/, ""); v = $0 } on && /^  \]/ { print v; exit }' "$1"; }
+gml=$(gm_its "$work/exml/summary.json"); gbl=$(gm_its "$work/ex/summary.json")
+[ -n "$gml" ] && [ -n "$gbl" ] && [ "$gml" -lt "$gbl" ] && ok || bad "full GMRES to 1e-6: multilevel $gml, BILU(0) $gbl iterations"
+[ "$(grep -c '"converged": true' "$work/exml/summary.json")" -ge 6 ] && ok || bad "export (multilevel): a solve did not converge"
 
 # Newton from poor starts (very coarse, M = 0.5): from Ubar 5.5, omega 0.35 the first run diverges and the
 # retry with half the relaxation converges, to the second Hopf point of this grid (Ubar 28.54, omega 0.021,

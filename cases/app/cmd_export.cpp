@@ -56,27 +56,38 @@ int run_export(const Options& o, const Comm& comm) {
   s.problem->apply_Amu(st.mu, st.P2, amu2);
   const std::vector<double> P1 = s.gather(st.P1), P2 = s.gather(st.P2), R1 = s.gather(r1), R2 = s.gather(r2),
                             M1 = s.gather(amu1), M2 = s.gather(amu2);
-  // The linear solver on this very system, for comparison with other packages: BILU(0) + Schur sizes and
-  // Krylov iterations to 1e-2, 1e-4, 1e-6 for b = (Hopf system) x (vector of ones), from x = 0.
+  // The linear solver on this very system, for comparison with other packages: the case's preconditioner
+  // (hopf.preconditioner: BILU(0) or the multilevel cycle) + Schur sizes and Krylov iterations to 1e-2,
+  // 1e-4, 1e-6 for b = (Hopf system) x (vector of ones), from x = 0.
   BorderedOptions bo;
   bo.exact_A = exact;
+  bo.preconditioner = c.hopf.preconditioner;
+  bo.multilevel.levels = c.hopf.multilevel_levels;
+  const bool multilevel = use_multilevel(c.hopf.preconditioner, s.cells());
   bo.omit_upper = c.hopf.omit_upper, bo.omit_lower = c.hopf.omit_lower;
   const BorderedSystem sys(*s.problem, st.mu, st.omega, st.P1, st.P2, bo);
   const long long blocks = comm.sum((long long)sys.preconditioner_blocks());
   VectorXd ones = VectorXd::Ones(sys.size()), b;
   sys.apply(ones, b);
-  nlohmann::json krylov = nlohmann::json::array();
-  for (double tol : {1e-2, 1e-4, 1e-6}) {
-    KrylovParams kp = krylov_params(c.hopf, tol);
-    kp.max_iterations = 5000;
-    VectorXd z;
-    const auto tk = std::chrono::steady_clock::now();
-    const KrylovResult kr = solve_bordered(sys, b, z, kp, comm);
-    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - tk).count();
-    const double err = std::sqrt(comm.sum((z - ones).squaredNorm()) / comm.sum(ones.squaredNorm()));
-    krylov.push_back({{"rtol", tol}, {"iterations", kr.iterations}, {"true_residual", kr.true_residual},
+  // The case's Krylov method, then full GMRES (no restart): its iterations, unlike TFQMR's, fall
+  // monotonically with the preconditioner's quality, comparable with bench/floor.py's (the exact inverse).
+  auto iterations = [&](bool full_gmres) {
+    nlohmann::json runs = nlohmann::json::array();
+    for (double tol : {1e-2, 1e-4, 1e-6}) {
+      KrylovParams kp = krylov_params(c.hopf, tol);
+      kp.max_iterations = 5000;
+      if (full_gmres) kp.method = KrylovMethod::gmres, kp.restart = kp.max_iterations;
+      VectorXd z;
+      const auto tk = std::chrono::steady_clock::now();
+      const KrylovResult kr = solve_bordered(sys, b, z, kp, comm);
+      const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - tk).count();
+      const double err = std::sqrt(comm.sum((z - ones).squaredNorm()) / comm.sum(ones.squaredNorm()));
+      runs.push_back({{"rtol", tol}, {"iterations", kr.iterations}, {"true_residual", kr.true_residual},
                       {"error_vs_ones", err}, {"converged", kr.converged}, {"seconds", sec}});
-  }
+    }
+    return runs;
+  };
+  const nlohmann::json krylov = iterations(false), gmres_full = iterations(true);
   if (!comm.root()) return 0;
   const int n = 4 * s.cells() + 4, alpha = 4 * s.cells() + kAlpha;
   // Newton system (eq. 20 with A, or eq. 27 with Abar): unknowns [dP1 (n), dP2 (n), dUbar, domega]
@@ -114,16 +125,24 @@ int run_export(const Options& o, const Comm& comm) {
                              "(rho, rho u, rho v, rho E); then h, hdot, alpha, alphadot at 4*cells .. 4*cells+3"},
               {"ordering_hopf", "P1 (ordering_A), then P2 (ordering_A), then Ubar, then omega"},
               {"files", {"A.mtx", "Abar.mtx", "hopf_system.mtx", "hopf_rhs.mtx"}},
-              {"preconditioner", {{"kind", "BILU(0) of the 8x8-block fluid matrix [[Abar, w I], [-w I, Abar]], border by a dense Schur complement"},
+              {"preconditioner", {{"kind", multilevel ? "multilevel cycle (V(1,1), BILU(0) smoothing) on the 8x8-block fluid matrix "
+                                                        "[[Abar, w I], [-w I, Abar]], border by a dense Schur complement"
+                                                      : "BILU(0) of the 8x8-block fluid matrix [[Abar, w I], [-w I, Abar]], border by a dense Schur complement"},
+                                  {"levels", multilevel ? c.hopf.multilevel_levels : 1},
                                   {"blocks_8x8", blocks}, {"nonzeros", blocks * 64},
                                   {"fill_ratio", 1.0}, {"schur_order", sys.border()},
                                   {"ranks_note", "ILU(0) per rank: couplings across ranks are left out of the factors"}}},
               {"krylov_method", name(c.hopf.krylov)},
               {"krylov_rhs", "hopf_system.mtx times a vector of ones, from x = 0"},
               {"krylov", krylov},
+              {"gmres_full", gmres_full},
               {"wall_s", wall_s}});
-  std::printf("hopf export: BILU(0) %lld 8x8 blocks; %s iterations to 1e-2 / 1e-4 / 1e-6: %d / %d / %d\n", blocks,
-              name(c.hopf.krylov), int(krylov[0]["iterations"]), int(krylov[1]["iterations"]), int(krylov[2]["iterations"]));
+  auto counts = [](const nlohmann::json& runs) {
+    return std::to_string(int(runs[0]["iterations"])) + " / " + std::to_string(int(runs[1]["iterations"])) + " / " +
+           std::to_string(int(runs[2]["iterations"]));
+  };
+  std::printf("hopf export: %s, %lld 8x8 blocks on the finest level; iterations to 1e-2 / 1e-4 / 1e-6: %s %s, full GMRES %s\n",
+              multilevel ? "multilevel" : "BILU(0)", blocks, name(c.hopf.krylov), counts(krylov).c_str(), counts(gmres_full).c_str());
   std::printf("hopf export: A (%d unknowns, %zu entries), Abar (%zu), Hopf system (%d unknowns, %zu entries) at "
               "Ubar = %.8g, omega = %.8g\n  wrote %s/A.mtx, Abar.mtx, hopf_system.mtx, hopf_rhs.mtx, summary.json\n",
               n, A.size(), Ab.size(), 2 * n + 2, H.size(), st.mu, st.omega, o.out.c_str());
