@@ -113,6 +113,17 @@ gml=$(gm_its "$work/exml/summary.json"); gbl=$(gm_its "$work/ex/summary.json")
 [ -n "$gml" ] && [ -n "$gbl" ] && [ "$gml" -lt "$gbl" ] && ok || bad "full GMRES to 1e-6: multilevel $gml, BILU(0) $gbl iterations"
 [ "$(grep -c '"converged": true' "$work/exml/summary.json")" -ge 6 ] && ok || bad "export (multilevel): a solve did not converge"
 
+# inverse power whose linear solves stop at hopf.max_linear_iterations (25: each of its three solves needs
+# about 74 BILU(0) iterations here) is run again with four times the limit, and Newton starts from its
+# eigenvalue as with the default limit (not from the shift): the same Hopf point
+printf '[flow]\nmach = 0.5\n[structure]\nmu_s = 10\n[hopf]\nubar_start = 1.6311\nomega_start = 0.75\nmax_linear_iterations = 25\n' >"$work/lim.toml"
+"$hopf" point "$work/lim.toml" --level vcoarse --out "$work/lim" >"$work/log" 2>&1 \
+  && grep -q "did not converge within 25 Krylov iterations (75 in all); again with 100" "$work/log" \
+  && ! grep -q "Newton starts from omega" "$work/log" && ok || { bad "inverse power: no retry with a larger Krylov limit"; grep "^inverse\|hopf point" "$work/log"; }
+ul=$(sed -n 's/.*"ubar": \([0-9.e+-]*\).*/\1/p' "$work/lim/summary.json")
+awk -v a="$ul" -v b="$ubar" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 1e-9 * b) }' && ok \
+  || bad "the retried inverse power's point Ubar $ul is not the point $ubar"
+
 # Newton from poor starts (very coarse, M = 0.5): from Ubar 5.5, omega 0.35 the first run diverges and the
 # retry with half the relaxation converges, to the second Hopf point of this grid (Ubar 28.54, omega 0.021,
 # a plunge-like mode), the one a run from Ubar 4, omega 0.2 reaches directly; from Ubar 3, omega 0.1 Newton

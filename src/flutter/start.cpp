@@ -23,7 +23,23 @@ HopfState hopf_start(CoupledModel& m, PowerResult* power_out, bool progress) {
   }
   HopfState st;
   st.mu = ubar;
-  const PowerResult pw = inverse_power(*m.problem, omega, st, p.hopf);  // eq. (29-30)
+  PowerResult pw = inverse_power(*m.problem, omega, st, p.hopf);  // eq. (29-30)
+  if (!pw.solves_converged) {
+    // (A - i w_s I) is nearly singular by design, and BILU(0) weakens as the grid is split over more
+    // ranks (fine, M 0.8, 8 ranks: 400 iterations do not reach the tolerance, and Newton from that start
+    // wandered to the grid's second Hopf point, Ubar 28): once more, from the same start, with four times
+    // the Krylov limit
+    HopfParams more = p.hopf;
+    more.max_linear_iterations = 4 * p.hopf.max_linear_iterations;
+    if (say)
+      std::printf("inverse power: its linear solves did not converge within %d Krylov iterations (%lld in all); "
+                  "again with %d\n", p.hopf.max_linear_iterations, pw.linear_iterations, more.max_linear_iterations);
+    const long long spent = pw.linear_iterations;
+    st = HopfState();
+    st.mu = ubar;
+    pw = inverse_power(*m.problem, omega, st, more);
+    pw.linear_iterations += spent;
+  }
   if (say)
     std::printf("inverse power (eq. 29-30) at Ubar = %.6g, shift %.6g i: eigenvalue %.6g %+.6g i "
                 "(%d steps, last change %.1e, %lld Krylov iterations)\n",
