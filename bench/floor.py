@@ -8,7 +8,9 @@ exact inverse of Abar's system. This script measures that floor on the systems `
 
   Hopf: the bordered Newton system H of eq. (20) at the converged point (hopf_system.mtx, its
         right-hand side hopf_rhs.mtx), preconditioned by the exact LU of Hbar, H with Abar in place of
-        A in its two fluid-structure blocks (what BILU(0) and the cycle approximate);
+        A in its two fluid-structure blocks (what BILU(0) and the cycle approximate); and the same for
+        b = H x ones, the right-hand side on which `hopf export` counts its own preconditioner's full
+        GMRES iterations (summary.json gmres_full, printed beside: the solver against the floor);
   steady: A x = b (the steady Newton system as the CFL number grows), preconditioned by the exact LU of
         Abar; b random (seeded), since export writes no steady right-hand side.
 
@@ -82,7 +84,11 @@ def study(folder):
     row = {"level": s["level"], "mach": s["mach"], "cells": (n - 4) // 4, "ubar": s["ubar"], "omega": s["omega"],
            "abar_vs_a": float(sla.norm(A - Abar) / sla.norm(A))}
     t = time.time()
-    row["hopf"], row["hopf_true_residual"] = gmres_counts(H, BorderedLU(H, Abar, n), rhs)
+    exact = BorderedLU(H, Abar, n)
+    row["hopf"], row["hopf_true_residual"] = gmres_counts(H, exact, rhs)
+    row["hopf_ones"], _ = gmres_counts(H, exact, H @ np.ones(N))
+    row["solver_preconditioner"] = s.get("preconditioner", {}).get("kind", "")
+    row["solver_gmres_full"] = [r["iterations"] for r in s.get("gmres_full", [])]
     b = np.random.default_rng(1).standard_normal(n)
     row["steady"], row["steady_true_residual"] = gmres_counts(A, sla.splu(Abar.tocsc()), b)
     row["seconds"] = round(time.time() - t, 1)
@@ -93,13 +99,14 @@ def main():
     if len(sys.argv) < 3:
         sys.exit(__doc__)
     rows = []
-    print(f"{'level':7} {'mach':>5} {'cells':>7}  {'Hopf its to 1e-2/1e-4/1e-6':>26}  {'steady its':>14}  |A-Abar|/|A|")
+    print(f"{'level':7} {'mach':>5} {'cells':>7}  {'Hopf its to 1e-2/1e-4/1e-6':>26}  {'steady its':>14}  |A-Abar|/|A|"
+          f"  {'b = H 1: floor':>16}  {'solver':>14}")
     for folder in sys.argv[2:]:
         r = study(folder)
         rows.append(r)
         fmt = lambda c: " / ".join("-" if k is None else str(k) for k in c)
-        print(f"{r['level']:7} {r['mach']:5} {r['cells']:7}  {fmt(r['hopf']):>26}  {fmt(r['steady']):>14}  {r['abar_vs_a']:.3f}",
-              flush=True)
+        print(f"{r['level']:7} {r['mach']:5} {r['cells']:7}  {fmt(r['hopf']):>26}  {fmt(r['steady']):>14}  {r['abar_vs_a']:12.3f}"
+              f"  {fmt(r['hopf_ones']):>16}  {fmt(r['solver_gmres_full']):>14}", flush=True)
     cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "")
     json.dump({"benchmark": "floor", "machine": {"nproc": os.cpu_count(), "cpu_model": cpu}, "what": "full GMRES preconditioned by the exact inverse of the modified-order "
                "(Abar) systems", "tolerances": TOLERANCES, "rows": rows}, open(sys.argv[1], "w"), indent=1)
