@@ -14,7 +14,7 @@ struct SteadyParams {
   KrylovMethod krylov = KrylovMethod::tfqmr;
   int gmres_restart = 30;         // GMRES(m) (krylov = gmres)
   double linear_tolerance = 0.1;  // relative residual of each linear solve
-  int max_linear_iterations = 200;
+  int max_linear_iterations = 1000;  // xxfine M 0.9 needs 270-350 from CFL 1e4 on (docs/numerics.md)
   double muscl_kappa = 1.0 / 3.0; // 1/3 (third-order upwind-biased, the default: README) or 0 (Fromm)
   double limiter_k = 5.0;         // Van Albada eps = (limiter_k h)^3 q_ref^2 per face; 0: fixed eps 1e-6
   double contact_band = 0.0;      // Osher's contact path blended over |q*| < band a; 0: switched (experiment)
