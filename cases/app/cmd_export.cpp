@@ -125,9 +125,8 @@ int run_export(const Options& o, const Comm& comm) {
                              "(rho, rho u, rho v, rho E); then h, hdot, alpha, alphadot at 4*cells .. 4*cells+3"},
               {"ordering_hopf", "P1 (ordering_A), then P2 (ordering_A), then Ubar, then omega"},
               {"files", {"A.mtx", "Abar.mtx", "hopf_system.mtx", "hopf_rhs.mtx"}},
-              {"preconditioner", {{"kind", multilevel ? "multilevel cycle (V(1,1), BILU(0) smoothing) on the 8x8-block fluid matrix "
-                                                        "[[Abar, w I], [-w I, Abar]], border by a dense Schur complement"
-                                                      : "BILU(0) of the 8x8-block fluid matrix [[Abar, w I], [-w I, Abar]], border by a dense Schur complement"},
+              {"preconditioner", {{"kind", std::string(multilevel ? "multilevel cycle (V(1,1), BILU(0) smoothing) on" : "BILU(0) of") +
+                                               " the 8x8-block fluid matrix [[Abar, w I], [-w I, Abar]], border by a dense Schur complement"},
                                   {"levels", multilevel ? c.hopf.multilevel_levels : 1},
                                   {"blocks_8x8", blocks}, {"nonzeros", blocks * 64},
                                   {"fill_ratio", 1.0}, {"schur_order", sys.border()},
