@@ -59,13 +59,8 @@ int run_export(const Options& o, const Comm& comm) {
   // The linear solver on this very system, for comparison with other packages: the case's preconditioner
   // (hopf.preconditioner: BILU(0) or the multilevel cycle) + Schur sizes and Krylov iterations to 1e-2,
   // 1e-4, 1e-6 for b = (Hopf system) x (vector of ones), from x = 0.
-  BorderedOptions bo;
-  bo.exact_A = exact;
-  bo.preconditioner = c.hopf.preconditioner;
-  bo.multilevel.levels = c.hopf.multilevel_levels;
   const bool multilevel = use_multilevel(c.hopf.preconditioner, s.cells());
-  bo.omit_upper = c.hopf.omit_upper, bo.omit_lower = c.hopf.omit_lower;
-  const BorderedSystem sys(*s.problem, st.mu, st.omega, st.P1, st.P2, bo);
+  const BorderedSystem sys(*s.problem, st.mu, st.omega, st.P1, st.P2, newton_options(c.hopf));
   const long long blocks = comm.sum((long long)sys.preconditioner_blocks());
   VectorXd ones = VectorXd::Ones(sys.size()), b;
   sys.apply(ones, b);

@@ -130,12 +130,7 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
   double r3 = 0, r4 = 0;
   double rn = full_residual(pb, eq, s, r0, r1, r2, r3, r4);
   res.residual_initial = rn;
-  BorderedOptions opt;
-  opt.exact_A = p.lhs == HopfLhs::exact;
-  opt.preconditioner = p.preconditioner;
-  opt.multilevel.levels = p.multilevel_levels;
-  opt.omit_upper = p.omit_upper;
-  opt.omit_lower = p.omit_lower;
+  BorderedOptions opt = newton_options(p);
   KrylovParams kp = krylov_params(p, p.linear_tolerance);
   // On a line (a trace's corrector, whose predictor may already be close) |R| is measured against the
   // larger of its start and the system's own scale omega |P| (A P1 = -omega P2 at the point): a start near
@@ -368,6 +363,16 @@ HopfResult solve_hopf_on_line(EquilibriumProblem& pb, HopfState& s, const Parame
   }
   s.nu = nu, s.mu = mu;
   return solve(pb, &pb, s, p, monitor, &line, line.plane() ? 1 : 2);
+}
+
+BorderedOptions newton_options(const HopfParams& p) {
+  BorderedOptions opt;
+  opt.exact_A = p.lhs == HopfLhs::exact;
+  opt.preconditioner = p.preconditioner;
+  opt.multilevel.levels = p.multilevel_levels;
+  opt.omit_upper = p.omit_upper;
+  opt.omit_lower = p.omit_lower;
+  return opt;
 }
 
 PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, const HopfParams& p) {

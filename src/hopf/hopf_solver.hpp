@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "src/hopf/bordered.hpp"
 #include "src/hopf/hopf_params.hpp"
 #include "src/hopf/problem.hpp"
 
@@ -117,5 +118,10 @@ struct PowerResult {
   long long linear_iterations = 0;
 };
 PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, const HopfParams& p);
+
+// The options of Newton's bordered system (eq. 20 with the exact A, or eq. 27 with Abar, as p.lhs) from the
+// Hopf settings: the fluid part's preconditioner and its levels, the Fig. 3 omissions. hopf export solves
+// this very system.
+BorderedOptions newton_options(const HopfParams& p);
 
 }  // namespace hopf
