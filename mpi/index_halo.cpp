@@ -42,7 +42,7 @@ IndexHalo::IndexHalo(const Comm& comm, const std::vector<std::pair<int, int>>& g
   for (auto& [r, p] : by_rank) peers_.push_back(std::move(p));
 }
 
-void IndexHalo::exchange(double* x, int n_local, int width) const {
+void IndexHalo::exchange(const double* x, double* ghost, int width) const {
   if (peers_.empty()) return;
   std::vector<std::vector<double>> sendbuf(peers_.size()), recvbuf(peers_.size());
   std::vector<MPI_Request> req;
@@ -71,7 +71,7 @@ void IndexHalo::exchange(double* x, int n_local, int width) const {
   for (size_t k = 0; k < peers_.size(); ++k) {
     const Peer& p = peers_[k];
     for (size_t m = 0; m < p.recv.size(); ++m)
-      for (int v = 0; v < width; ++v) x[(size_t(n_local) + p.recv[m]) * width + v] = recvbuf[k][m * width + v];
+      for (int v = 0; v < width; ++v) ghost[size_t(p.recv[m]) * width + v] = recvbuf[k][m * width + v];
   }
 }
 

@@ -16,7 +16,9 @@ class IndexHalo {
   IndexHalo(const Comm& comm, const std::vector<std::pair<int, int>>& ghosts);
 
   // x[(n_local + g) * width ...] <- the owner's x[index * width ...], for width values per unknown. Collective.
-  void exchange(double* x, int n_local, int width) const;
+  void exchange(double* x, int n_local, int width) const { exchange(x, x + size_t(n_local) * width, width); }
+  // The same from the owned values in one array into the ghosts' in another: ghost[g * width ...]. Collective.
+  void exchange(const double* owned, double* ghost, int width) const;
   int ghosts() const { return n_ghosts_; }
   int messages() const { return int(peers_.size()); }
 

@@ -485,3 +485,92 @@ TEST(Multilevel, TheGalerkinCoarseOperatorIsTheCoarseGridsOwnJacobian) {
   std::printf("without the volume weights: largest %.2e, median %.2e\n", u.largest, u.median);
   EXPECT_GT(u.median, 0.5);
 }
+
+// The overlap (MultilevelParams::overlap = 1): on every level each rank's smoother factors its rows and its
+// ghosts' rows, each ghost's its owner's blocks in the columns this rank has. Checked row by row with a
+// vector that is nonzero only on one rank q's groups: there the owner's product A_L x at q's ghosts (all of
+// its columns are q's own) is what q's X gives on its ghost rows. On one rank X is A_L.
+TEST(Multilevel, TheOverlapsGhostRowsAreTheirOwnersRows) {
+  const Comm comm;
+  const SteadySystem s(comm, 1e4);
+  const Agglomeration agg(s.layout, 4);
+  MultilevelParams p;
+  p.overlap = 1;
+  Multilevel<4> ml(s.M, s.E.cell_global(), s.E.slot_global(), s.E.volume(), agg, comm, p);
+  ml.update(s.M);
+  for (int L = 0; L < ml.levels(); ++L) {
+    const int n = ml.rows(L), g = ml.ghosts(L);
+    const BlockMatrix<4>& X = ml.smoothed_matrix(L);
+    ASSERT_EQ(X.rows, comm.size() > 1 ? n + g : n) << "level " << L;
+    double worst = 0.0, scale = 0.0;
+    int checked = 0;
+    for (int q = 0; q < comm.size(); ++q) {
+      std::vector<double> x(size_t(n + g) * 4, 0.0), y(size_t(n + g) * 4, 0.0);
+      if (comm.rank() == q)
+        for (int i = 0; i < n * 4; ++i) x[i] = 1.0 + std::sin(0.37 * i);
+      ml.multiply_level(L, x.data(), y.data());  // A_L x on this rank's groups
+      ml.exchange_level(L, y.data(), 4);        // and at its ghosts, from their owners
+      if (comm.rank() != q) continue;
+      std::fill(x.begin() + size_t(n) * 4, x.end(), 0.0);
+      std::vector<double> z(size_t(X.rows) * 4);
+      multiply(X, x.data(), z.data());
+      for (size_t m = 0; m < z.size(); ++m) worst = std::max(worst, std::abs(z[m] - y[m])), scale = std::max(scale, std::abs(y[m]));
+      checked = X.rows - n;
+    }
+    worst = comm.max(worst), scale = comm.max(scale);
+    EXPECT_LE(worst, 1e-13 * scale) << "level " << L;
+    if (comm.size() > 1) {
+      EXPECT_GT(comm.sum(double(checked)), 0.0) << "level " << L;
+    }
+  }
+}
+
+// The overlapped smoother as the preconditioner on its own (one level, one sweep: BILU(0) of each rank's rows
+// and its ghosts', restricted to its own) needs no more iterations than BILU(0) of each rank's rows alone, and
+// on one rank is BILU(0) bit for bit; the overlapped cycle likewise reaches the same solution.
+TEST(Multilevel, TheOverlappedSmootherIsBILU0OnOneRankAndNoWeakerOnMore) {
+  const Comm comm;
+  for (double cfl : {100.0, 1e4}) {
+    const SteadySystem s(comm, cfl);
+    const Agglomeration agg(s.layout, 8);
+    const MatrixOperator<4> op(s.M, s.E.halo(), s.E.cell_slot(), s.E.make_field());
+    const std::vector<double> bv = random_vector(size_t(s.M.rows) * 4, 3 + comm.rank());
+    const Eigen::VectorXd b = Eigen::Map<const Eigen::VectorXd>(bv.data(), bv.size());
+    KrylovParams kp;
+    kp.method = KrylovMethod::gmres;
+    kp.restart = 2000;
+    kp.rtol = 1e-10;
+    kp.max_iterations = 2000;
+    auto solve = [&](const MultilevelParams& p, Eigen::VectorXd& x, std::vector<double>* first = nullptr) {
+      Multilevel<4> ml(s.M, s.E.cell_global(), s.E.slot_global(), s.E.volume(), agg, comm, p);
+      ml.update(s.M);
+      if (first) first->resize(bv.size()), ml.apply(bv.data(), first->data());
+      x = Eigen::VectorXd::Zero(b.size());
+      const KrylovResult r = krylov_solve(
+          op, [&](const Eigen::VectorXd& v, Eigen::VectorXd& z) { z.resize(v.size()), ml.apply(v.data(), z.data()); }, b, x, kp,
+          comm);
+      EXPECT_TRUE(r.converged) << r.reason;
+      return r.iterations;
+    };
+    MultilevelParams one{1, 1, 1, 1, 1};
+    MultilevelParams one_ov = one;
+    one_ov.overlap = 1;
+    MultilevelParams cyc, cyc_ov;
+    cyc_ov.overlap = 1;
+    Eigen::VectorXd x0, x1, x2, x3;
+    std::vector<double> z0, z1;
+    const int i0 = solve(one, x0, &z0), i1 = solve(one_ov, x1, &z1), i2 = solve(cyc, x2), i3 = solve(cyc_ov, x3);
+    if (comm.root())
+      std::printf("CFL %g, %d ranks: GMRES iterations to 1e-10: BILU(0) %d, overlapped %d; cycle %d, overlapped %d\n", cfl,
+                  comm.size(), i0, i1, i2, i3);
+    if (comm.size() == 1) {
+      EXPECT_EQ(z0, z1);
+      EXPECT_EQ(i0, i1);
+    } else {
+      EXPECT_LE(i1, i0) << "CFL " << cfl;
+      EXPECT_LE(i3, i2) << "CFL " << cfl;
+    }
+    const double size = std::sqrt(comm.sum(x0.squaredNorm()));
+    for (const Eigen::VectorXd* x : {&x1, &x2, &x3}) EXPECT_LT(std::sqrt(comm.sum((*x - x0).squaredNorm())), 1e-8 * size);
+  }
+}

@@ -172,6 +172,7 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
       o0.preconditioner_shift = kEquilibriumPreconditionerShift;
       o0.preconditioner = p.preconditioner;
       o0.multilevel.levels = p.multilevel_levels;
+      o0.multilevel.overlap = p.multilevel_overlap;
       const BorderedSystem sys0(pb, s.mu, 0.0, s.P1, s.P2, o0);
       VectorXd Rmu, Rtau, z0;
       eq->apply_Rmu(s.mu, Rmu);
@@ -370,6 +371,7 @@ BorderedOptions newton_options(const HopfParams& p) {
   opt.exact_A = p.lhs == HopfLhs::exact;
   opt.preconditioner = p.preconditioner;
   opt.multilevel.levels = p.multilevel_levels;
+  opt.multilevel.overlap = p.multilevel_overlap;
   opt.omit_upper = p.omit_upper;
   opt.omit_lower = p.omit_lower;
   return opt;
@@ -382,6 +384,7 @@ PowerResult inverse_power(HopfProblem& pb, double omega_shift, HopfState& s, con
   opt.exact_A = p.lhs == HopfLhs::exact;  // the eigenvalue of A itself; Abar preconditions either way
   opt.preconditioner = p.preconditioner;
   opt.multilevel.levels = p.multilevel_levels;
+  opt.multilevel.overlap = p.multilevel_overlap;
   const BorderedSystem sys(pb, s.mu, omega_shift, s.P1, s.P2, opt);
   const int na = pb.a_size();
   VectorXd x1 = VectorXd::Zero(na), x2 = VectorXd::Zero(na);

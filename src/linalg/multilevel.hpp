@@ -13,7 +13,8 @@
 // coarsest level is smoothed a few times instead of solved. One V-cycle (or
 // W-cycle) is a fixed linear map, so a Krylov method that is not flexible (TFQMR) can use it.
 // Level 0 is the fine matrix itself with its columns renumbered (this rank's cells, then one ghost per
-// off-rank cell it couples to); its BILU(0) is bit for bit the one-level preconditioner.
+// off-rank cell it couples to); its BILU(0) is bit for bit the one-level preconditioner (without the overlap:
+// MultilevelParams::overlap, each rank's smoother factoring one layer of its neighbours' rows too).
 // The Hopf systems' cycle from the 4x4 fluid matrix (update_shifted, apply_pair): the 8x8 real form of
 // A - d I (d = s + i omega) has Galerkin sums X_L - d v_L I, X_L those of A and v_L the groups' summed
 // volume weights, so its levels are kept as 4x4 blocks, applied to pairs and smoothed by the complex
@@ -40,6 +41,8 @@ namespace hopf {
 enum class Preconditioner { bilu0, multilevel, automatic };
 inline constexpr const char* kPreconditionerNames[] = {"bilu0", "multilevel", "auto"};
 constexpr int kMultilevelFromCells = 32768;
+inline constexpr const char* kOverlapKeyText =
+    "1: the multilevel smoothers factor each rank's rows and one layer of its neighbours' (restricted additive Schwarz); 0: their own rows only";
 inline bool use_multilevel(Preconditioner p, int grid_cells) {
   return p == Preconditioner::multilevel || (p == Preconditioner::automatic && grid_cells >= kMultilevelFromCells);
 }
@@ -51,6 +54,7 @@ struct MultilevelParams {
   int coarse_sweeps = 4;  // BILU(0) sweeps on the coarsest level
   int cycles = 1;         // coarse corrections per level: 1 V-cycle, 2 W-cycle
   bool complex_form = true;  // 8x8 blocks of complex form smoothed by ComplexFormBILU0 (false: by BILU0<8>)
+  int overlap = 0;        // 1: each rank's smoother factors its rows and one layer of its neighbours' (RAS)
 };
 
 template <int B>
@@ -102,9 +106,9 @@ class Multilevel {
         lev->parent.resize(lev->n);
         for (int i = 0; i < lev->n; ++i) lev->parent[i] = agg.parent(L, me, i);
       }
-      const size_t with_ghosts = size_t(lev->n + lev->halo->ghosts()) * B;
-      lev->one.z.assign(with_ghosts, 0.0), lev->one.t.assign(size_t(lev->n) * B, 0.0), lev->one.r.assign(size_t(lev->n) * B, 0.0);
-      lev->one.dz.assign(size_t(lev->n) * B, 0.0);
+      if (p.overlap > 0 && comm.size() > 1) build_overlap(*lev, ghosts, ghost_of, me, comm);
+      const size_t with_ghosts = size_t(lev->n + lev->halo->ghosts()) * B;  // r, t and dz too: the overlap's
+      lev->one.z.assign(with_ghosts, 0.0), lev->one.t = lev->one.r = lev->one.dz = lev->one.z;
       levels_.push_back(std::move(lev));
     }
   }
@@ -113,7 +117,7 @@ class Multilevel {
   bool fits(const BlockMatrix<B>& fine, const MultilevelParams& p) const {
     return fine.row_ptr == row_ptr_ && fine.col_slot == col_slot_ && p.levels == p_.levels && p.pre_smooth == p_.pre_smooth &&
            p.post_smooth == p_.post_smooth && p.coarse_sweeps == p_.coarse_sweeps && p.cycles == p_.cycles &&
-           p.complex_form == p_.complex_form;
+           p.complex_form == p_.complex_form && p.overlap == p_.overlap;
   }
   int levels() const { return int(levels_.size()); }
   bool complex_form(int L) const { return levels_[L]->complex_form; }  // smoothed by ComplexFormBILU0
@@ -123,36 +127,39 @@ class Multilevel {
   // New values (same pattern as at construction): every level's matrix, and their BILU(0) factors.
   // A singular pivot block throws SingularPivot: at level 0 with the fine row, at coarser levels with
   // row -1 - L and a message naming the level (the caller reports either). Not collective.
+  // With the overlap the ghosts' rows come from their owners first: then collective.
   void update(const BlockMatrix<B>& fine) {
+    shifted_ = false;
+    sum_levels(fine);
     for (size_t L = 0; L < levels_.size(); ++L) {
       Level& lev = *levels_[L];
-      sum_level(lev, L, fine);
-      shifted_ = false;
+      const BlockMatrix<B>& M = lev.smoothed();
       factor_level(L, [&] {
         lev.complex_form = false;
         if constexpr (B == 8) {  // Galerkin sums keep the form
-          lev.complex_form = p_.complex_form && ComplexFormBILU0::has_complex_form(lev.A);
-          if (lev.complex_form) lev.CS.factor(lev.A);
+          lev.complex_form = p_.complex_form && ComplexFormBILU0::has_complex_form(M);
+          if (lev.complex_form) lev.CS.factor(M);
         }
-        if (!lev.complex_form) lev.S.factor(lev.A);
+        if (!lev.complex_form) lev.S.factor(M);
       });
     }
   }
 
   // The shifted systems' values (B == 4, the pattern as at construction): every level's X_L (as update)
-  // and the complex ILU(0) of X_L - d v_L; then apply_pair, not apply. Not collective.
+  // and the complex ILU(0) of X_L - d v_L; then apply_pair, not apply. Not collective (but as update with the
+  // overlap).
   void update_shifted(const BlockMatrix<B>& fine, std::complex<double> d) {
     static_assert(B == 4, "the shifted cycle is of 4x4 blocks");
+    sum_levels(fine);
     for (size_t L = 0; L < levels_.size(); ++L) {
       Level& lev = *levels_[L];
-      sum_level(lev, L, fine);
       factor_level(L, [&] {
-        lev.CS.factor(lev.A, d, lev.weight);
+        lev.CS.factor(lev.smoothed(), d, lev.ghost_blocks ? lev.X_weight : lev.weight);
         lev.complex_form = true;
       });
       if (lev.pair.r.empty()) {
         lev.pair.z.assign(size_t(lev.n + lev.halo->ghosts()) * 2 * B, 0.0);
-        lev.pair.r.assign(size_t(lev.n) * 2 * B, 0.0), lev.pair.t = lev.pair.dz = lev.pair.r;
+        lev.pair.r = lev.pair.t = lev.pair.dz = lev.pair.z;
       }
     }
     shift_ = d, shifted_ = true;
@@ -187,6 +194,10 @@ class Multilevel {
     multiply(lev.A, x_with_ghosts, y);
   }
   int ghosts(int L) const { return levels_[L]->halo->ghosts(); }
+  // x[(n_L + g) * width ...] <- the ghosts' owners' values on level L. Collective.
+  void exchange_level(int L, double* x, int width) const { levels_[L]->halo->exchange(x, levels_[L]->n, width); }
+  // The matrix level L's smoother factors: with the overlap its rows and then its ghosts', else A_L.
+  const BlockMatrix<B>& smoothed_matrix(int L) const { return levels_[L]->smoothed(); }
 
  private:
   struct Vectors {
@@ -203,7 +214,79 @@ class Multilevel {
     std::vector<int> parent;             // group -> its group one level coarser
     std::vector<double> weight;          // v_L: 1 on level 0, the groups' summed volumes above
     mutable Vectors one, pair;           // B values a row (apply), 2 B (apply_pair)
+    // The overlap (MultilevelParams::overlap = 1, several ranks): the smoother factors X, this level's
+    // rows (0..n-1) and then its ghosts' (n..), each ghost's the owner's blocks in the columns this rank
+    // has (its groups and its ghosts; the others dropped); applied to a residual with its ghosts'
+    // values, of which the own rows' part is kept (restricted additive Schwarz).
+    BlockMatrix<B> X;
+    std::unique_ptr<IndexHalo> ghost_blocks;  // the ghost rows' blocks, each from its owner's A
+    std::vector<int> X_local, X_ghost;   // A's block k -> its block in X; ghost block m -> its block (-1: dropped)
+    std::vector<double> X_weight;        // v_L over X's rows
+    const BlockMatrix<B>& smoothed() const { return ghost_blocks ? X : A; }
   };
+
+  // Builds lev's X (lev's pattern, halo and ghosts as built above). Collective.
+  static void build_overlap(Level& lev, const std::vector<std::pair<int, int>>& ghosts,
+                            const std::map<std::pair<int, int>, int>& ghost_of, int me, const Comm& comm) {
+    const int n = lev.n, g = lev.halo->ghosts();
+    const BlockMatrix<B>& A = lev.A;
+    std::vector<double> info(size_t(n + g) * 2, 0.0);  // each row's first block and its block count
+    for (int i = 0; i < n; ++i) info[2 * i] = A.row_ptr[i], info[2 * i + 1] = A.row_ptr[i + 1] - A.row_ptr[i];
+    lev.halo->exchange(info.data(), n, 2);
+    std::vector<std::pair<int, int>> blocks;  // the ghost rows' blocks: (owner, block index there)
+    std::vector<int> block_row;
+    for (int q = 0; q < g; ++q) {
+      const int first = int(info[2 * (n + q)]), count = int(info[2 * (n + q) + 1]);
+      for (int j = 0; j < count; ++j) blocks.emplace_back(ghosts[q].first, first + j), block_row.push_back(n + q);
+    }
+    lev.ghost_blocks = std::make_unique<IndexHalo>(comm, blocks);
+    const int nnz = A.nnz_blocks(), nb = int(blocks.size());
+    std::vector<double> id(size_t(nnz + nb) * 2);  // each block's column as (owner rank, index there)
+    for (int k = 0; k < nnz; ++k) {
+      const int c = int(A.col_slot[k]);
+      const std::pair<int, int> o = c < n ? std::make_pair(me, c) : ghosts[size_t(c - n)];
+      id[2 * k] = o.first, id[2 * k + 1] = o.second;
+    }
+    lev.ghost_blocks->exchange(id.data(), nnz, 2);
+    std::vector<std::vector<std::pair<size_t, int>>> cols(n + g);
+    for (int r = 0; r < n; ++r)
+      for (int k = A.row_ptr[r]; k < A.row_ptr[r + 1]; ++k) cols[r].emplace_back(A.col_slot[k], int(A.col_slot[k]));
+    std::vector<int> col(nb, -1);
+    for (int m = 0; m < nb; ++m) {
+      const std::pair<int, int> o(int(id[2 * (size_t(nnz) + m)]), int(id[2 * (size_t(nnz) + m) + 1]));
+      if (o.first == me) col[m] = o.second;
+      else if (auto it = ghost_of.find(o); it != ghost_of.end()) col[m] = n + it->second;
+      if (col[m] >= 0) cols[block_row[m]].emplace_back(size_t(col[m]), col[m]);
+    }
+    std::vector<size_t> row_slot(n + g);
+    for (int i = 0; i < n + g; ++i) row_slot[i] = size_t(i);
+    lev.X = make_pattern<B>(cols, row_slot);
+    lev.X_local.resize(nnz), lev.X_ghost.assign(nb, -1);
+    for (int r = 0; r < n; ++r)
+      for (int k = A.row_ptr[r]; k < A.row_ptr[r + 1]; ++k) lev.X_local[k] = lev.X.find(r, A.col_slot[k]);
+    for (int m = 0; m < nb; ++m)
+      if (col[m] >= 0) lev.X_ghost[m] = lev.X.find(block_row[m], size_t(col[m]));
+    lev.X_weight.assign(n + g, 0.0);
+    std::copy(lev.weight.begin(), lev.weight.end(), lev.X_weight.begin());
+    lev.halo->exchange(lev.X_weight.data(), n, 1);
+  }
+
+  // Every level's A_L (sum_level), and with the overlap its X: the own blocks, the ghost rows' from their
+  // owners (collective).
+  void sum_levels(const BlockMatrix<B>& fine) {
+    using Block = typename BlockMatrix<B>::Block;
+    static_assert(sizeof(Block) == sizeof(double) * B * B, "blocks stored contiguously");
+    for (size_t L = 0; L < levels_.size(); ++L) {
+      Level& lev = *levels_[L];
+      sum_level(lev, L, fine);
+      if (!lev.ghost_blocks) continue;
+      for (size_t k = 0; k < lev.X_local.size(); ++k) lev.X.val[size_t(lev.X_local[k])] = lev.A.val[k];
+      std::vector<double> got(size_t(lev.ghost_blocks->ghosts()) * B * B);
+      lev.ghost_blocks->exchange(lev.A.val.data()->data(), got.data(), B * B);
+      for (size_t m = 0; m < lev.X_ghost.size(); ++m)
+        if (lev.X_ghost[m] >= 0) lev.X.val[size_t(lev.X_ghost[m])] = Eigen::Map<const Block>(got.data() + m * B * B);
+    }
+  }
 
   // factor() on level L; a singular pivot there rethrown naming the level (level 0's as it came)
   template <class F>
@@ -249,11 +332,14 @@ class Multilevel {
     Vectors& v = Pair ? lev.pair : lev.one;
     const size_t n = size_t(lev.n) * (Pair ? 2 * B : B);
     auto S = [&](const double* r, double* z) { lev.complex_form ? lev.CS.apply(r, z) : lev.S.apply(r, z); };
-    if (from_zero) {
+    const int W = Pair ? 2 * B : B;
+    if (from_zero) {  // (with the overlap z's ghost part is scratch until its next exchange)
+      if (lev.ghost_blocks) lev.halo->exchange(v.r.data(), lev.n, W);
       S(v.r.data(), v.z.data());
       return;
     }
     residual<Pair>(lev);
+    if (lev.ghost_blocks) lev.halo->exchange(v.t.data(), lev.n, W);
     S(v.t.data(), v.dz.data());
     for (size_t m = 0; m < n; ++m) v.z[m] += v.dz[m];
   }

@@ -11,6 +11,7 @@ namespace hopf {
 ImplicitSystem::ImplicitSystem(const Euler& E, const SteadyParams& p)
     : newton_krylov_(p.newton_krylov), M_(E.pattern_modified()), prec_(p.preconditioner) {
   mlp_.levels = p.multilevel_levels;
+  mlp_.overlap = p.multilevel_overlap;
   if (newton_krylov_) A_ = E.pattern_exact();
   kp_.method = p.krylov;
   kp_.restart = p.gmres_restart;
