@@ -54,6 +54,18 @@ stations "$work/t2/boundary.csv" >"$work/t2.txt"
 echo "1 rank against 2 ranks:"
 agree "$work/t.txt" "$work/t2.txt" 1e-10 && ok || bad "the trace on 2 ranks differs"
 
+# at 1 deg of incidence: every point's equilibrium has its static margin (one fluid solve about it), at the
+# stations the sweep's to 1e-8
+"$hopf" trace "$case" --level vcoarse --alpha 1 --from 0.5 --to 0.6 --out "$work/ta" >"$work/ta.log" 2>&1 || bad "trace at 1 deg failed"
+"$hopf" sweep "$case" --level vcoarse --alpha 1 --mach 0.5:0.55:0.05 --out "$work/sa" >"$work/sa.log" 2>&1 || bad "sweep at 1 deg failed"
+echo "static margins at 1 deg, trace against sweep:"
+awk -F, 'FNR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+         NR == FNR { m[sprintf("%.9f", $c["mach"])] = $c["equilibrium_static_margin"]; next }
+         { n++; v = $c["equilibrium_static_margin"]; if (v !~ /^-?[0-9]/) { print "  no margin at M = " $c["mach"] ": " v; bad = 1 }
+           k = sprintf("%.9f", $c["mach"]); if (k in m) { d = (v - m[k]) / m[k]; if (d < 0) d = -d; if (d > w) w = d; s++; if (d > 1e-8) bad = 1 } }
+         END { printf "  %d points, %d stations, largest relative difference %.2e\n", n, s, w; exit bad || s < 2 }' \
+  "$work/sa/boundary.csv" "$work/ta/boundary.csv" && ok || bad "the traced margins at incidence are missing or differ from the sweep's"
+
 # bad input: one line naming the value, non-zero exit, nothing written
 expect_error() {  # expect_error PATTERN ARGS...: fails with one line on stderr matching PATTERN
   local pat=$1; shift

@@ -11,9 +11,22 @@
 namespace hopf {
 namespace {
 
-// A traced point in the sweep's record (global layouts on rank 0).
-SweepPoint record(CoupledModel& m, const CurvePoint& c, double wall_s) {
+// The static margin of a traced point's equilibrium (as the sweep's at incidence): one fluid solve about it,
+// at its Mach number; eq is set there for it, where it is not already, and back after. Collective.
+double traced_margin(CoupledModel& m, MovingEquilibrium& eq, const CurvePoint& c) {
+  const double nu = eq.nu();
+  const VectorXd w = eq.equilibrium();
+  const bool here = !m.comm().any(nu != c.state.nu || w.size() != c.w0.size() || w != c.w0);
+  if (!here) eq.set_nu(c.state.nu), eq.set_equilibrium(c.w0);
+  const double margin = equilibrium_margin(m, c.state.mu);
+  if (!here) eq.set_nu(nu), eq.set_equilibrium(w);
+  return margin;
+}
+
+// A traced point in the sweep's record (global layouts on rank 0), with its equilibrium's static margin.
+SweepPoint record(CoupledModel& m, const CurvePoint& c, double wall_s, double margin) {
   SweepPoint s;
+  s.static_margin = margin;
   s.mach = c.state.nu, s.ubar = c.state.mu, s.omega = c.state.omega;
   s.converged = c.newton.converged, s.reason = c.newton.reason, s.newton_iterations = c.newton.iterations;
   for (const HopfStep& h : c.newton.history) s.residual_history.push_back(h.residual);
@@ -66,9 +79,11 @@ FlutterTrace run_trace(const ModelParams& base, const TraceParams& tp, double ma
       throw Error("hopf trace: the first point at M = " + std::to_string(mach_from) + " did not converge: " + hp.newton.reason);
     CurvePoint c;
     c.state = hp.state, c.state.nu = mach_from, c.newton = hp.newton;
-    c.w0 = MovingEquilibrium(m).equilibrium();
+    MovingEquilibrium here(m);
+    c.w0 = here.equilibrium();
     start = {c};
-    out.points.push_back(record(m, c, last_time = elapsed()));
+    const double margin = traced_margin(m, here, c);
+    out.points.push_back(record(m, c, last_time = elapsed(), margin));
     if (on_change) on_change(out);
   } else {  // a restart: on from the last (up to) three points
     const SweepPoint& last = out.points.back();
@@ -97,8 +112,9 @@ FlutterTrace run_trace(const ModelParams& base, const TraceParams& tp, double ma
   };
   ev.on_point = [&](const std::vector<CurvePoint>& pts) {
     for (; emitted < pts.size(); ++emitted) {
+      const double margin = traced_margin(m, eq, pts[emitted]);
       const double now = elapsed();
-      out.points.push_back(record(m, pts[emitted], now - last_time));
+      out.points.push_back(record(m, pts[emitted], now - last_time, margin));
       last_time = now;
       const SweepPoint& s = out.points.back();
       const ModeMix mix = mode_mix(s);
