@@ -64,6 +64,9 @@ class BILU0 {
       }
       const Block d = val_[diag_[i]];
       Eigen::FullPivLU<Block> lu(d);
+      // Eigen's default threshold, set: inverse() copies the decomposition, threshold member and all (unset, GCC
+      // warns that it may be read uninitialised)
+      lu.setThreshold(Eigen::NumTraits<typename Block::RealScalar>::epsilon() * B);
       if (!lu.isInvertible())
         throw SingularPivot(i);
       val_[diag_[i]] = lu.inverse();
