@@ -486,41 +486,50 @@ TEST(Multilevel, TheGalerkinCoarseOperatorIsTheCoarseGridsOwnJacobian) {
   EXPECT_GT(u.median, 0.5);
 }
 
-// The overlap (MultilevelParams::overlap = 1): on every level each rank's smoother factors its rows and its
-// ghosts' rows, each ghost's its owner's blocks in the columns this rank has. Checked row by row with a
-// vector that is nonzero only on one rank q's groups: there the owner's product A_L x at q's ghosts (all of
-// its columns are q's own) is what q's X gives on its ghost rows. On one rank X is A_L.
+// The overlap (MultilevelParams::overlap = k): on every level each rank's smoother factors its rows and k
+// layers of ghost rows, each ghost's its owner's blocks in the columns this rank has. One layer, checked row by
+// row with a vector that is nonzero only on one rank q's groups: there the owner's product A_L x at q's ghosts
+// (all of its columns are q's own) is what q's X gives on its ghost rows. Two layers, with a vector nonzero
+// everywhere: the first layer's rows have every column of the owner's (their neighbours are in the second), so
+// X x there is A_L x. On one rank X is A_L.
 TEST(Multilevel, TheOverlapsGhostRowsAreTheirOwnersRows) {
   const Comm comm;
   const SteadySystem s(comm, 1e4);
   const Agglomeration agg(s.layout, 4);
-  MultilevelParams p;
-  p.overlap = 1;
-  Multilevel<4> ml(s.M, s.E.cell_global(), s.E.slot_global(), s.E.volume(), agg, comm, p);
-  ml.update(s.M);
-  for (int L = 0; L < ml.levels(); ++L) {
-    const int n = ml.rows(L), g = ml.ghosts(L);
-    const BlockMatrix<4>& X = ml.smoothed_matrix(L);
-    ASSERT_EQ(X.rows, comm.size() > 1 ? n + g : n) << "level " << L;
-    double worst = 0.0, scale = 0.0;
-    int checked = 0;
-    for (int q = 0; q < comm.size(); ++q) {
-      std::vector<double> x(size_t(n + g) * 4, 0.0), y(size_t(n + g) * 4, 0.0);
-      if (comm.rank() == q)
-        for (int i = 0; i < n * 4; ++i) x[i] = 1.0 + std::sin(0.37 * i);
-      ml.multiply_level(L, x.data(), y.data());  // A_L x on this rank's groups
-      ml.exchange_level(L, y.data(), 4);        // and at its ghosts, from their owners
-      if (comm.rank() != q) continue;
-      std::fill(x.begin() + size_t(n) * 4, x.end(), 0.0);
-      std::vector<double> z(size_t(X.rows) * 4);
-      multiply(X, x.data(), z.data());
-      for (size_t m = 0; m < z.size(); ++m) worst = std::max(worst, std::abs(z[m] - y[m])), scale = std::max(scale, std::abs(y[m]));
-      checked = X.rows - n;
-    }
-    worst = comm.max(worst), scale = comm.max(scale);
-    EXPECT_LE(worst, 1e-13 * scale) << "level " << L;
-    if (comm.size() > 1) {
-      EXPECT_GT(comm.sum(double(checked)), 0.0) << "level " << L;
+  for (int depth : {1, 2}) {
+    MultilevelParams p;
+    p.overlap = depth;
+    Multilevel<4> ml(s.M, s.E.cell_global(), s.E.slot_global(), s.E.volume(), agg, comm, p);
+    ml.update(s.M);
+    for (int L = 0; L < ml.levels(); ++L) {
+      const int n = ml.rows(L), g1 = ml.ghosts(L), g = ml.smoothed_ghosts(L);
+      const BlockMatrix<4>& X = ml.smoothed_matrix(L);
+      ASSERT_EQ(X.rows, n + g) << "level " << L;
+      if (comm.size() == 1) {
+        EXPECT_EQ(g, 0);
+      } else if (depth == 2) {
+        EXPECT_GT(comm.sum(double(g - g1)), 0.0) << "level " << L << ": no second layer";
+      }
+      double worst = 0.0, scale = 0.0;
+      for (int q = 0; q < (depth == 1 ? comm.size() : 1); ++q) {
+        std::vector<double> x(size_t(n + g) * 4, 0.0), y(size_t(n + g) * 4, 0.0);
+        if (depth == 2 || comm.rank() == q)
+          for (int i = 0; i < n * 4; ++i) x[i] = 1.0 + std::sin(0.37 * i + comm.rank());
+        ml.exchange_smoothed(L, x.data(), 4);      // x at every ghost of X
+        ml.multiply_level(L, x.data(), y.data());  // A_L x on this rank's groups
+        ml.exchange_smoothed(L, y.data(), 4);      // and at X's ghosts, from their owners
+        if (depth == 1 && comm.rank() != q) continue;
+        if (depth == 1) std::fill(x.begin() + size_t(n) * 4, x.end(), 0.0);
+        std::vector<double> z(size_t(X.rows) * 4);
+        multiply(X, x.data(), z.data());
+        const size_t rows = depth == 1 ? size_t(n + g) : size_t(n + g1);  // with two layers: the first's rows
+        for (size_t m = 0; m < rows * 4; ++m) worst = std::max(worst, std::abs(z[m] - y[m])), scale = std::max(scale, std::abs(y[m]));
+      }
+      worst = comm.max(worst), scale = comm.max(scale);
+      EXPECT_LE(worst, 1e-13 * scale) << "level " << L << ", " << depth << " layers";
+      if (comm.size() > 1) {
+        EXPECT_GT(comm.sum(double(g1)), 0.0) << "level " << L;
+      }
     }
   }
 }
@@ -553,24 +562,28 @@ TEST(Multilevel, TheOverlappedSmootherIsBILU0OnOneRankAndNoWeakerOnMore) {
       return r.iterations;
     };
     MultilevelParams one{1, 1, 1, 1, 1};
-    MultilevelParams one_ov = one;
-    one_ov.overlap = 1;
-    MultilevelParams cyc, cyc_ov;
-    cyc_ov.overlap = 1;
-    Eigen::VectorXd x0, x1, x2, x3;
+    MultilevelParams one_ov = one, one_ov2 = one;
+    one_ov.overlap = 1, one_ov2.overlap = 2;
+    MultilevelParams cyc, cyc_ov, cyc_ov2;
+    cyc_ov.overlap = 1, cyc_ov2.overlap = 2;
+    Eigen::VectorXd x0, x1, x2, x3, x4, x5;
     std::vector<double> z0, z1;
-    const int i0 = solve(one, x0, &z0), i1 = solve(one_ov, x1, &z1), i2 = solve(cyc, x2), i3 = solve(cyc_ov, x3);
+    const int i0 = solve(one, x0, &z0), i1 = solve(one_ov, x1, &z1), i4 = solve(one_ov2, x4), i2 = solve(cyc, x2),
+              i3 = solve(cyc_ov, x3), i5 = solve(cyc_ov2, x5);
     if (comm.root())
-      std::printf("CFL %g, %d ranks: GMRES iterations to 1e-10: BILU(0) %d, overlapped %d; cycle %d, overlapped %d\n", cfl,
-                  comm.size(), i0, i1, i2, i3);
+      std::printf("CFL %g, %d ranks: GMRES iterations to 1e-10: BILU(0) %d, overlapped by 1 / 2 layers %d / %d; cycle %d, "
+                  "overlapped %d / %d\n", cfl, comm.size(), i0, i1, i4, i2, i3, i5);
     if (comm.size() == 1) {
       EXPECT_EQ(z0, z1);
       EXPECT_EQ(i0, i1);
+      EXPECT_EQ(i0, i4);
     } else {
       EXPECT_LE(i1, i0) << "CFL " << cfl;
+      EXPECT_LE(i4, i1) << "CFL " << cfl;
       EXPECT_LE(i3, i2) << "CFL " << cfl;
+      EXPECT_LE(i5, i2) << "CFL " << cfl;
     }
     const double size = std::sqrt(comm.sum(x0.squaredNorm()));
-    for (const Eigen::VectorXd* x : {&x1, &x2, &x3}) EXPECT_LT(std::sqrt(comm.sum((*x - x0).squaredNorm())), 1e-8 * size);
+    for (const Eigen::VectorXd* x : {&x1, &x2, &x3, &x4, &x5}) EXPECT_LT(std::sqrt(comm.sum((*x - x0).squaredNorm())), 1e-8 * size);
   }
 }

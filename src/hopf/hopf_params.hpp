@@ -100,7 +100,7 @@ void visit_keys(HopfParams& p, V& v) {  // [hopf]
            kPreconditionerNames, kNoFingerprint);
   v.integer("multilevel_levels", p.multilevel_levels, "levels of the multilevel cycle, the cells included", at_least(2),
             kNoFingerprint);
-  v.integer("multilevel_overlap", p.multilevel_overlap, kOverlapKeyText, closed(0, 1), kNoFingerprint);
+  v.integer("multilevel_overlap", p.multilevel_overlap, kOverlapKeyText, closed(0, 4), kNoFingerprint);
   v.integer("power_iterations", p.power_iterations, "inverse power steps (eq. 29-30) at most", at_least(1), kNoFingerprint);
   v.real("power_tolerance", p.power_tolerance, "relative residual of each inverse power solve", open(0, 1), kNoFingerprint);
   v.boolean("omit_upper", p.omit_upper, "Fig. 3 experiment: drop + omega I from the left-hand side");

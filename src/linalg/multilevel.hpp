@@ -42,7 +42,7 @@ enum class Preconditioner { bilu0, multilevel, automatic };
 inline constexpr const char* kPreconditionerNames[] = {"bilu0", "multilevel", "auto"};
 constexpr int kMultilevelFromCells = 32768;
 inline constexpr const char* kOverlapKeyText =
-    "1: the multilevel smoothers factor each rank's rows and one layer of its neighbours' (restricted additive Schwarz); 0: their own rows only";
+    "k > 0: the multilevel smoothers factor each rank's rows and k layers of its neighbours' rows (restricted additive Schwarz); 0: their own rows only";
 inline bool use_multilevel(Preconditioner p, int grid_cells) {
   return p == Preconditioner::multilevel || (p == Preconditioner::automatic && grid_cells >= kMultilevelFromCells);
 }
@@ -54,7 +54,7 @@ struct MultilevelParams {
   int coarse_sweeps = 4;  // BILU(0) sweeps on the coarsest level
   int cycles = 1;         // coarse corrections per level: 1 V-cycle, 2 W-cycle
   bool complex_form = true;  // 8x8 blocks of complex form smoothed by ComplexFormBILU0 (false: by BILU0<8>)
-  int overlap = 0;        // 1: each rank's smoother factors its rows and one layer of its neighbours' (RAS)
+  int overlap = 0;        // k > 0: each rank's smoother factors its rows and k layers of its neighbours' (RAS)
 };
 
 template <int B>
@@ -106,8 +106,8 @@ class Multilevel {
         lev->parent.resize(lev->n);
         for (int i = 0; i < lev->n; ++i) lev->parent[i] = agg.parent(L, me, i);
       }
-      if (p.overlap > 0 && comm.size() > 1) build_overlap(*lev, ghosts, ghost_of, me, comm);
-      const size_t with_ghosts = size_t(lev->n + lev->halo->ghosts()) * B;  // r, t and dz too: the overlap's
+      if (p.overlap > 0 && comm.size() > 1) build_overlap(*lev, ghosts, ghost_of, p.overlap, me, comm);
+      const size_t with_ghosts = size_t(lev->n + lev->smoothed_ghosts()) * B;  // r, t and dz too: the overlap's
       lev->one.z.assign(with_ghosts, 0.0), lev->one.t = lev->one.r = lev->one.dz = lev->one.z;
       levels_.push_back(std::move(lev));
     }
@@ -158,7 +158,7 @@ class Multilevel {
         lev.complex_form = true;
       });
       if (lev.pair.r.empty()) {
-        lev.pair.z.assign(size_t(lev.n + lev.halo->ghosts()) * 2 * B, 0.0);
+        lev.pair.z.assign(size_t(lev.n + lev.smoothed_ghosts()) * 2 * B, 0.0);
         lev.pair.r = lev.pair.t = lev.pair.dz = lev.pair.z;
       }
     }
@@ -194,10 +194,14 @@ class Multilevel {
     multiply(lev.A, x_with_ghosts, y);
   }
   int ghosts(int L) const { return levels_[L]->halo->ghosts(); }
-  // x[(n_L + g) * width ...] <- the ghosts' owners' values on level L. Collective.
-  void exchange_level(int L, double* x, int width) const { levels_[L]->halo->exchange(x, levels_[L]->n, width); }
-  // The matrix level L's smoother factors: with the overlap its rows and then its ghosts', else A_L.
+  // The matrix level L's smoother factors: with the overlap its rows and then its ghosts' (every layer's), else
+  // A_L; its ghosts, and x[(n_L + g) * width ...] <- their owners' values (collective).
   const BlockMatrix<B>& smoothed_matrix(int L) const { return levels_[L]->smoothed(); }
+  int smoothed_ghosts(int L) const { return levels_[L]->smoothed_ghosts(); }
+  void exchange_smoothed(int L, double* x, int width) const {
+    const Level& lev = *levels_[L];
+    (lev.X_halo ? *lev.X_halo : *lev.halo).exchange(x, lev.n, width);
+  }
 
  private:
   struct Vectors {
@@ -220,44 +224,67 @@ class Multilevel {
     // values, of which the own rows' part is kept (restricted additive Schwarz).
     BlockMatrix<B> X;
     std::unique_ptr<IndexHalo> ghost_blocks;  // the ghost rows' blocks, each from its owner's A
+    std::unique_ptr<IndexHalo> X_halo;        // X's ghosts (layer 1's first, as in halo)
     std::vector<int> X_local, X_ghost;   // A's block k -> its block in X; ghost block m -> its block (-1: dropped)
     std::vector<double> X_weight;        // v_L over X's rows
     const BlockMatrix<B>& smoothed() const { return ghost_blocks ? X : A; }
+    int smoothed_ghosts() const { return X_halo ? X_halo->ghosts() : halo->ghosts(); }
   };
 
-  // Builds lev's X (lev's pattern, halo and ghosts as built above). Collective.
+  // Builds lev's X over depth layers (lev's pattern, halo and ghosts as built above: layer 1; layer k + 1 the
+  // groups layer k's rows couple to that are not yet in). Collective.
   static void build_overlap(Level& lev, const std::vector<std::pair<int, int>>& ghosts,
-                            const std::map<std::pair<int, int>, int>& ghost_of, int me, const Comm& comm) {
-    const int n = lev.n, g = lev.halo->ghosts();
+                            const std::map<std::pair<int, int>, int>& ghost_of, int depth, int me, const Comm& comm) {
+    const int n = lev.n;
     const BlockMatrix<B>& A = lev.A;
-    std::vector<double> info(size_t(n + g) * 2, 0.0);  // each row's first block and its block count
+    const int nnz = A.nnz_blocks();
+    std::vector<double> info(size_t(n) * 2), id(size_t(nnz) * 2);  // each row's first block and count; each block's column
     for (int i = 0; i < n; ++i) info[2 * i] = A.row_ptr[i], info[2 * i + 1] = A.row_ptr[i + 1] - A.row_ptr[i];
-    lev.halo->exchange(info.data(), n, 2);
-    std::vector<std::pair<int, int>> blocks;  // the ghost rows' blocks: (owner, block index there)
-    std::vector<int> block_row;
-    for (int q = 0; q < g; ++q) {
-      const int first = int(info[2 * (n + q)]), count = int(info[2 * (n + q) + 1]);
-      for (int j = 0; j < count; ++j) blocks.emplace_back(ghosts[q].first, first + j), block_row.push_back(n + q);
-    }
-    lev.ghost_blocks = std::make_unique<IndexHalo>(comm, blocks);
-    const int nnz = A.nnz_blocks(), nb = int(blocks.size());
-    std::vector<double> id(size_t(nnz + nb) * 2);  // each block's column as (owner rank, index there)
-    for (int k = 0; k < nnz; ++k) {
+    for (int k = 0; k < nnz; ++k) {  // as (owner rank, index there)
       const int c = int(A.col_slot[k]);
       const std::pair<int, int> o = c < n ? std::make_pair(me, c) : ghosts[size_t(c - n)];
       id[2 * k] = o.first, id[2 * k + 1] = o.second;
     }
-    lev.ghost_blocks->exchange(id.data(), nnz, 2);
+    std::vector<std::pair<int, int>> all = ghosts;  // the ghosts of every layer, layer 1's first as in lev.halo
+    std::map<std::pair<int, int>, int> index_of = ghost_of;
+    std::vector<std::pair<int, int>> blocks;  // the ghost rows' blocks: (owner, block index there)
+    std::vector<int> block_row, block_col;    // X's row of each, its column there (-1: dropped)
+    for (size_t layer = 1, begin = 0; layer <= size_t(depth); ++layer) {
+      const size_t end = all.size();
+      const std::vector<std::pair<int, int>> these(all.begin() + begin, all.begin() + end);
+      std::vector<double> got(these.size() * 2);
+      IndexHalo(comm, these).exchange(info.data(), got.data(), 2);
+      std::vector<std::pair<int, int>> mine;
+      for (size_t q = 0; q < these.size(); ++q)
+        for (int j = 0; j < int(got[2 * q + 1]); ++j)
+          mine.emplace_back(these[q].first, int(got[2 * q]) + j), block_row.push_back(n + int(begin + q));
+      std::vector<double> cid(mine.size() * 2);
+      IndexHalo(comm, mine).exchange(id.data(), cid.data(), 2);
+      for (size_t m = 0; m < mine.size(); ++m) {
+        const std::pair<int, int> o(int(cid[2 * m]), int(cid[2 * m + 1]));
+        int c = -1;
+        if (o.first == me) {
+          c = o.second;
+        } else if (auto it = index_of.find(o); it != index_of.end()) {
+          c = n + it->second;
+        } else if (layer < size_t(depth)) {  // a group of the next layer
+          c = n + int(all.size());
+          index_of.emplace(o, int(all.size()));
+          all.push_back(o);
+        }
+        block_col.push_back(c);
+      }
+      blocks.insert(blocks.end(), mine.begin(), mine.end());
+      begin = end;
+    }
+    const int g = int(all.size()), nb = int(blocks.size());
+    lev.ghost_blocks = std::make_unique<IndexHalo>(comm, blocks);
+    lev.X_halo = std::make_unique<IndexHalo>(comm, all);
     std::vector<std::vector<std::pair<size_t, int>>> cols(n + g);
     for (int r = 0; r < n; ++r)
       for (int k = A.row_ptr[r]; k < A.row_ptr[r + 1]; ++k) cols[r].emplace_back(A.col_slot[k], int(A.col_slot[k]));
-    std::vector<int> col(nb, -1);
-    for (int m = 0; m < nb; ++m) {
-      const std::pair<int, int> o(int(id[2 * (size_t(nnz) + m)]), int(id[2 * (size_t(nnz) + m) + 1]));
-      if (o.first == me) col[m] = o.second;
-      else if (auto it = ghost_of.find(o); it != ghost_of.end()) col[m] = n + it->second;
-      if (col[m] >= 0) cols[block_row[m]].emplace_back(size_t(col[m]), col[m]);
-    }
+    for (int m = 0; m < nb; ++m)
+      if (block_col[m] >= 0) cols[block_row[m]].emplace_back(size_t(block_col[m]), block_col[m]);
     std::vector<size_t> row_slot(n + g);
     for (int i = 0; i < n + g; ++i) row_slot[i] = size_t(i);
     lev.X = make_pattern<B>(cols, row_slot);
@@ -265,10 +292,10 @@ class Multilevel {
     for (int r = 0; r < n; ++r)
       for (int k = A.row_ptr[r]; k < A.row_ptr[r + 1]; ++k) lev.X_local[k] = lev.X.find(r, A.col_slot[k]);
     for (int m = 0; m < nb; ++m)
-      if (col[m] >= 0) lev.X_ghost[m] = lev.X.find(block_row[m], size_t(col[m]));
+      if (block_col[m] >= 0) lev.X_ghost[m] = lev.X.find(block_row[m], size_t(block_col[m]));
     lev.X_weight.assign(n + g, 0.0);
     std::copy(lev.weight.begin(), lev.weight.end(), lev.X_weight.begin());
-    lev.halo->exchange(lev.X_weight.data(), n, 1);
+    lev.X_halo->exchange(lev.X_weight.data(), n, 1);
   }
 
   // Every level's A_L (sum_level), and with the overlap its X: the own blocks, the ghost rows' from their
@@ -334,12 +361,12 @@ class Multilevel {
     auto S = [&](const double* r, double* z) { lev.complex_form ? lev.CS.apply(r, z) : lev.S.apply(r, z); };
     const int W = Pair ? 2 * B : B;
     if (from_zero) {  // (with the overlap z's ghost part is scratch until its next exchange)
-      if (lev.ghost_blocks) lev.halo->exchange(v.r.data(), lev.n, W);
+      if (lev.ghost_blocks) lev.X_halo->exchange(v.r.data(), lev.n, W);
       S(v.r.data(), v.z.data());
       return;
     }
     residual<Pair>(lev);
-    if (lev.ghost_blocks) lev.halo->exchange(v.t.data(), lev.n, W);
+    if (lev.ghost_blocks) lev.X_halo->exchange(v.t.data(), lev.n, W);
     S(v.t.data(), v.dz.data());
     for (size_t m = 0; m < n; ++m) v.z[m] += v.dz[m];
   }

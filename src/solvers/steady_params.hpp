@@ -22,7 +22,7 @@ struct SteadyParams {
   bool newton_krylov = true;      // Krylov on the exact Jacobian, Abar only in the preconditioner
   Preconditioner preconditioner = Preconditioner::automatic;  // of the linear solves (src/linalg/multilevel.hpp)
   int multilevel_levels = 5;      // levels of the multilevel cycle, the cells included
-  int multilevel_overlap = 0;     // 1: each rank's smoothers also factor one layer of the neighbours' rows
+  int multilevel_overlap = 0;     // k > 0: each rank's smoothers also factor k layers of the neighbours' rows
   bool polish = false;            // once converged, go on while a step still halves |R| (to round-off),
   int extended_polish_steps = 2;  // then at most this many Newton steps on the binary128 residual (0: none),
                                   // fewer once a step's update is exact to an ulp (solve_steady)
@@ -52,7 +52,7 @@ void visit_keys(SteadyParams& p, V& v) {  // [solver]
            kPreconditionerNames, kNoFingerprint);
   v.integer("multilevel_levels", p.multilevel_levels, "levels of the multilevel cycle, the cells included", at_least(2),
             kNoFingerprint);
-  v.integer("multilevel_overlap", p.multilevel_overlap, kOverlapKeyText, closed(0, 1), kNoFingerprint);
+  v.integer("multilevel_overlap", p.multilevel_overlap, kOverlapKeyText, closed(0, 4), kNoFingerprint);
 }
 
 void check(const SteadyParams& p);  // the ranges, and cfl_max >= cfl_start
