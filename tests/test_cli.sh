@@ -200,8 +200,12 @@ import json, sys
 a = json.load(open('$work/plain/summary.json')); b = json.load(open('$work/seq/summary.json'))
 du, dw = abs(b['ubar'] / a['ubar'] - 1), abs(b['omega'] / a['omega'] - 1)
 print('  sequenced start: Ubar %.12f vs %.12f (%.1e), omega %.1e; power %.2f s vs %.2f s' % (b['ubar'], a['ubar'], du, dw, b['power_wall_s'], a['power_wall_s']))
-if not (b['sequenced'] and b['power_wall_s'] == 0 and du < 1e-10 and dw < 1e-10 and b['converged']): sys.exit(1)
-" && ok || bad "sequenced point differs from the inverse-power one"
+if not (b['sequenced'] and b['power_wall_s'] == 0 and du < 1e-10 and dw < 1e-10 and b['converged'] and b['sequence_warning'] == ''): sys.exit(1)
+" && ok || bad "sequenced point differs from the inverse-power one (or warns of a jump)"
+# a point far from the coarser grid's is flagged: at M 0.9 the very coarse grid's (Ubar 2.176) is 30% below
+"$hopf" point "$work/seq.toml" --level coarse --mach 0.9 --out "$work/seq9" >"$work/log9" 2>&1 || bad "sequenced point at M 0.9 failed"
+grep -q "grid sequencing: warning: the point (Ubar 2.82.*) lies +29.*% from the coarser grid's (2.17" "$work/log9" &&
+  grep -q '"sequence_warning": "the point (Ubar 2.82' "$work/seq9/summary.json" && ok || bad "no warning of the sequenced point's jump at M 0.9"
 sed "s/^points_normal = 65 .*/points_normal = 25/" "$work/seq.toml" >"$work/seq25.toml"  # 3 cells at vcoarse: no halving
 expect_error "sequenced without a coarser grid" "hopf.sequenced: no grid with half the cells" "$hopf" point "$work/seq25.toml" --level vcoarse --out "$work/seqbad"
 [ ! -e "$work/seqbad" ] && ok || bad "a refused sequenced point created its output folder"

@@ -78,7 +78,7 @@ int run_point(const Options& o, const Comm& comm) {
                     {"equilibrium_static_margin", std::isfinite(m.static_margin) ? nlohmann::json(m.static_margin) : nlohmann::json(nullptr)}});
   summary["sequenced"] = seq.sequenced;  // started from the coarser grids' point
   if (sequencing)  // the coarser grids' models and points are in hopf_total_wall_s
-    summary.update({{"sequence_ubar", seq.ubar}, {"coarse_wall_s", seq.coarse_wall_s}});
+    summary.update({{"sequence_ubar", seq.ubar}, {"coarse_wall_s", seq.coarse_wall_s}, {"sequence_warning", seq.jump}});
   write_json((dir / "summary.json").string(), summary);
   std::printf("hopf point: %s after %d Newton steps (|R_A| %.3e -> %.3e), Ubar = %.8f, omega = %.8f "
               "(omega/omega_alpha = %.5f); steady %.1f s, Hopf %.1f s\n  wrote %s/summary.json, newton.csv, mode.h5, mode.xdmf\n",

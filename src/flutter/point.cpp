@@ -1,6 +1,7 @@
 #include "src/flutter/point.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -95,6 +96,16 @@ SequencedPoint solve_point_sequenced(const ModelParams& p, const std::vector<std
     }
     s.ubar.push_back(pt.state.mu);
     if (last) {
+      const double du = s.sequenced ? pt.state.mu / s.point.state.mu - 1 : 0, dw = s.sequenced ? pt.state.omega / s.point.state.omega - 1 : 0;
+      if (pt.converged() && (std::abs(du) > kSequenceJump || std::abs(dw) > kSequenceJump)) {
+        char why[320];
+        std::snprintf(why, sizeof why,
+                      "the point (Ubar %.8g, omega %.8g) lies %+.1f%% / %+.1f%% from the coarser grid's (%.8g, %.8g): the "
+                      "grids disagree that much here, or Newton went to another mode's crossing (hopf spectrum tells)",
+                      pt.state.mu, pt.state.omega, 100 * du, 100 * dw, s.point.state.mu, s.point.state.omega);
+        s.jump = why;
+        if (say) std::printf("grid sequencing: warning: %s\n", why);
+      }
       s.model = std::move(m), s.point = std::move(pt);
       break;
     }

@@ -1,5 +1,7 @@
 #pragma once
 // The Hopf (flutter) point at one Mach number: the start (hopf_start), then Newton on R_A (eq. 26-28).
+#include <string>
+
 #include "src/flutter/model.hpp"
 #include "src/hopf/hopf_solver.hpp"
 
@@ -35,7 +37,14 @@ struct SequencedPoint {
   std::vector<double> ubar;    // per level, coarsest first
   double coarse_wall_s = 0;    // the coarser levels' models and points
   bool sequenced = false;      // the last level started from the one before
+  // Where the last level's point lies far from the one before (Ubar or omega more than kSequenceJump apart,
+  // relative), a line saying so (also printed), else empty. From coarse on the grids' points differ by 1e-4 to
+  // 3e-2 (light case, M 0.5 to 0.92); more is a grid too coarse for the flow (very coarse to coarse at M 0.9:
+  // +30%) or a mode switch (xxfine's Newton from xfine's point at M 0.9 went to Ubar 3.245, omega 0.347 from
+  // 2.842, 0.553: bench/README.md).
+  std::string jump;
 };
+constexpr double kSequenceJump = 0.05;
 SequencedPoint solve_point_sequenced(const ModelParams& p, const std::vector<std::shared_ptr<const Layout>>& levels,
                                      const Comm& comm, bool progress = true, bool fall_back = false);
 

@@ -148,7 +148,8 @@ py::dict point(const std::string& path, std::optional<std::string> level, std::o
                   py::arg("newton_iterations") = p.newton.iterations, py::arg("residual_history") = array(history),
                   py::arg("structural_mode") = array(mode, 4, 2), py::arg("mode_real") = array(P1, P1.size() / 4, 4),
                   py::arg("mode_imag") = array(P2, P2.size() / 4, 4), py::arg("steady_wall_s") = m.steady.wall_s,
-                  py::arg("hopf_wall_s") = p.newton.wall_s, py::arg("sequenced") = seq.sequenced);
+                  py::arg("hopf_wall_s") = p.newton.wall_s, py::arg("sequenced") = seq.sequenced,
+                  py::arg("sequence_warning") = seq.jump);
   for (auto item : l1) out[item.first] = item.second;
   add_equilibrium(out, m, c.flow.alpha_deg);
   return out;
