@@ -180,3 +180,35 @@ TEST_F(CoupledToy, TheConjugateIsMappedToPositiveOmegaAndAStaticDivergenceIsRefu
   EXPECT_FALSE(r.converged);
   EXPECT_NE(r.reason.find("static divergence"), std::string::npos) << r.reason;
 }
+
+
+// A Brusselator whose parameter barely acts (b' = 1 + 1e-6 (b - 1)): its Hopf point lies at b = 1 + 2.25e6. Newton
+// from b = 3 heads there and is stopped once Ubar passes kNewtonRunaway times its start, naming where it was.
+class FlatToy : public Toy {
+ public:
+  explicit FlatToy(const Comm& comm) : Toy(comm, 0.0, 0.0) {}
+  Eigen::MatrixXd A_ss(double b) const override { return Toy::A_ss(1 + 1e-6 * (b - 1)); }
+  void apply_Amu(double mu, const VectorXd& x, VectorXd& y) override {
+    Toy::apply_Amu(mu, x, y);
+    y *= 1e-6;
+  }
+};
+
+TEST(HopfToy, ANewtonRunThatRunsAwayIsStoppedThere) {
+  const Comm comm;
+  FlatToy pb(comm);
+  HopfParams p;
+  p.max_iterations = 40;
+  HopfState s;
+  s.mu = 3.0;
+  s.omega = inverse_power(pb, 1.4, s, p).im;
+  std::vector<double> ubar;
+  const HopfResult r = solve_hopf(pb, s, p, [&](const HopfStep& h) {
+    if (h.attempt == 1) ubar.push_back(h.mu);
+  });
+  EXPECT_FALSE(r.converged);
+  EXPECT_NE(r.reason.find("Newton ran away: Ubar "), std::string::npos) << r.reason;  // both attempts (psi 1, 0.5)
+  ASSERT_FALSE(ubar.empty());
+  EXPECT_GT(ubar.back(), kNewtonRunaway * 3.0);
+  for (size_t k = 0; k + 1 < ubar.size(); ++k) EXPECT_LE(std::abs(ubar[k]), kNewtonRunaway * 3.0) << "stopped late";
+}

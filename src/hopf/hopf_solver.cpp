@@ -142,6 +142,7 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
   double r_prev = NAN;  // |R_A| one step before (the forcing term)
   double best = rn;  // the smallest |R_A| so far and its step: a run that stops improving is given up early
   int best_it = 0;
+  const double start_mu = s.mu, start_omega = s.omega;
   for (int it = 1; it <= p.max_iterations; ++it) {
     if (!std::isfinite(rn)) {
       res.reason = "R_A is not finite at Newton step " + std::to_string(it);
@@ -278,6 +279,14 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
     if (stalled >= 2) {  // at round-off: further steps do not reduce R_A
       res.converged = true;
       res.reason = "converged to round-off";
+      break;
+    }
+    if (std::abs(s.mu) > kNewtonRunaway * std::max(1.0, std::abs(start_mu)) ||
+        std::abs(s.omega) > kNewtonRunaway * std::max(1.0, std::abs(start_omega))) {
+      char why[200];
+      std::snprintf(why, sizeof why, "Newton ran away: Ubar %.6g, omega %.6g at step %d (from %.6g, %.6g)", s.mu, s.omega, it,
+                    start_mu, start_omega);
+      res.reason = why;
       break;
     }
     if (rn < best) {
