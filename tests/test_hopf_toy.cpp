@@ -202,13 +202,14 @@ TEST(HopfToy, ANewtonRunThatRunsAwayIsStoppedThere) {
   HopfState s;
   s.mu = 3.0;
   s.omega = inverse_power(pb, 1.4, s, p).im;
-  std::vector<double> ubar;
-  const HopfResult r = solve_hopf(pb, s, p, [&](const HopfStep& h) {
-    if (h.attempt == 1) ubar.push_back(h.mu);
-  });
+  std::vector<std::vector<double>> ubar(2);  // each attempt's (psi 1, then the retry's 0.5)
+  const HopfResult r = solve_hopf(pb, s, p, [&](const HopfStep& h) { ubar.at(size_t(h.attempt - 1)).push_back(h.mu); });
   EXPECT_FALSE(r.converged);
-  EXPECT_NE(r.reason.find("Newton ran away: Ubar "), std::string::npos) << r.reason;  // both attempts (psi 1, 0.5)
-  ASSERT_FALSE(ubar.empty());
-  EXPECT_GT(ubar.back(), kNewtonRunaway * 3.0);
-  for (size_t k = 0; k + 1 < ubar.size(); ++k) EXPECT_LE(std::abs(ubar[k]), kNewtonRunaway * 3.0) << "stopped late";
+  EXPECT_EQ(r.attempts, 2);
+  EXPECT_NE(r.reason.find("Newton ran away: Ubar "), std::string::npos) << r.reason;
+  for (const std::vector<double>& u : ubar) {
+    ASSERT_FALSE(u.empty());
+    EXPECT_GT(u.back(), kNewtonRunaway * 3.0);
+    for (size_t k = 0; k + 1 < u.size(); ++k) EXPECT_LE(std::abs(u[k]), kNewtonRunaway * 3.0) << "stopped late";
+  }
 }

@@ -491,7 +491,7 @@ TEST(Multilevel, TheGalerkinCoarseOperatorIsTheCoarseGridsOwnJacobian) {
 // row with a vector that is nonzero only on one rank q's groups: there the owner's product A_L x at q's ghosts
 // (all of its columns are q's own) is what q's X gives on its ghost rows. Two layers, with a vector nonzero
 // everywhere: the first layer's rows have every column of the owner's (their neighbours are in the second), so
-// X x there is A_L x. On one rank X is A_L.
+// X x there is A_L x (the second layer's rows, whose outer columns are dropped, are not checked).
 TEST(Multilevel, TheOverlapsGhostRowsAreTheirOwnersRows) {
   const Comm comm;
   const SteadySystem s(comm, 1e4);
@@ -504,10 +504,8 @@ TEST(Multilevel, TheOverlapsGhostRowsAreTheirOwnersRows) {
     for (int L = 0; L < ml.levels(); ++L) {
       const int n = ml.rows(L), g1 = ml.ghosts(L), g = ml.smoothed_ghosts(L);
       const BlockMatrix<4>& X = ml.smoothed_matrix(L);
-      ASSERT_EQ(X.rows, n + g) << "level " << L;
-      if (comm.size() == 1) {
-        EXPECT_EQ(g, 0);
-      } else if (depth == 2) {
+      EXPECT_EQ(X.rows, n + g) << "level " << L;
+      if (comm.size() > 1 && depth == 2) {
         EXPECT_GT(comm.sum(double(g - g1)), 0.0) << "level " << L << ": no second layer";
       }
       double worst = 0.0, scale = 0.0;
@@ -535,9 +533,10 @@ TEST(Multilevel, TheOverlapsGhostRowsAreTheirOwnersRows) {
 }
 
 // The overlapped smoother as the preconditioner on its own (one level, one sweep: BILU(0) of each rank's rows
-// and its ghosts', restricted to its own) needs no more iterations than BILU(0) of each rank's rows alone, and
-// on one rank is BILU(0) bit for bit; the overlapped cycle likewise reaches the same solution.
-TEST(Multilevel, TheOverlappedSmootherIsBILU0OnOneRankAndNoWeakerOnMore) {
+// and its ghosts', restricted to its own) needs no more iterations on several ranks than BILU(0) of each rank's
+// rows alone, with one layer and with two, and so does the cycle; all reach the same solution. (On one rank
+// there are no ghosts and no overlap is built.)
+TEST(Multilevel, TheOverlappedSmootherIsNoWeakerThanBILU0OnSeveralRanks) {
   const Comm comm;
   for (double cfl : {100.0, 1e4}) {
     const SteadySystem s(comm, cfl);
@@ -550,10 +549,9 @@ TEST(Multilevel, TheOverlappedSmootherIsBILU0OnOneRankAndNoWeakerOnMore) {
     kp.restart = 2000;
     kp.rtol = 1e-10;
     kp.max_iterations = 2000;
-    auto solve = [&](const MultilevelParams& p, Eigen::VectorXd& x, std::vector<double>* first = nullptr) {
+    auto solve = [&](const MultilevelParams& p, Eigen::VectorXd& x) {
       Multilevel<4> ml(s.M, s.E.cell_global(), s.E.slot_global(), s.E.volume(), agg, comm, p);
       ml.update(s.M);
-      if (first) first->resize(bv.size()), ml.apply(bv.data(), first->data());
       x = Eigen::VectorXd::Zero(b.size());
       const KrylovResult r = krylov_solve(
           op, [&](const Eigen::VectorXd& v, Eigen::VectorXd& z) { z.resize(v.size()), ml.apply(v.data(), z.data()); }, b, x, kp,
@@ -567,17 +565,12 @@ TEST(Multilevel, TheOverlappedSmootherIsBILU0OnOneRankAndNoWeakerOnMore) {
     MultilevelParams cyc, cyc_ov, cyc_ov2;
     cyc_ov.overlap = 1, cyc_ov2.overlap = 2;
     Eigen::VectorXd x0, x1, x2, x3, x4, x5;
-    std::vector<double> z0, z1;
-    const int i0 = solve(one, x0, &z0), i1 = solve(one_ov, x1, &z1), i4 = solve(one_ov2, x4), i2 = solve(cyc, x2),
-              i3 = solve(cyc_ov, x3), i5 = solve(cyc_ov2, x5);
+    const int i0 = solve(one, x0), i1 = solve(one_ov, x1), i4 = solve(one_ov2, x4), i2 = solve(cyc, x2), i3 = solve(cyc_ov, x3),
+              i5 = solve(cyc_ov2, x5);
     if (comm.root())
       std::printf("CFL %g, %d ranks: GMRES iterations to 1e-10: BILU(0) %d, overlapped by 1 / 2 layers %d / %d; cycle %d, "
                   "overlapped %d / %d\n", cfl, comm.size(), i0, i1, i4, i2, i3, i5);
-    if (comm.size() == 1) {
-      EXPECT_EQ(z0, z1);
-      EXPECT_EQ(i0, i1);
-      EXPECT_EQ(i0, i4);
-    } else {
+    if (comm.size() > 1) {
       EXPECT_LE(i1, i0) << "CFL " << cfl;
       EXPECT_LE(i4, i1) << "CFL " << cfl;
       EXPECT_LE(i3, i2) << "CFL " << cfl;

@@ -125,7 +125,11 @@ int run_export(const Options& o, const Comm& comm) {
                                   {"levels", multilevel ? c.hopf.multilevel_levels : 1},
                                   {"blocks_8x8", blocks}, {"nonzeros", blocks * 64},
                                   {"fill_ratio", 1.0}, {"schur_order", sys.border()},
-                                  {"ranks_note", "ILU(0) per rank: couplings across ranks are left out of the factors"}}},
+                                  {"overlap_layers", multilevel ? c.hopf.multilevel_overlap : 0},
+                                  {"ranks_note", multilevel && c.hopf.multilevel_overlap > 0
+                                                     ? "ILU(0) per rank of its rows and hopf.multilevel_overlap layers of its neighbours' "
+                                                       "(restricted additive Schwarz; blocks_8x8 counts the own rows' only)"
+                                                     : "ILU(0) per rank: couplings across ranks are left out of the factors"}}},
               {"krylov_method", name(c.hopf.krylov)},
               {"krylov_rhs", "hopf_system.mtx times a vector of ones, from x = 0"},
               {"krylov", krylov},

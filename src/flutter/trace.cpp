@@ -26,7 +26,7 @@ double traced_margin(CoupledModel& m, MovingEquilibrium& eq, const CurvePoint& c
 // A traced point in the sweep's record (global layouts on rank 0), with its equilibrium's static margin.
 SweepPoint record(CoupledModel& m, const CurvePoint& c, double wall_s, double margin) {
   SweepPoint s;
-  s.static_margin = margin;
+  s.static_margin = margin;  // <= 0: flagged in the reason below, as the sweep does
   s.mach = c.state.nu, s.ubar = c.state.mu, s.omega = c.state.omega;
   s.converged = c.newton.converged, s.reason = c.newton.reason, s.newton_iterations = c.newton.iterations;
   for (const HopfStep& h : c.newton.history) s.residual_history.push_back(h.residual);
@@ -38,6 +38,7 @@ SweepPoint record(CoupledModel& m, const CurvePoint& c, double wall_s, double ma
     s.equilibrium.assign(w.end() - 4, w.end());
   }
   s.arclength = c.arclength, s.trace_next_step = c.next_step, s.trace_station = c.station;
+  if (s.converged && margin <= 0) s.reason += " (the equilibrium is statically unstable: past static divergence)";
   return s;
 }
 

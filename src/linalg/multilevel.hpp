@@ -14,7 +14,7 @@
 // W-cycle) is a fixed linear map, so a Krylov method that is not flexible (TFQMR) can use it.
 // Level 0 is the fine matrix itself with its columns renumbered (this rank's cells, then one ghost per
 // off-rank cell it couples to); its BILU(0) is bit for bit the one-level preconditioner (without the overlap:
-// MultilevelParams::overlap, each rank's smoother factoring one layer of its neighbours' rows too).
+// MultilevelParams::overlap = k, each rank's smoother factoring k layers of its neighbours' rows too).
 // The Hopf systems' cycle from the 4x4 fluid matrix (update_shifted, apply_pair): the 8x8 real form of
 // A - d I (d = s + i omega) has Galerkin sums X_L - d v_L I, X_L those of A and v_L the groups' summed
 // volume weights, so its levels are kept as 4x4 blocks, applied to pairs and smoothed by the complex
@@ -107,7 +107,8 @@ class Multilevel {
         for (int i = 0; i < lev->n; ++i) lev->parent[i] = agg.parent(L, me, i);
       }
       if (p.overlap > 0 && comm.size() > 1) build_overlap(*lev, ghosts, ghost_of, p.overlap, me, comm);
-      const size_t with_ghosts = size_t(lev->n + lev->smoothed_ghosts()) * B;  // r, t and dz too: the overlap's
+      // room for the ghosts in every vector (r, t and dz: the overlap's smoother reads and writes them there)
+      const size_t with_ghosts = size_t(lev->n + lev->smoothed_ghosts()) * B;
       lev->one.z.assign(with_ghosts, 0.0), lev->one.t = lev->one.r = lev->one.dz = lev->one.z;
       levels_.push_back(std::move(lev));
     }
@@ -125,8 +126,9 @@ class Multilevel {
   int rows(int L) const { return levels_[L]->n; }
 
   // New values (same pattern as at construction): every level's matrix, and their BILU(0) factors.
-  // A singular pivot block throws SingularPivot: at level 0 with the fine row, at coarser levels with
-  // row -1 - L and a message naming the level (the caller reports either). Not collective.
+  // A singular pivot block throws SingularPivot: at level 0 with the fine row, at coarser levels (and in the
+  // overlap's ghost rows of any level) with row -1 - L and a message naming the level (the caller reports
+  // either). Not collective.
   // With the overlap the ghosts' rows come from their owners first: then collective.
   void update(const BlockMatrix<B>& fine) {
     shifted_ = false;
@@ -134,7 +136,7 @@ class Multilevel {
     for (size_t L = 0; L < levels_.size(); ++L) {
       Level& lev = *levels_[L];
       const BlockMatrix<B>& M = lev.smoothed();
-      factor_level(L, [&] {
+      factor_level(L, lev.n, [&] {
         lev.complex_form = false;
         if constexpr (B == 8) {  // Galerkin sums keep the form
           lev.complex_form = p_.complex_form && ComplexFormBILU0::has_complex_form(M);
@@ -153,7 +155,7 @@ class Multilevel {
     sum_levels(fine);
     for (size_t L = 0; L < levels_.size(); ++L) {
       Level& lev = *levels_[L];
-      factor_level(L, [&] {
+      factor_level(L, lev.n, [&] {
         lev.CS.factor(lev.smoothed(), d, lev.ghost_blocks ? lev.X_weight : lev.weight);
         lev.complex_form = true;
       });
@@ -194,8 +196,9 @@ class Multilevel {
     multiply(lev.A, x_with_ghosts, y);
   }
   int ghosts(int L) const { return levels_[L]->halo->ghosts(); }
-  // The matrix level L's smoother factors: with the overlap its rows and then its ghosts' (every layer's), else
-  // A_L; its ghosts, and x[(n_L + g) * width ...] <- their owners' values (collective).
+  // The matrix level L's smoother factors (with the overlap its rows, then its ghosts' of every layer; else
+  // A_L), the number of its ghosts, and their exchange: x[(n_L + g) * width ...] <- the owners' values
+  // (collective).
   const BlockMatrix<B>& smoothed_matrix(int L) const { return levels_[L]->smoothed(); }
   int smoothed_ghosts(int L) const { return levels_[L]->smoothed_ghosts(); }
   void exchange_smoothed(int L, double* x, int width) const {
@@ -218,10 +221,11 @@ class Multilevel {
     std::vector<int> parent;             // group -> its group one level coarser
     std::vector<double> weight;          // v_L: 1 on level 0, the groups' summed volumes above
     mutable Vectors one, pair;           // B values a row (apply), 2 B (apply_pair)
-    // The overlap (MultilevelParams::overlap = 1, several ranks): the smoother factors X, this level's
-    // rows (0..n-1) and then its ghosts' (n..), each ghost's the owner's blocks in the columns this rank
-    // has (its groups and its ghosts; the others dropped); applied to a residual with its ghosts'
-    // values, of which the own rows' part is kept (restricted additive Schwarz).
+    // The overlap (MultilevelParams::overlap = k > 0, several ranks): the smoother factors X, this level's
+    // rows (0..n-1) and then its ghosts' of k layers (n..), each ghost's the owner's blocks in the columns
+    // this rank has (its groups and its ghosts; the others dropped); applied to a residual with its ghosts'
+    // values, of which the own rows' part is kept (restricted additive Schwarz). Own rows first: their
+    // factors are BILU(0)'s but for the ghost columns of U.
     BlockMatrix<B> X;
     std::unique_ptr<IndexHalo> ghost_blocks;  // the ghost rows' blocks, each from its owner's A
     std::unique_ptr<IndexHalo> X_halo;        // X's ghosts (layer 1's first, as in halo)
@@ -309,21 +313,24 @@ class Multilevel {
       if (!lev.ghost_blocks) continue;
       for (size_t k = 0; k < lev.X_local.size(); ++k) lev.X.val[size_t(lev.X_local[k])] = lev.A.val[k];
       std::vector<double> got(size_t(lev.ghost_blocks->ghosts()) * B * B);
-      lev.ghost_blocks->exchange(lev.A.val.data()->data(), got.data(), B * B);
+      lev.ghost_blocks->exchange(lev.A.val.empty() ? nullptr : lev.A.val.data()->data(), got.data(), B * B);
       for (size_t m = 0; m < lev.X_ghost.size(); ++m)
         if (lev.X_ghost[m] >= 0) lev.X.val[size_t(lev.X_ghost[m])] = Eigen::Map<const Block>(got.data() + m * B * B);
     }
   }
 
-  // factor() on level L; a singular pivot there rethrown naming the level (level 0's as it came)
+  // factor() on level L (n: its own rows); a singular pivot there rethrown naming the level (level 0's in an
+  // own row as it came; one in a ghost row of the overlap, whose pivot is not its owner's, with row -1 - L)
   template <class F>
-  static void factor_level(size_t L, F&& factor) {
+  static void factor_level(size_t L, int n, F&& factor) {
     try {
       factor();
     } catch (const SingularPivot& e) {
-      if (L == 0) throw;
-      throw SingularPivot(-1 - int(L), "multilevel preconditioner: BILU(0) pivot block singular on level " +
-                                           std::to_string(L) + " (group " + std::to_string(e.row) + " of this rank)");
+      if (L == 0 && e.row < n) throw;
+      const std::string where = e.row < n ? "group " + std::to_string(e.row) + " of this rank"
+                                          : "ghost row " + std::to_string(e.row - n) + " of this rank's overlap";
+      throw SingularPivot(-1 - int(L), "multilevel preconditioner: BILU(0) pivot block singular on level " + std::to_string(L) +
+                                           " (" + where + ")");
     }
   }
 

@@ -37,7 +37,7 @@ KrylovResult ImplicitSystem::solve(const Euler& E, Field& w, const std::vector<d
   E.jacobian_modified(w, M_);
   negate_add_diagonal(M_, D);
   std::unique_ptr<BILU0<4>> ilu;
-  int bad_row = -1, bad_level = 0;
+  int bad_row = -1, bad_level = -1;
   if (use_multilevel(prec_, E.layout().cells()) && !ml_) {
     agg_ = std::make_unique<Agglomeration>(E.layout(), mlp_.levels);
     ml_ = std::make_unique<Multilevel<4>>(M_, E.cell_global(), E.slot_global(), E.volume(), *agg_, E.comm(), mlp_);
@@ -68,7 +68,8 @@ KrylovResult ImplicitSystem::solve(const Euler& E, Field& w, const std::vector<d
     x.setZero(b.size());
     return r;
   }
-  if (const int level = ml_ ? int(E.comm().max(double(bad_level))) : 0; level > 0) {  // a coarse level's, the same on every rank
+  // a coarse level's (or a ghost row's of the overlap, on any level), the same on every rank
+  if (const int level = ml_ ? int(E.comm().max(double(bad_level))) : -1; level >= 0) {
     KrylovResult r;
     r.reason = "breakdown: BILU(0) pivot block singular on multilevel level " + std::to_string(level);
     r.true_residual = 1;
