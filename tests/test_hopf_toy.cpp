@@ -55,6 +55,11 @@ class Toy : public HopfProblem {
     return m;
   }
   void apply_Abar_ff(const double* xf, double* yf) const override { multiply(Abar_, xf, yf); }  // no halo
+  // The diagonal block of this rank's local row r set to v I (in Abar and A)
+  void set_diagonal(int r, double v) {
+    Abar_.val[Abar_.diag[r]] = v * BlockMatrix<4>::Block::Identity();
+    A_.val[A_.diag[r]] = v * BlockMatrix<4>::Block::Identity();
+  }
 
  private:
   void apply(const BlockMatrix<4>& M, double mu, const VectorXd& x, VectorXd& y) {
@@ -212,4 +217,26 @@ TEST(HopfToy, ANewtonRunThatRunsAwayIsStoppedThere) {
     EXPECT_GT(u.back(), kNewtonRunaway * 3.0);
     for (size_t k = 0; k + 1 < u.size(); ++k) EXPECT_LE(std::abs(u[k]), kNewtonRunaway * 3.0) << "stopped late";
   }
+}
+
+// A singular BILU(0) pivot block on the last rank only (its first diagonal block -1 I, the preconditioner
+// shifted by -1; every other pivot -1 I and better): every rank throws the same Error naming the rank and the
+// row, before the Schur complement's collective solves, where the other ranks used to wait (the command line's
+// watchdog then aborting the job; a library caller's ranks waiting for ever).
+TEST(HopfToy, ASingularPivotOnOneRankIsReportedOnEveryRank) {
+  const Comm comm;
+  Toy pb(comm, 0.5, 0.0);
+  if (comm.rank() == comm.size() - 1) pb.set_diagonal(0, -1.0);
+  BorderedOptions o;
+  o.with_parameters = false;
+  o.preconditioner_shift = -1.0;
+  const VectorXd P = VectorXd::Zero(pb.a_size());
+  std::string what;
+  try {
+    const BorderedSystem sys(pb, 3.0, 0.0, P, P, o);
+  } catch (const Error& e) {
+    what = e.what();
+  }
+  EXPECT_EQ(what, "bordered Hopf system: BILU(0) pivot block singular on rank " + std::to_string(comm.size() - 1) +
+                      ", its local row 0");
 }

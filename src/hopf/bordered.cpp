@@ -1,5 +1,9 @@
 #include "src/hopf/bordered.hpp"
 
+#include <string>
+
+#include "blocks/error.hpp"
+
 namespace hopf {
 
 BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const VectorXd& P1, const VectorXd& P2,
@@ -26,38 +30,56 @@ BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const V
   const HopfProblem::Cells cells = pb.cells();
   const bool multilevel = cells.layout && use_multilevel(opt.preconditioner, cells.layout->cells());
   preconditioner_blocks_ = A.nnz_blocks();
-  if (!multilevel && wu == wl) {
-    cilu_ = std::make_unique<ComplexFormBILU0>();
-    cilu_->factor(A, {opt.preconditioner_shift, wu});
-  } else if (multilevel && wu == wl && opt.multilevel.complex_form) {  // the cycle on Abar_ff and d itself
-    auto build = [&] {
-      const Agglomeration agg(*cells.layout, opt.multilevel.levels);
-      return std::make_shared<Multilevel<4>>(A, *cells.row_global, *cells.slot_global, *cells.volume, agg, comm, opt.multilevel);
-    };
-    ml4_ = cells.pool ? cells.pool->take(A, opt.multilevel, build) : build();  // the same on every rank
-    ml4_->update_shifted(A, {opt.preconditioner_shift, wu});
-  } else {
-    BlockMatrix<8> C = A.same_pattern<8>();
-    for (int r = 0; r < A.rows; ++r)
-      for (int k = A.row_ptr[r]; k < A.row_ptr[r + 1]; ++k) {
-        BlockMatrix<8>::Block& B = C.val[k];
-        B.setZero();
-        B.topLeftCorner<4, 4>() = A.val[k];
-        B.bottomRightCorner<4, 4>() = A.val[k];
-        if (k == A.diag[r]) {
-          B.topRightCorner<4, 4>().diagonal().setConstant(wu);
-          B.bottomLeftCorner<4, 4>().diagonal().setConstant(-wl);
-          B.diagonal().array() -= opt.preconditioner_shift;
-        }
-      }
-    if (multilevel) {  // its levels smoothed in complex form where they have it (complex_form)
-      const Agglomeration agg(*cells.layout, opt.multilevel.levels);
-      ml_ = std::make_unique<Multilevel<8>>(C, *cells.row_global, *cells.slot_global, *cells.volume, agg, comm, opt.multilevel);
-      ml_->update(C);
+  // A singular pivot block may turn up on one rank only: every rank learns of it before the Schur complement's
+  // collective solves below (which the others would otherwise wait in) and throws the same Error, naming the
+  // first rank's row. (The factorisations' own collectives, the cycle's build and its overlap's rows, all come
+  // before any pivot.)
+  bool singular = false;
+  int bad_row = 0;
+  try {
+    if (!multilevel && wu == wl) {
+      cilu_ = std::make_unique<ComplexFormBILU0>();
+      cilu_->factor(A, {opt.preconditioner_shift, wu});
+    } else if (multilevel && wu == wl && opt.multilevel.complex_form) {  // the cycle on Abar_ff and d itself
+      auto build = [&] {
+        const Agglomeration agg(*cells.layout, opt.multilevel.levels);
+        return std::make_shared<Multilevel<4>>(A, *cells.row_global, *cells.slot_global, *cells.volume, agg, comm, opt.multilevel);
+      };
+      ml4_ = cells.pool ? cells.pool->take(A, opt.multilevel, build) : build();  // the same on every rank
+      ml4_->update_shifted(A, {opt.preconditioner_shift, wu});
     } else {
-      ilu_.factor(C);
-    }
-  }  // C itself is not kept: the factors and the cycle's levels hold what the solves need
+      BlockMatrix<8> C = A.same_pattern<8>();
+      for (int r = 0; r < A.rows; ++r)
+        for (int k = A.row_ptr[r]; k < A.row_ptr[r + 1]; ++k) {
+          BlockMatrix<8>::Block& B = C.val[k];
+          B.setZero();
+          B.topLeftCorner<4, 4>() = A.val[k];
+          B.bottomRightCorner<4, 4>() = A.val[k];
+          if (k == A.diag[r]) {
+            B.topRightCorner<4, 4>().diagonal().setConstant(wu);
+            B.bottomLeftCorner<4, 4>().diagonal().setConstant(-wl);
+            B.diagonal().array() -= opt.preconditioner_shift;
+          }
+        }
+      if (multilevel) {  // its levels smoothed in complex form where they have it (complex_form)
+        const Agglomeration agg(*cells.layout, opt.multilevel.levels);
+        ml_ = std::make_unique<Multilevel<8>>(C, *cells.row_global, *cells.slot_global, *cells.volume, agg, comm, opt.multilevel);
+        ml_->update(C);
+      } else {
+        ilu_.factor(C);
+      }
+    }  // C itself is not kept: the factors and the cycle's levels hold what the solves need
+  } catch (const SingularPivot& e) {
+    singular = true, bad_row = e.row;
+  }
+  if (comm.any(singular)) {
+    const std::vector<double> all = comm.gather_all({singular ? 1.0 : 0.0, double(bad_row)});
+    size_t k = 0;
+    while (all[2 * k] == 0.0) ++k;
+    const int row = int(all[2 * k + 1]);
+    throw Error("bordered Hopf system: BILU(0) pivot block singular on rank " + std::to_string(k) +
+                (row >= 0 ? ", its local row " + std::to_string(row) : ", level " + std::to_string(-1 - row) + " of the multilevel cycle"));
+  }
   // Schur complement of the border: S = C_bb - C_bf ILU^-1 C_fb, factorised on every rank
   Y_.resize(nb_);
   std::vector<double> CY(size_t(nb_) * nb_, 0.0), part(2 * ns_);
