@@ -257,7 +257,8 @@ class Multilevel {
       const size_t end = all.size();
       const std::vector<std::pair<int, int>> these(all.begin() + begin, all.begin() + end);
       std::vector<double> got(these.size() * 2);
-      IndexHalo(comm, these).exchange(info.data(), got.data(), 2);
+      if (layer == 1) lev.halo->exchange(info.data(), got.data(), 2);  // layer 1: the level's own ghosts
+      else IndexHalo(comm, these).exchange(info.data(), got.data(), 2);
       std::vector<std::pair<int, int>> mine;
       for (size_t q = 0; q < these.size(); ++q)
         for (int j = 0; j < int(got[2 * q + 1]); ++j)
