@@ -51,8 +51,8 @@ double hopf_residual(HopfProblem& pb, const HopfState& s, VectorXd* r1 = nullptr
 // (wandering: the start is outside the basin), so that a failing run costs a fraction of max_iterations.
 constexpr int kNewtonNoProgressSteps = 10;
 // Newton stops where Ubar or omega has grown past this many times its start (at least 1): a run heading off
-// (xfine M 0.9 from Ubar 3.2445, omega 0.3468: Ubar 1664 at step 5, 3.5e7 at step 6, past the bound (not rerun with it), 1e77
-// at step 8 before) is given up there.
+// is given up there (xfine M 0.9 from Ubar 3.2445, omega 0.3468 went to Ubar 1664 at step 5, 3.5e7 at step 6,
+// past the bound, and 1e77 at step 8; not rerun with the bound).
 constexpr double kNewtonRunaway = 1000.0;
 // The loosest linear tolerance of a Newton step (forcing_term in hopf_solver.cpp), and the next step's
 // estimated change of Ubar and omega (relative) below which the polish to round-off stops.
