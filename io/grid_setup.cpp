@@ -51,7 +51,7 @@ std::vector<std::vector<Block>> point_grids(const Case& c) {
   std::vector<std::vector<Block>> one{case_grid(c)};
   int cells = 0;
   for (const Block& b : one[0]) cells += b.cells();
-  if (c.hopf.sequenced == Sequencing::off || cells < kSequencedFromCells || c.flow.alpha_deg != 0) return one;
+  if (c.hopf.sequenced == Sequencing::off || cells < kSequencedFromCells) return one;
   try {
     return sequence_grids(c);
   } catch (const Error&) {  // no coarser grid (a Plot3D grid's odd point counts): the point on its own grid

@@ -253,7 +253,7 @@ TEST(CaseFile, SequencedTakesTheBooleansOrAutoAndAutoSequencesFineGridsAtZeroInc
   };
   EXPECT_EQ(cells(point_grids(seq("\"auto\"", "fine"))), (std::vector<int>{1024, 4096, 16384}));
   EXPECT_EQ(cells(point_grids(seq("\"auto\"", "medium"))), (std::vector<int>{4096}));
-  EXPECT_EQ(cells(point_grids(seq("\"auto\"", "fine", "alpha_deg = 1.0\n"))), (std::vector<int>{16384}));
+  EXPECT_EQ(cells(point_grids(seq("\"auto\"", "fine", "alpha_deg = 1.0\n"))), (std::vector<int>{1024, 4096, 16384}));
   EXPECT_EQ(cells(point_grids(seq("false", "fine"))), (std::vector<int>{16384}));
   EXPECT_EQ(cells(point_grids(seq("true", "medium"))), (std::vector<int>{1024, 4096}));
 }

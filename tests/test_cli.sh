@@ -275,11 +275,25 @@ print('  NACA 2412 at 0 deg: Ubar %.8f (generator) %.8f (file), alpha0 %.4f / %.
 good = all(s['converged'] and s['system'] == 'general' and -2.0 < s['equilibrium_alpha_deg'] < -1.0 for s in (a, b))
 sys.exit(0 if good and abs(a['ubar'] / b['ubar'] - 1) < 5e-3 else 1)
 " && ok || bad "cambered section: not the general system about a nose-down equilibrium, or file and generator disagree"
-# grid sequencing needs the reduced system: asked for (true) with a lifting section it is refused after the
-# coarsest grid's steady solve shows the loads at rest
+# grid sequencing on the general system (a section with lift at rest, one at incidence): the coarse point started
+# from the very coarse one's (its equilibrium's flow and deflection, Ubar, omega, mode), without inverse power, is
+# the point solved on the coarse grid alone
 sed 's/^\[hopf\]/[hopf]\nsequenced = true/' "$work/camber.toml" >"$work/camseq.toml"
-expect_error "sequenced with a cambered section" "hopf.sequenced = true: the section carries lift at rest" \
-  "$hopf" point "$work/camseq.toml" --level coarse --out "$work/camseq"
+for run in "camseq:$work/camseq.toml:0" "camone:$work/camber.toml:0" "incseq:$work/seq.toml:1" "incone:$root/cases/naca0012_light.toml:1"; do
+  IFS=: read -r name file alpha <<<"$run"
+  "$hopf" point "$file" --level coarse --alpha "$alpha" --out "$work/$name" >"$work/log" 2>&1 || { bad "point $name"; tail -5 "$work/log"; }
+done
+/usr/bin/env python3 -c "
+import json, sys
+good = True
+for s, u in (('camseq', 'camone'), ('incseq', 'incone')):
+    a, b = (json.load(open('$work/%s/summary.json' % d)) for d in (s, u))
+    du, dw, da = abs(a['ubar'] / b['ubar'] - 1), abs(a['omega'] / b['omega'] - 1), abs(a['equilibrium_alpha_deg'] - b['equilibrium_alpha_deg'])
+    print('  sequenced, general system (%s): Ubar %.12f vs %.12f (%.1e), omega %.1e, alpha0 %.1e deg' % (s, a['ubar'], b['ubar'], du, dw, da))
+    good = good and a['sequenced'] and not b['sequenced'] and a['power_wall_s'] == 0 and a['system'] == b['system'] == 'general'
+    good = good and a['converged'] and max(du, dw) < 1e-10 and da < 1e-8 and a['sequence_warning'] == ''
+sys.exit(0 if good else 1)
+" && ok || bad "a sequenced point on the general system differs from the one on its own grid (or used inverse power)"
 # Spectral restart at incidence (vcoarse, 1 deg): continuation from M 0.7 fails at 0.75 (a mode switch) and the
 # point restarts from the spectra of the static equilibria along Ubar (before: the point failed)
 "$hopf" sweep "$root/cases/naca0012_light.toml" --level vcoarse --alpha 1 --mach 0.7,0.75 --out "$work/swr" >"$work/log" 2>&1 \

@@ -26,7 +26,7 @@ int run_point(const Options& o, const Comm& comm) {
   prepare_output(o, comm);
   SequencedPoint seq;  // grid sequencing: the points on the coarser grids first
   if (sequencing)
-    seq = solve_point_sequenced(model_params(c), levels, comm, true, c.hopf.sequenced != Sequencing::on);
+    seq = solve_point_sequenced(model_params(c), levels, comm, true);
   else
     seq.model = build_model(model_params(c), levels.back(), comm, true);
   CoupledModel& m = seq.model;

@@ -30,9 +30,9 @@ Case load_case(const Options& o) {
   if (o.lyapunov && o.command == "sweep") c.sweep.lyapunov = true;
   if (o.ubar_range) parse_range(*o.ubar_range, "command line: --ubar");
   if (o.ubar) check_value("--ubar", *o.ubar, positive("must be a positive number"), where);
-  if (c.flow.alpha_deg != 0 && (o.vg || o.check || o.lyapunov || c.sweep.lyapunov || (c.hopf.sequenced == Sequencing::on && o.command == "point")))
+  if (c.flow.alpha_deg != 0 && (o.vg || o.check || o.lyapunov || c.sweep.lyapunov))
     throw Error("flow.alpha_deg = " + std::to_string(c.flow.alpha_deg) + ": hopf " + o.command + (o.lyapunov ? " --lyapunov" : "") +
-                (o.check ? " --check" : "") + (o.vg ? " --vg" : "") + (c.hopf.sequenced == Sequencing::on ? " with hopf.sequenced" : "") +
+                (o.check ? " --check" : "") + (o.vg ? " --vg" : "") +
                 " at mean incidence is not available yet (static, point, sweep, march, spectrum and vg are)");
   if (o.from) check_value("--from", *o.from, open(0.0, 1.0, "must be a Mach number in (0, 1)"), where);
   if (o.to) check_value("--to", *o.to, open(0.0, 1.0, "must be a Mach number in (0, 1)"), where);

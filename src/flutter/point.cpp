@@ -21,30 +21,39 @@ void print_hopf_step(const HopfStep& h) {
   std::fflush(stdout);
 }
 
+namespace {
+
+// Newton from p.state (its start) on the model's system: the reduced one (eq. 19) where the equilibrium does not
+// move with Ubar, else the general one, whose equilibrium's static margin is then checked.
+void newton_point(CoupledModel& m, HopfPoint& p, const HopfParams& hp, bool say) {
+  const HopfMonitor monitor = [&](const HopfStep& h) {
+    if (say) print_hopf_step(h);
+  };
+  if (m.symmetric) {
+    p.newton = solve_hopf(*m.problem, p.state, hp, monitor);
+    return;
+  }
+  if (say) std::printf("general Hopf system (the equilibrium's unknowns too): from Ubar = %.8g\n", p.state.mu);
+  MovingEquilibrium eq(m);
+  p.newton = solve_hopf_general(eq, p.state, hp, monitor);
+  if (p.newton.converged) {
+    m.equilibrium_ubar = p.state.mu;
+    const double margin = equilibrium_margin(m, p.state.mu);  // is the equilibrium statically stable?
+    if (say && margin <= 0)
+      std::printf("warning: the equilibrium at this Hopf point is statically unstable (static margin %.4g): past static "
+                  "divergence, or on a branch the section does not reach from rest\n", margin);
+  }
+  p.equilibrium_wall_s = eq.rebuild_wall_s();
+}
+
+}  // namespace
+
 HopfPoint solve_point(CoupledModel& m, bool progress) {
   HopfPoint p;
   const auto t0 = std::chrono::steady_clock::now();
   p.state = hopf_start(m, &p.power, progress);  // about the model's equilibrium (at the start's Ubar)
   p.power_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const bool say = progress && m.comm().root();
-  const HopfMonitor monitor = [&](const HopfStep& h) {
-    if (say) print_hopf_step(h);
-  };
-  if (m.symmetric) {
-    p.newton = solve_hopf(*m.problem, p.state, m.params.hopf, monitor);
-  } else {  // the equilibrium moves with Ubar: the general system
-    if (say) std::printf("general Hopf system (the equilibrium's unknowns too): from Ubar = %.8g\n", p.state.mu);
-    MovingEquilibrium eq(m);
-    p.newton = solve_hopf_general(eq, p.state, m.params.hopf, monitor);
-    if (p.newton.converged) {
-      m.equilibrium_ubar = p.state.mu;
-      const double margin = equilibrium_margin(m, p.state.mu);  // is the equilibrium statically stable?
-      if (say && margin <= 0)
-        std::printf("warning: the equilibrium at this Hopf point is statically unstable (static margin %.4g): past static "
-                    "divergence, or on a branch the section does not reach from rest\n", margin);
-    }
-    p.equilibrium_wall_s = eq.rebuild_wall_s();
-  }
+  newton_point(m, p, m.params.hopf, progress && m.comm().root());
   return p;
 }
 
@@ -61,36 +70,26 @@ std::vector<double> prolong_global(const Layout& coarse, const Layout& fine, con
 }  // namespace
 
 SequencedPoint solve_point_sequenced(const ModelParams& p, const std::vector<std::shared_ptr<const Layout>>& levels,
-                                     const Comm& comm, bool progress, bool fall_back) {
+                                     const Comm& comm, bool progress) {
   const auto t0 = std::chrono::steady_clock::now();
   const bool say = progress && comm.root();
   SequencedPoint s;
   std::vector<double> w0, P1, P2;  // the last converged level's, prolonged to the next (rank 0)
+  EquilibriumStart eq;             // and its equilibrium's Ubar and structure (w_s0 = 0 where symmetric)
   for (size_t l = 0; l < levels.size(); ++l) {
-    if (p.flow.alpha_deg != 0) throw Error("hopf.sequenced at flow.alpha_deg = " + std::to_string(p.flow.alpha_deg) + ": not available yet");
     const bool last = l + 1 == levels.size();
     if (say) std::printf("grid sequencing: level %zu of %zu, %d cells%s\n", l + 1, levels.size(), levels[l]->cells(),
                          s.sequenced ? " (from the prolonged point)" : "");
     ModelParams pl = p;  // a coarser grid's point is only the next one's start
     pl.hopf.start_only = !last;
-    CoupledModel m = build_model(pl, levels[l], comm, progress, s.sequenced ? &w0 : nullptr);
-    if (!m.symmetric) {  // lift at rest: the general system, which has no sequenced start
-      if (!fall_back)
-        throw Error("hopf.sequenced = true: the section carries lift at rest (general Hopf system), where grid sequencing is not available yet");
-      if (say) std::printf("grid sequencing: the section carries lift at rest; the point on its own grid instead\n");
-      SequencedPoint one;
-      one.model = last ? std::move(m) : build_model(p, levels.back(), comm, progress);
-      one.point = solve_point(one.model, progress);
-      one.ubar.push_back(one.point.state.mu);
-      return one;
-    }
+    // where the equilibrium moves with Ubar (at incidence, a cambered section) the finer grid's is solved at the
+    // coarser point's Ubar, from its prolonged flow and its deflection
+    CoupledModel m = s.sequenced ? build_model(pl, levels[l], comm, progress, &w0, eq) : build_model(pl, levels[l], comm, progress);
     HopfPoint pt;
     if (s.sequenced) {
       pt.state.P1 = m.scatter(P1), pt.state.P2 = m.scatter(P2);
       pt.state.mu = s.ubar.back(), pt.state.omega = s.point.state.omega;
-      pt.newton = solve_hopf(*m.problem, pt.state, pl.hopf, [&](const HopfStep& h) {
-        if (say) print_hopf_step(h);
-      });
+      newton_point(m, pt, pl.hopf, say);
     } else {
       pt = solve_point(m, progress);
     }
@@ -115,6 +114,7 @@ SequencedPoint solve_point_sequenced(const ModelParams& p, const std::vector<std
       if (comm.root())
         w0 = prolong_global(*levels[l], *levels[l + 1], g0, 0), P1 = prolong_global(*levels[l], *levels[l + 1], g1, 4),
         P2 = prolong_global(*levels[l], *levels[l + 1], g2, 4);
+      if (!m.symmetric) eq.ubar = pt.state.mu, eq.ws = m.ws0;  // the equilibrium at this level's point
     } else if (say) {
       std::printf("grid sequencing: level %zu did not converge (%s); the next starts afresh\n", l + 1, pt.newton.reason.c_str());
     }

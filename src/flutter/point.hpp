@@ -27,10 +27,10 @@ HopfPoint solve_point(CoupledModel& m, bool progress = true);
 // each way (the one before is every second point of it), the last is the grid wanted. The Hopf point is
 // solved on levels[0] with its own start and inverse power; on each finer level the steady solve starts
 // from the prolonged steady state (blocks/prolong.hpp) and Newton from the prolonged mode, Ubar and
-// omega: no inverse power there. Where a level's point does not converge, the next starts as solve_point
-// does. Sequencing needs the reduced (symmetric) system: where the coarsest grid's model carries lift at
-// rest (a cambered section), fall_back solves the point on the last grid alone (as solve_point), else it
-// is an Error. Collective.
+// omega: no inverse power there. Where the equilibrium moves with Ubar (the general system: at incidence, a
+// cambered section) the finer level's static equilibrium is solved at the coarser point's Ubar, from its
+// prolonged flow and its deflection, and Newton runs on the general system. Where a level's point does not
+// converge, the next starts as solve_point does. Collective.
 struct SequencedPoint {
   CoupledModel model;          // on the last level
   HopfPoint point;             // on the last level
@@ -46,6 +46,6 @@ struct SequencedPoint {
 };
 constexpr double kSequenceJump = 0.05;
 SequencedPoint solve_point_sequenced(const ModelParams& p, const std::vector<std::shared_ptr<const Layout>>& levels,
-                                     const Comm& comm, bool progress = true, bool fall_back = false);
+                                     const Comm& comm, bool progress = true);
 
 }  // namespace hopf

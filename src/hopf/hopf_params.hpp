@@ -20,8 +20,8 @@ inline const char* name(Products p) { return kProductsNames[int(p)]; }
 
 // hopf point's start (hopf.sequenced): from the Hopf points of coarser grids (grid sequencing,
 // solve_point_sequenced), not; or auto: sequenced on grids of kSequencedFromCells cells and more (fine and
-// finer) at zero incidence, where inverse power on the grid itself costs most of the point and at M 0.9
-// on xfine gives Newton no start it converges from (bench/README.md). In a case file true and false
+// finer), where inverse power on the grid itself costs most of the point and gives Newton no start it
+// converges from at M 0.9 on xfine and at 1 deg, M 0.75 on fine (bench/README.md). In a case file true and false
 // are the booleans (as before auto existed) or these names.
 enum class Sequencing { off, on, automatic };
 inline constexpr const char* kSequencingNames[] = {"false", "true", "auto"};
@@ -110,7 +110,7 @@ void visit_keys(HopfParams& p, V& v) {  // [hopf]
          half_open(0, 0.1), kNoFingerprint);
   v.choice("system", p.system, "auto: the paper's reduced system where the equilibrium does not move with Ubar; general: always the one with the equilibrium's unknowns", kHopfSystemNames);
   v.choice("sequenced", p.sequenced,
-           "point: start from the Hopf points of coarser grids (grid sequencing: no inverse power on the finer ones); auto: from 16384 cells (fine and finer) at zero incidence",
+           "point: start from the Hopf points of coarser grids (grid sequencing: no inverse power on the finer ones); auto: from 16384 cells (fine and finer)",
            kSequencingNames, kNoFingerprint);
 }
 

@@ -114,14 +114,12 @@ py::dict criticality_dict(double l1, double sensitivity, const std::string& crit
 py::dict point(const std::string& path, std::optional<std::string> level, std::optional<double> mach,
                std::optional<double> alpha, bool progress, bool lyapunov) {
   const Case c = load(path, level, mach, alpha);
-  if (c.hopf.sequenced == Sequencing::on && c.flow.alpha_deg != 0)
-    throw Error("flow.alpha_deg = " + std::to_string(c.flow.alpha_deg) + ": hopf.sequenced at mean incidence is not available yet");
   const Comm comm;
   SequencedPoint seq;  // hopf.sequenced (point_grids): from the points of coarser grids, as hopf point
   if (const std::vector<std::vector<Block>> grids = point_grids(c); grids.size() > 1) {
     std::vector<std::shared_ptr<const Layout>> levels;
     for (const std::vector<Block>& g : grids) levels.push_back(make_layout(g, comm, c.partition));
-    seq = solve_point_sequenced(model_params(c), levels, comm, progress, c.hopf.sequenced != Sequencing::on);
+    seq = solve_point_sequenced(model_params(c), levels, comm, progress);
   } else {
     seq.model = model_of(c, comm, progress);
     seq.point = solve_point(seq.model, progress);
