@@ -14,7 +14,7 @@ std::vector<Block> case_grid(const Case& c);  // at c.level
 // it), more while the coarser one keeps 1024 cells or more.
 std::vector<std::vector<Block>> sequence_grids(const Case& c);
 // hopf point's grids: sequence_grids(c) where hopf.sequenced is true, or auto and the case's grid has
-// kSequencedFromCells cells or more, flow.alpha_deg is 0 and a coarser grid exists; else case_grid alone.
+// kSequencedFromCells cells or more and a coarser grid exists (at any incidence); else case_grid alone.
 std::vector<std::vector<Block>> point_grids(const Case& c);
 
 }  // namespace hopf

@@ -224,7 +224,7 @@ TEST(CaseFile, UnknownChoiceIsAnErrorNamingTheKey) {
   EXPECT_EQ(c.hopf.lhs, HopfLhs::modified);
 }
 
-TEST(CaseFile, SequencedTakesTheBooleansOrAutoAndAutoSequencesFineGridsAtZeroIncidence) {
+TEST(CaseFile, SequencedTakesTheBooleansOrAutoAndAutoSequencesFineGrids) {
   // hopf.sequenced: true / false as booleans (case files written before auto existed) or as names
   const auto seq = [](const std::string& v, const std::string& level = "", const std::string& flow = "") {
     Case c = read_case(write("seq.toml", "[flow]\nmach = 0.6\n" + flow + "[structure]\nmu_s = 25\n[hopf]\nsequenced = " + v + "\n"));
@@ -240,8 +240,8 @@ TEST(CaseFile, SequencedTakesTheBooleansOrAutoAndAutoSequencesFineGridsAtZeroInc
   EXPECT_NE(e.find("hopf.sequenced: unknown choice 'sometimes' (allowed: false, true, auto)"), std::string::npos) << e;
   const std::string e2 = error_of(write("seq.toml", std::string(kMinimal) + "[hopf]\nsequenced = 1\n"));
   EXPECT_NE(e2.find("hopf.sequenced"), std::string::npos) << e2;
-  // auto: the grids of every 2nd, 4th point first on fine (16384 cells: 1024, 4096, 16384), the case's
-  // grid alone below fine and at mean incidence; true sequences any grid that has a coarser one
+  // auto: the grids of every 2nd, 4th point first on fine (16384 cells: 1024, 4096, 16384), at mean incidence
+  // too, the case's grid alone below fine; true sequences any grid that has a coarser one
   const auto cells = [](const std::vector<std::vector<Block>>& gs) {
     std::vector<int> n;
     for (const auto& g : gs) {

@@ -277,23 +277,29 @@ sys.exit(0 if good and abs(a['ubar'] / b['ubar'] - 1) < 5e-3 else 1)
 " && ok || bad "cambered section: not the general system about a nose-down equilibrium, or file and generator disagree"
 # grid sequencing on the general system (a section with lift at rest, one at incidence): the coarse point started
 # from the very coarse one's (its equilibrium's flow and deflection, Ubar, omega, mode), without inverse power, is
-# the point solved on the coarse grid alone
+# the point solved on the coarse grid alone; the coarse static solve starts at the very coarse point's Ubar and
+# deflection (its first iterate's h is not 0); the incidence case on 2 ranks
 sed 's/^\[hopf\]/[hopf]\nsequenced = true/' "$work/camber.toml" >"$work/camseq.toml"
-for run in "camseq:$work/camseq.toml:0" "camone:$work/camber.toml:0" "incseq:$work/seq.toml:1" "incone:$root/cases/naca0012_light.toml:1"; do
-  IFS=: read -r name file alpha <<<"$run"
-  "$hopf" point "$file" --level coarse --alpha "$alpha" --out "$work/$name" >"$work/log" 2>&1 || { bad "point $name"; tail -5 "$work/log"; }
+for run in "camseq:$work/camseq.toml:0:1" "camone:$work/camber.toml:0:1" "incseq:$work/seq.toml:1:2" "incone:$root/cases/naca0012_light.toml:1:1"; do
+  IFS=: read -r name file alpha ranks <<<"$run"
+  ${MPIEXEC:-mpirun} -n "$ranks" "$hopf" point "$file" --level coarse --alpha "$alpha" --out "$work/$name" >"$work/$name.log" 2>&1 \
+    || { bad "point $name"; tail -5 "$work/$name.log"; }
 done
 /usr/bin/env python3 -c "
-import json, sys
+import json, re, sys
 good = True
 for s, u in (('camseq', 'camone'), ('incseq', 'incone')):
     a, b = (json.load(open('$work/%s/summary.json' % d)) for d in (s, u))
     du, dw, da = abs(a['ubar'] / b['ubar'] - 1), abs(a['omega'] / b['omega'] - 1), abs(a['equilibrium_alpha_deg'] - b['equilibrium_alpha_deg'])
-    print('  sequenced, general system (%s): Ubar %.12f vs %.12f (%.1e), omega %.1e, alpha0 %.1e deg' % (s, a['ubar'], b['ubar'], du, dw, da))
+    log = open('$work/%s.log' % s).read().split('grid sequencing: level 2 of 2')[1]
+    at = float(re.search(r'static equilibrium: M = \S+, alpha_inf = \S+ deg, Ubar = (\S+),', log).group(1))
+    h1 = float(re.search(r'static  1  h (\S+)', log).group(1))
+    print('  sequenced, general system (%s): Ubar %.12f vs %.12f (%.1e), omega %.1e, alpha0 %.1e deg; coarse statics from Ubar %.8g (very coarse %.8g), h %.4f' % (s, a['ubar'], b['ubar'], du, dw, da, at, a['sequence_ubar'][0], h1))
     good = good and a['sequenced'] and not b['sequenced'] and a['power_wall_s'] == 0 and a['system'] == b['system'] == 'general'
     good = good and a['converged'] and max(du, dw) < 1e-10 and da < 1e-8 and a['sequence_warning'] == ''
+    good = good and abs(at / a['sequence_ubar'][0] - 1) < 1e-7 and h1 != 0
 sys.exit(0 if good else 1)
-" && ok || bad "a sequenced point on the general system differs from the one on its own grid (or used inverse power)"
+" && ok || bad "a sequenced point on the general system differs from the one on its own grid (or used inverse power, or not the coarser point's equilibrium)"
 # Spectral restart at incidence (vcoarse, 1 deg): continuation from M 0.7 fails at 0.75 (a mode switch) and the
 # point restarts from the spectra of the static equilibria along Ubar (before: the point failed)
 "$hopf" sweep "$root/cases/naca0012_light.toml" --level vcoarse --alpha 1 --mach 0.7,0.75 --out "$work/swr" >"$work/log" 2>&1 \

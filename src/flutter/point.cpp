@@ -82,9 +82,23 @@ SequencedPoint solve_point_sequenced(const ModelParams& p, const std::vector<std
                          s.sequenced ? " (from the prolonged point)" : "");
     ModelParams pl = p;  // a coarser grid's point is only the next one's start
     pl.hopf.start_only = !last;
-    // where the equilibrium moves with Ubar (at incidence, a cambered section) the finer grid's is solved at the
-    // coarser point's Ubar, from its prolonged flow and its deflection
-    CoupledModel m = s.sequenced ? build_model(pl, levels[l], comm, progress, &w0, eq) : build_model(pl, levels[l], comm, progress);
+    // Where the equilibrium moves with Ubar (at incidence, a cambered section) the finer grid's is solved at the
+    // coarser point's Ubar, from its prolonged flow and its deflection. A model that cannot be built (a steady or
+    // static solve that fails, alike on every rank) is left out on a coarser level (the next starts afresh) and
+    // built again without the prolonged start on the last; only the last level's own failure is the point's.
+    CoupledModel m;
+    try {
+      m = s.sequenced ? build_model(pl, levels[l], comm, progress, &w0, eq) : build_model(pl, levels[l], comm, progress);
+    } catch (const Error& e) {
+      if (last && !s.sequenced) throw;
+      if (say) std::printf("grid sequencing: level %zu: %s; %s\n", l + 1, e.what(), last ? "again without the prolonged start" : "the next level starts afresh");
+      s.sequenced = false;
+      if (!last) {
+        s.ubar.push_back(NAN);
+        continue;
+      }
+      m = build_model(pl, levels[l], comm, progress);
+    }
     HopfPoint pt;
     if (s.sequenced) {
       pt.state.P1 = m.scatter(P1), pt.state.P2 = m.scatter(P2);
@@ -114,7 +128,7 @@ SequencedPoint solve_point_sequenced(const ModelParams& p, const std::vector<std
       if (comm.root())
         w0 = prolong_global(*levels[l], *levels[l + 1], g0, 0), P1 = prolong_global(*levels[l], *levels[l + 1], g1, 4),
         P2 = prolong_global(*levels[l], *levels[l + 1], g2, 4);
-      if (!m.symmetric) eq.ubar = pt.state.mu, eq.ws = m.ws0;  // the equilibrium at this level's point
+      eq.ubar = pt.state.mu, eq.ws = m.ws0;  // the equilibrium at this level's point (w_s0 = 0 where symmetric)
     } else if (say) {
       std::printf("grid sequencing: level %zu did not converge (%s); the next starts afresh\n", l + 1, pt.newton.reason.c_str());
     }
