@@ -202,6 +202,25 @@ du, dw = abs(b['ubar'] / a['ubar'] - 1), abs(b['omega'] / a['omega'] - 1)
 print('  sequenced start: Ubar %.12f vs %.12f (%.1e), omega %.1e; power %.2f s vs %.2f s' % (b['ubar'], a['ubar'], du, dw, b['power_wall_s'], a['power_wall_s']))
 if not (b['sequenced'] and b['power_wall_s'] == 0 and du < 1e-10 and dw < 1e-10 and b['converged'] and b['sequence_warning'] == ''): sys.exit(1)
 " && ok || bad "sequenced point differs from the inverse-power one (or warns of a jump)"
+# a start beside the point (Ubar to 10 digits, omega within 6e-3: |R_A| 5e-5 after inverse power) converges: Newton's
+# orders are counted from the larger of its start and omega |P|, not from a start near the floor
+python3 -c "
+import json
+a = json.load(open('$work/plain/summary.json'))
+t = open('$root/cases/naca0012_light.toml').read()
+import re
+t = re.sub(r'(?m)^ubar_start = .*$', 'ubar_start = %.10f' % a['ubar'], t)
+t = re.sub(r'(?m)^omega_start = .*$', 'omega_start = %.4f' % (a['omega'] + 0.005), t)
+open('$work/near.toml', 'w').write(t)
+"
+"$hopf" point "$work/near.toml" --level coarse --out "$work/near" >"$work/log" 2>&1 || { bad "point started beside itself"; tail -3 "$work/log"; }
+python3 -c "
+import json, sys
+a = json.load(open('$work/plain/summary.json')); b = json.load(open('$work/near/summary.json'))
+du = abs(b['ubar'] / a['ubar'] - 1)
+print('  start beside the point: |R_A| %.1e -> %.1e in %d steps, Ubar %.1e' % (b['residual_initial'], b['residual_final'], b['newton_iterations'], du))
+sys.exit(0 if b['converged'] and b['newton_iterations'] <= 5 and b['residual_initial'] < 1e-3 and du < 1e-10 else 1)
+" && ok || bad "a point started beside itself did not converge (or to another point)"
 # a point far from the coarser grid's is flagged: at M 0.9 the very coarse grid's (Ubar 2.176) is 30% below
 "$hopf" point "$work/seq.toml" --level coarse --mach 0.9 --out "$work/seq9" >"$work/log9" 2>&1 || bad "sequenced point at M 0.9 failed"
 grep -q "grid sequencing: warning: the point (Ubar 2.82.*) lies +29.*% from the coarser grid's (2.17" "$work/log9" &&

@@ -132,11 +132,10 @@ HopfResult newton_hopf(HopfProblem& pb, HopfState& s, const HopfParams& p, const
   res.residual_initial = rn;
   BorderedOptions opt = newton_options(p);
   KrylovParams kp = krylov_params(p, p.linear_tolerance);
-  // On a line (a trace's corrector, whose predictor may already be close) |R| is measured against the
-  // larger of its start and the system's own scale omega |P| (A P1 = -omega P2 at the point): a start near
-  // round-off then converges rather than never falling 8 orders below itself.
-  const double scale = line ? std::max(res.residual_initial, std::abs(s.omega) * std::sqrt(sq_norm(pb.comm(), s.P1) + sq_norm(pb.comm(), s.P2)))
-                            : res.residual_initial;
+  // |R| is measured against the larger of its start and the system's own scale omega |P| (A P1 = -omega P2 at
+  // the point): a start already close (a trace's predictor; a point started beside it: fine, 2 deg, M 0.75
+  // from 4e-3, whose |R_A| stalls at 2e-10) then converges rather than never falling 8 orders below itself.
+  const double scale = std::max(res.residual_initial, std::abs(s.omega) * std::sqrt(sq_norm(pb.comm(), s.P1) + sq_norm(pb.comm(), s.P2)));
   const double target = scale * std::pow(10.0, -(p.start_only ? std::min(p.residual_drop, kStartResidualDrop) : p.residual_drop));
   int stalled = 0, polished = 0;
   double r_prev = NAN;  // |R_A| one step before (the forcing term)
