@@ -211,12 +211,12 @@ t = open('$root/cases/naca0012_light.toml').read()
 import re
 t = re.sub(r'(?m)^ubar_start = .*$', 'ubar_start = %.10f' % a['ubar'], t)
 t = re.sub(r'(?m)^omega_start = .*$', 'omega_start = %.4f' % (a['omega'] + 0.005), t)
-open('$work/near.toml', 'w').write(t)
+open('$work/beside.toml', 'w').write(t)
 "
-"$hopf" point "$work/near.toml" --level coarse --out "$work/near" >"$work/log" 2>&1 || { bad "point started beside itself"; tail -3 "$work/log"; }
+"$hopf" point "$work/beside.toml" --level coarse --out "$work/beside" >"$work/log" 2>&1 || { bad "point started beside itself"; tail -3 "$work/log"; }
 python3 -c "
 import json, sys
-a = json.load(open('$work/plain/summary.json')); b = json.load(open('$work/near/summary.json'))
+a = json.load(open('$work/plain/summary.json')); b = json.load(open('$work/beside/summary.json'))
 du = abs(b['ubar'] / a['ubar'] - 1)
 print('  start beside the point: |R_A| %.1e -> %.1e in %d steps, Ubar %.1e' % (b['residual_initial'], b['residual_final'], b['newton_iterations'], du))
 sys.exit(0 if b['converged'] and b['newton_iterations'] <= 5 and b['residual_initial'] < 1e-3 and du < 1e-10 else 1)
