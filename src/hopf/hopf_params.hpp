@@ -37,7 +37,7 @@ struct HopfParams {
   double ubar_start = 0.0;        // starting Ubar; 0: from linear quasi-steady theory
   double omega_start = 0.0;       // starting omega (U t / c time); 0: from linear quasi-steady theory
   int max_iterations = 40;        // Newton steps (eq. 26) at most
-  double residual_drop = 8.0;     // orders to reduce |R_A| by (or round-off)
+  double residual_drop = 8.0;     // orders to reduce |R_A| by, from max(start, omega |P|) (or round-off)
   double relaxation = 1.0;        // psi in (0, 1]
   HopfLhs lhs = HopfLhs::exact;
   Products products = Products::exact;
@@ -82,7 +82,7 @@ void visit_keys(HopfParams& p, V& v) {  // [hopf]
   v.real("omega_start", p.omega_start, "omega to start from (U t / c time); 0: linear quasi-steady theory",
          at_least(0, "must be positive (or 0 for linear theory)"), kNoFingerprint);
   v.integer("max_iterations", p.max_iterations, "Newton steps (eq. 26) at most", at_least(1));
-  v.real("residual_drop", p.residual_drop, "orders to reduce |R_A| by (or to round-off)", half_open(0, 16));
+  v.real("residual_drop", p.residual_drop, "orders to reduce |R_A| by, counted from the larger of the start's and omega |P| (or to round-off)", half_open(0, 16));
   v.real("relaxation", p.relaxation, "Newton relaxation psi (eq. 26)", half_open(0, 1));
   v.choice("lhs", p.lhs, "exact: eq. (20), Abar preconditioning; modified: eq. (27)", kHopfLhsNames);
   v.choice("products", p.products, "A x on the right-hand side: exact assembled, dual numbers, or eq. (23)", kProductsNames);
