@@ -228,6 +228,24 @@ grep -q "grid sequencing: warning: the point (Ubar 2.82.*) lies +29.*% from the 
 sed "s/^points_normal = 65 .*/points_normal = 25/" "$work/seq.toml" >"$work/seq25.toml"  # 3 cells at vcoarse: no halving
 expect_error "sequenced without a coarser grid" "hopf.sequenced: no grid with half the cells" "$hopf" point "$work/seq25.toml" --level vcoarse --out "$work/seqbad"
 [ ! -e "$work/seqbad" ] && ok || bad "a refused sequenced point created its output folder"
+# a grid whose model cannot be built from the prolonged start (a failed steady or static solve there, injected by
+# HOPF_FAIL_SEQUENCED_LEVEL) is left out: fine on 2 ranks (coarse, medium, fine), medium failing, then fine itself
+# failing; each ends on the point of the normal sequenced run, fine's own grid solved afresh
+for n in 0 2 3; do
+  HOPF_FAIL_SEQUENCED_LEVEL=$n ${MPIEXEC:-mpirun} -n 2 -x HOPF_FAIL_SEQUENCED_LEVEL "$hopf" point "$work/seq.toml" --level fine \
+    --out "$work/fail$n" >"$work/fail$n.log" 2>&1 || { bad "sequenced point with level $n failing"; tail -3 "$work/fail$n.log"; }
+done
+grep -q "grid sequencing: level 2: HOPF_FAIL_SEQUENCED_LEVEL: .*; the next level starts afresh" "$work/fail2.log" &&
+  grep -q "grid sequencing: level 3: HOPF_FAIL_SEQUENCED_LEVEL: .*; again without the prolonged start" "$work/fail3.log" &&
+  /usr/bin/env python3 -c "
+import json, sys
+a, b, c = (json.load(open('$work/fail%d/summary.json' % n)) for n in (0, 2, 3))
+d2, d3 = abs(b['ubar'] / a['ubar'] - 1), abs(c['ubar'] / a['ubar'] - 1)
+print('  a sequenced level left out: medium %.1e, fine %.1e; sequence %s' % (d2, d3, b['sequence_ubar']))
+good = a['sequenced'] and not b['sequenced'] and not c['sequenced'] and b['converged'] and c['converged']
+good = good and b['sequence_ubar'][1] is None and len(b['sequence_ubar']) == 3 and max(d2, d3) < 1e-10
+sys.exit(0 if good else 1)
+" && ok || bad "a sequenced level that fails to build is not left out (or the point differs)"
 
 # Mean incidence: the static equilibrium (2 ranks) satisfies eq. (8) and is deflected nose-up and raised;
 # the Hopf point takes the general system; the commands not written for it yet refuse before any work

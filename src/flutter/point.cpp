@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "blocks/error.hpp"
@@ -59,6 +60,13 @@ HopfPoint solve_point(CoupledModel& m, bool progress) {
 
 namespace {
 
+// Test hook (fault injection): HOPF_FAIL_SEQUENCED_LEVEL=N makes the build of the N-th grid's model from the
+// prolonged start fail, as a failed steady or static solve there would, so that the paths leaving it out are tested.
+bool fail_injected(size_t level) {
+  const char* k = std::getenv("HOPF_FAIL_SEQUENCED_LEVEL");
+  return k && std::atoi(k) == int(level) + 1;
+}
+
 // A global-order vector (4 per cell, then `tail` structural numbers) from coarse to fine, on rank 0.
 std::vector<double> prolong_global(const Layout& coarse, const Layout& fine, const std::vector<double>& g, size_t tail) {
   const size_t nc = size_t(4) * coarse.cells();
@@ -88,6 +96,7 @@ SequencedPoint solve_point_sequenced(const ModelParams& p, const std::vector<std
     // built again without the prolonged start on the last; only the last level's own failure is the point's.
     CoupledModel m;
     try {
+      if (s.sequenced && fail_injected(l)) throw Error("HOPF_FAIL_SEQUENCED_LEVEL: the model's build from the prolonged start fails");
       m = s.sequenced ? build_model(pl, levels[l], comm, progress, &w0, eq) : build_model(pl, levels[l], comm, progress);
     } catch (const Error& e) {
       if (last && !s.sequenced) throw;
