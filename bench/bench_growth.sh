@@ -53,8 +53,7 @@ for M in $machs; do
   g=$(awk -v m="$M" '$1 == m { if (!n) { s0 = $5; k0 = $6 } s1 = $5; k1 = $6; n++ } END { printf "%.2f %.2f", s1 / s0, k1 / k0 }' "$work/runs.txt")
   e=""
   for col in 3 4; do
-    e="$e $(awk -v m="$M" -v col="$col" '$1 == m { x = log($2); y = log($col); n++; sx += x; sy += y; sxx += x * x; sxy += x * y }
-             END { if (n < 2) print "null"; else printf "%.3f", (n * sxy - sx * sy) / (n * sxx - sx * sx) }' "$work/runs.txt")"
+    e="$e $(awk -v m="$M" '$1 == m' "$work/runs.txt" | slope 2 "$col")"
   done
   read -r gs gn <<<"$g"; read -r es eh <<<"$e"
   echo "   M = $M: Krylov iterations, finest over first level: steady ${gs}x, Hopf Newton step ${gn}x; wall time ~ cells^$es (steady), cells^$eh (Hopf point)"

@@ -13,4 +13,10 @@ case=$work/naca0012_light_bilu0.toml
 sed -e '/^\[solver\]/a preconditioner = "bilu0"' -e '/^\[hopf\]/a preconditioner = "bilu0"' "$case_shipped" >"$case"
 jget() { sed -n "s/^ *\"$2\": \([-0-9.eE+]*\),\{0,1\}$/\1/p" "$1" | head -1; }
 join() { local IFS=,; echo "$*"; }
+# slope XCOL YCOL: the least-squares slope of log(column YCOL) against log(column XCOL) over stdin's rows
+# (a fitted exponent, "%.3f"; null below two rows)
+slope() {
+  awk -v xc="$1" -v yc="$2" '{ x = log($xc); y = log($yc); n++; sx += x; sy += y; sxx += x * x; sxy += x * y }
+    END { if (n < 2) print "null"; else printf "%.3f", (n * sxy - sx * sy) / (n * sxx - sx * sx) }'
+}
 machine_json() { echo "{\"nproc\": $(nproc), \"cpu_model\": \"$(sed -n 's/^model name[^:]*: //p' /proc/cpuinfo | head -1)\"}"; }

@@ -6,13 +6,15 @@
 # steady solve's last linear solve (at its largest CFL) and per Newton step, the inverse power's in all;
 # per preconditioner the fitted exponent of wall time against cells; the two Ubar and omega compared.
 # Prints a table and writes bench/results/multilevel.json.
-# Usage: bash bench/bench_multilevel.sh [--quick]    (--quick: coarse and medium at M 0.5, a check of the script)
+# Usage: bash bench/bench_multilevel.sh [--quick]    (--quick: coarse and medium at M 0.5, a check of the script
+# that leaves bench/results alone)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source bench/bench_lib.sh
 levels="medium fine xfine"
 machs="0.5 0.8"
-if [ "${1:-}" = "--quick" ]; then levels="coarse medium"; machs="0.5"; fi
+out=bench/results/multilevel.json
+if [ "${1:-}" = "--quick" ]; then levels="coarse medium"; machs="0.5"; out=$work/multilevel.json; fi
 
 for pc in bilu0 multilevel; do  # the growth runs' Krylov limits as bench_solvers.sh's
   sed -e "/^\[solver\]/a max_linear_iterations = 1000\npreconditioner = \"$pc\"" \
@@ -45,8 +47,7 @@ fits=()
 for M in $machs; do
   for pc in bilu0 multilevel; do
     for col in 4 5; do
-      p=$(awk -v m="$M" -v pc="$pc" -v col="$col" '$1 == m && $2 == pc { x = log($3); y = log($col); n++; sx += x; sy += y; sxx += x * x; sxy += x * y }
-            END { if (n < 2) print "null"; else printf "%.3f", (n * sxy - sx * sy) / (n * sxx - sx * sx) }' "$work/runs.txt")
+      p=$(awk -v m="$M" -v pc="$pc" '$1 == m && $2 == pc' "$work/runs.txt" | slope 3 "$col")
       what=$([ "$col" = 4 ] && echo steady || echo hopf)
       echo "   M = $M, $pc: $what wall time ~ cells^$p"
       fits+=("{\"mach\": $M, \"preconditioner\": \"$pc\", \"what\": \"$what\", \"exponent\": $p}")
@@ -57,11 +58,11 @@ done
 diffs=$(awk '{ key = $1 " " $3 } $2 == "bilu0" { u[key] = $6; w[key] = $7 } $2 == "multilevel" { du = ($6 - u[key]) / u[key]; dw = ($7 - w[key]) / w[key];
               if (du < 0) du = -du; if (dw < 0) dw = -dw; if (du > mu) mu = du; if (dw > mw) mw = dw } END { printf "%.2e %.2e", mu, mw }' "$work/runs.txt")
 echo "   largest relative difference between the preconditioners' answers: Ubar ${diffs% *}, omega ${diffs#* }"
-mkdir -p bench/results
-cat >bench/results/multilevel.json <<EOF
+mkdir -p "$(dirname "$out")"
+cat >"$out" <<EOF
 {"benchmark": "multilevel", "case": "$case_shipped", "ranks": 2, "machine": $(machine_json),
  "runs": [$(join "${rows[@]}")],
  "fits": [$(join "${fits[@]}")],
  "largest_relative_difference": {"ubar": ${diffs% *}, "omega": ${diffs#* }}}
 EOF
-echo "wrote bench/results/multilevel.json"
+echo "wrote $out"

@@ -53,8 +53,7 @@ for L in $levels; do
   echo "$cells $st $hp" >>"$work/growth.txt"
 done
 # least-squares slope of log t against log cells over the levels with at least 4096 cells
-fit() { awk -v col="$1" '$1 >= 4096 { x = log($1); y = log($col); n++; sx += x; sy += y; sxx += x * x; sxy += x * y }
-                         END { if (n < 2) print "null"; else printf "%.3f", (n * sxy - sx * sy) / (n * sxx - sx * sx) }' "$work/growth.txt"; }
+fit() { awk '$1 >= 4096' "$work/growth.txt" | slope 1 "$1"; }
 p_steady=$(fit 2); p_hopf=$(fit 3)
 echo "   fitted exponent t ~ cells^p (levels with >= 4096 cells): steady p = $p_steady, Hopf point p = $p_hopf"
 
