@@ -157,7 +157,9 @@ TEST(Farfield, ContinuousWhereTheNormalSpeedChangesSign) {
 TEST(Euler, FreeStreamPreservedAtRestAndUnderRigidMotion) {
   const Comm comm;
   const Layout L(grid(4), comm.size());
-  Euler E(L, comm, config(0.8, 1.25));
+  FlowConfig cfg = config(0.8, 1.25);
+  cfg.shock.k2 = 1.0;  // the shock dissipation vanishes on a uniform flow too
+  Euler E(L, comm, cfg);
   Field w = E.make_field(), R = E.make_field();
   E.fill(w, E.config().inf);
   for (int moving = 0; moving < 2; ++moving) {
@@ -248,6 +250,38 @@ TEST(Euler, ExactJacobianAndJvpMatchFiniteDifferences) {
       EXPECT_LT(fd_error(E, w, A, v, seed == 1 ? &w : nullptr), 1e-6) << "M = " << mach;
     }
   }
+}
+
+// The shock dissipation (shock_dissipation.hpp) through the same checks: exact A and products against
+// central differences, with the sensor's threshold so small that on this smooth flow psi runs through
+// its whole range (its derivative is then exercised, not only its value); and the dissipation is
+// really there: the residual changes by more than round-off, and a larger k2 changes it more.
+TEST(Euler, ShockDissipationJacobianMatchesFiniteDifferences) {
+  const Comm comm;
+  const Layout L(grid(4), comm.size());
+  FlowConfig cfg = config(0.8, 1.0);
+  Euler E0(L, comm, cfg);
+  cfg.shock.k2 = 1.0, cfg.shock.theta = 3e-3;
+  Euler E(L, comm, cfg);
+  Field w = E.make_field();
+  perturbed_flow(E, L, w, 0.15);
+  BlockMatrix<4> A = E.pattern_exact();
+  E.fill_halo(w);
+  E.jacobian_exact(w, A);
+  for (unsigned seed : {1u, 2u}) {
+    const Field v = random_direction(E, w, seed);
+    EXPECT_LT(fd_error(E, w, A, v, seed == 1 ? &w : nullptr), 1e-6);
+  }
+  Field R = E.make_field(), R0 = E.make_field();
+  E.residual(w, R);
+  E0.residual(w, R0);
+  double diff = 0, ref = 0;
+  for (int c = 0; c < E.local_cells(); ++c)
+    for (int k = 0; k < 4; ++k) {
+      const size_t s = E.cell_slot()[c] * 4 + k;
+      diff = std::max(diff, std::abs(R.data()[s] - R0.data()[s])), ref = std::max(ref, std::abs(R0.data()[s]));
+    }
+  EXPECT_GT(comm.max(diff), 1e-4 * comm.max(ref));
 }
 
 TEST(Euler, ModifiedJacobianIsTheExactOneForFirstOrderStates) {

@@ -13,6 +13,7 @@
 #include "src/physics/gas.hpp"
 #include "src/physics/grid_state.hpp"
 #include "src/physics/muscl.hpp"
+#include "src/physics/shock_dissipation.hpp"
 
 namespace hopf {
 
@@ -25,6 +26,7 @@ struct FlowConfig {
   bool farfield_vortex = false;
   double vortex_x = 0.25, vortex_y = 0.0;
   double contact_band = 0.0;  // Osher's contact path blended over |q*| < band a (0: switched; osher.hpp)
+  ShockDissipationParams shock;  // the sensor-switched second-difference dissipation (shock_dissipation.hpp)
 };
 
 // A test hook for fault handling: from the call-th residual on, a NaN in rank `rank`'s first cell, or

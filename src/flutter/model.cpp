@@ -19,6 +19,8 @@ FlowConfig flow_config(const FlowParams& flow, const SteadyParams& scheme) {
   f.muscl.kappa = scheme.muscl_kappa;
   f.muscl.limiter_k = scheme.limiter_k;
   f.contact_band = scheme.contact_band;
+  f.shock.k2 = scheme.shock_dissipation;
+  f.shock.theta = scheme.shock_sensor;
   f.farfield_vortex = flow.farfield_vortex;
   return f;
 }

@@ -18,6 +18,8 @@ struct SteadyParams {
   double muscl_kappa = 1.0 / 3.0; // 1/3 (third-order upwind-biased, the default: README) or 0 (Fromm)
   double limiter_k = 5.0;         // Van Albada eps = (limiter_k h)^3 q_ref^2 per face; 0: fixed eps 1e-6
   double contact_band = 0.0;      // Osher's contact path blended over |q*| < band a; 0: switched (experiment)
+  double shock_dissipation = 0.0; // k2 of the sensor-switched shock dissipation (src/physics/shock_dissipation.hpp); 0: none
+  double shock_sensor = 0.05;     // its sensor's threshold theta
   int first_order_steps = 0;      // steps with first-order fluxes before MUSCL is switched on
   bool newton_krylov = true;      // Krylov on the exact Jacobian, Abar only in the preconditioner
   Preconditioner preconditioner = Preconditioner::automatic;  // of the linear solves (src/linalg/multilevel.hpp)
@@ -45,6 +47,10 @@ void visit_keys(SteadyParams& p, V& v) {  // [solver]
   v.real("contact_band", p.contact_band,
          "experiment: Osher's contact path blended over |q*| < band a instead of switched; 0: switched (docs/validation.md s10)",
          closed(0, 0.5));
+  v.real("shock_dissipation", p.shock_dissipation,
+         "k2 of the pressure-sensor shock dissipation that spreads a shock over several cells (docs/numerics.md); 0: none",
+         closed(0, 4));
+  v.real("shock_sensor", p.shock_sensor, "threshold theta of the shock dissipation's pressure sensor", open(0, 1));
   v.integer("first_order_steps", p.first_order_steps, "steps with first-order fluxes before MUSCL", at_least(0, "must not be negative"));
   v.boolean("newton_krylov", p.newton_krylov, "Krylov on the exact Jacobian, the modified-order one preconditioning");
   v.choice("preconditioner", p.preconditioner,
