@@ -20,7 +20,7 @@ namespace hopf {
 
 struct ShockDissipationParams {
   double k2 = 0.0;      // coefficient; 0: none (the paper's scheme)
-  double theta = 0.05;  // sensor threshold: psi = 1/2 where the pressure's normalised second difference is theta
+  double theta = 0.02;  // sensor threshold: psi = 1/2 where the pressure's normalised second difference is theta
 };
 
 // The coefficient (psi_1 + psi_2) / 2 lambda of the face between q1 and q2 (k2 left out).

@@ -19,7 +19,7 @@ struct SteadyParams {
   double limiter_k = 5.0;         // Van Albada eps = (limiter_k h)^3 q_ref^2 per face; 0: fixed eps 1e-6
   double contact_band = 0.0;      // Osher's contact path blended over |q*| < band a; 0: switched (experiment)
   double shock_dissipation = 0.0; // k2 of the sensor-switched shock dissipation (src/physics/shock_dissipation.hpp); 0: none
-  double shock_sensor = 0.05;     // its sensor's threshold theta
+  double shock_sensor = 0.02;     // its sensor's threshold theta
   int first_order_steps = 0;      // steps with first-order fluxes before MUSCL is switched on
   bool newton_krylov = true;      // Krylov on the exact Jacobian, Abar only in the preconditioner
   Preconditioner preconditioner = Preconditioner::automatic;  // of the linear solves (src/linalg/multilevel.hpp)
