@@ -235,11 +235,16 @@ Field random_direction(const Euler& E, const Field& w, unsigned seed) {
 
 }  // namespace
 
+// The third case adds the shock dissipation (shock_dissipation.hpp) with the sensor's threshold so small
+// that on this smooth flow psi runs through its whole range: its derivative is exercised, not only its value.
 TEST(Euler, ExactJacobianAndJvpMatchFiniteDifferences) {
   const Comm comm;
   const Layout L(grid(4), comm.size());
-  for (double mach : {0.5, 0.8}) {
-    Euler E(L, comm, config(mach, 1.0));
+  for (int k = 0; k < 3; ++k) {
+    const double mach = k == 0 ? 0.5 : 0.8;
+    FlowConfig cfg = config(mach, 1.0);
+    if (k == 2) cfg.shock.k2 = 1.0, cfg.shock.theta = 3e-3;
+    Euler E(L, comm, cfg);
     Field w = E.make_field();
     perturbed_flow(E, L, w, 0.15);
     BlockMatrix<4> A = E.pattern_exact();
@@ -247,16 +252,14 @@ TEST(Euler, ExactJacobianAndJvpMatchFiniteDifferences) {
     E.jacobian_exact(w, A);
     for (unsigned seed : {1u, 2u}) {
       const Field v = random_direction(E, w, seed);
-      EXPECT_LT(fd_error(E, w, A, v, seed == 1 ? &w : nullptr), 1e-6) << "M = " << mach;
+      EXPECT_LT(fd_error(E, w, A, v, seed == 1 ? &w : nullptr), 1e-6) << "M = " << mach << ", k2 = " << cfg.shock.k2;
     }
   }
 }
 
-// The shock dissipation (shock_dissipation.hpp) through the same checks: exact A and products against
-// central differences, with the sensor's threshold so small that on this smooth flow psi runs through
-// its whole range (its derivative is then exercised, not only its value); and the dissipation is
-// really there: the residual changes by more than round-off, and a larger k2 changes it more.
-TEST(Euler, ShockDissipationJacobianMatchesFiniteDifferences) {
+// The shock dissipation is really there where the sensor is open: the residual changes by more than
+// round-off (the Jacobian test above cannot tell a term that is missing).
+TEST(Euler, ShockDissipationChangesTheResidual) {
   const Comm comm;
   const Layout L(grid(4), comm.size());
   FlowConfig cfg = config(0.8, 1.0);
@@ -265,13 +268,7 @@ TEST(Euler, ShockDissipationJacobianMatchesFiniteDifferences) {
   Euler E(L, comm, cfg);
   Field w = E.make_field();
   perturbed_flow(E, L, w, 0.15);
-  BlockMatrix<4> A = E.pattern_exact();
   E.fill_halo(w);
-  E.jacobian_exact(w, A);
-  for (unsigned seed : {1u, 2u}) {
-    const Field v = random_direction(E, w, seed);
-    EXPECT_LT(fd_error(E, w, A, v, seed == 1 ? &w : nullptr), 1e-6);
-  }
   Field R = E.make_field(), R0 = E.make_field();
   E.residual(w, R);
   E0.residual(w, R0);
