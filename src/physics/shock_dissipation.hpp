@@ -1,9 +1,9 @@
 #pragma once
 // Shock dissipation: a second-difference dissipative flux switched on by a smooth pressure sensor, added
 // to the upwind (MUSCL + Osher) flux of an interior face, so that a captured shock is spread over
-// several cells and its discrete profile moves smoothly with its position in the cells (issue 47:
-// with the limiter alone the shock's linearised response, dCL/dalpha and the flutter speed, jumps each
-// time the shock crosses a cell; docs/validation.md "Why the transonic boundary is a sawtooth").
+// several cells and its discrete profile moves smoothly with its position in the cells (with the
+// limiter alone the shock's linearised response, dCL/dalpha and the flutter speed, jumps each time the
+// shock crosses a cell: docs/validation.md s15, "Why the transonic boundary is a sawtooth").
 // In the spirit of Jameson, Schmidt & Turkel's second-difference term, with every switch smooth
 // (C-infinity), so the exact Jacobian, the Hopf system and the Lyapunov coefficient keep working:
 //   r_i   = (p_{i+1} - 2 p_i + p_{i-1}) / (p_{i+1} + 2 p_i + p_{i-1})      (the pressure's second difference)
