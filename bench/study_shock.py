@@ -60,7 +60,9 @@ def main():
     if len(sys.argv) < 5:
         raise SystemExit(__doc__)
     case, level, span, out = sys.argv[1:5]
-    extra = [a.split("=")[0] + " = " + a.split("=", 1)[1] for a in sys.argv[5:]]
+    overrides = dict(a.split("=", 1) for a in sys.argv[5:])
+    extra = [f"{k} = {v}" for k, v in overrides.items()]
+    lk = float(overrides.get("limiter_k", 5.0))  # the case's limiter constant unless overridden (5: the shipped case)
     path = case_with(case, extra)
     try:
         m0, m1, dm = (float(x) for x in span.split(":"))
@@ -97,11 +99,7 @@ def main():
                     return float("nan")
                 row["shock_width_cells"] = cross(p90) - cross(p10)
                 row["peak_mach"] = Mu[lo]
-                # Van Albada's s on the pressure at the wall row's faces k-1 .. k+2 (face i between cells i and i+1)
-                lk = 5.0
-                for name, val in zip(extra, sys.argv[5:]):
-                    if val.startswith("limiter_k="):
-                        lk = float(val.split("=")[1])
+                # Van Albada's s on the pressure at the wall row's faces k-2 .. k+2 (face i between cells i and i+1)
                 for d in range(-2, 3):
                     i = k + d
                     if 1 <= i < len(upper) - 2:
