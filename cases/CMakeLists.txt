@@ -1,4 +1,4 @@
-add_executable(hopf app/main.cpp app/cmd_mesh.cpp app/cmd_steady.cpp app/cmd_point.cpp app/cmd_export.cpp app/cmd_sweep.cpp app/cmd_trace.cpp
+add_executable(hopf app/main.cpp app/cmd_mesh.cpp app/cmd_steady.cpp app/cmd_point.cpp app/cmd_export.cpp app/cmd_sweep.cpp app/cmd_levels.cpp app/cmd_trace.cpp
                app/cmd_march.cpp app/cmd_check.cpp app/cmd_vg.cpp app/cmd_static.cpp)
 target_include_directories(hopf PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(hopf PRIVATE hopf_io)

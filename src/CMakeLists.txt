@@ -30,7 +30,7 @@ target_link_libraries(hopf_march PUBLIC hopf_solvers hopf_structure)
 add_library(hopf_hopf hopf/hopf_params.cpp hopf/bordered.cpp hopf/hopf_solver.cpp hopf/continuation.cpp)
 target_link_libraries(hopf_hopf PUBLIC hopf_linalg)
 
-add_library(hopf_flutter flutter/aeroelastic.cpp flutter/linear_theory.cpp flutter/model.cpp flutter/start.cpp flutter/spectrum.cpp flutter/point.cpp flutter/sweep.cpp
+add_library(hopf_flutter flutter/aeroelastic.cpp flutter/linear_theory.cpp flutter/model.cpp flutter/start.cpp flutter/spectrum.cpp flutter/point.cpp flutter/sweep.cpp flutter/levels.cpp
             flutter/sweep_params.cpp flutter/response.cpp flutter/vg.cpp flutter/arnoldi.cpp
             flutter/lyapunov.cpp flutter/criticality.cpp flutter/statics.cpp flutter/equilibrium.cpp flutter/trace.cpp)
 target_link_libraries(hopf_flutter PUBLIC hopf_hopf hopf_march hopf_solvers hopf_structure)

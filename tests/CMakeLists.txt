@@ -30,7 +30,7 @@ hopf_test(test_multilevel SOURCES test_multilevel.cpp RANKS 1 2 3 LIBS hopf_core
 hopf_test(test_steady SOURCES test_steady.cpp RANKS 1 2 3 LIBS hopf_core)
 hopf_test(test_hopf_toy SOURCES test_hopf_toy.cpp test_trace_toy.cpp RANKS 1 2 3 LIBS hopf_core)
 hopf_test(test_structure SOURCES test_structure.cpp RANKS 1 LIBS hopf_core)
-hopf_test(test_vg SOURCES test_vg.cpp test_lyapunov.cpp RANKS 1 LIBS hopf_core)
+hopf_test(test_vg SOURCES test_vg.cpp test_lyapunov.cpp test_levels.cpp RANKS 1 LIBS hopf_core)
 hopf_test(test_aeroelastic SOURCES test_aeroelastic.cpp RANKS 1 2 LIBS hopf_core)
 hopf_test(test_general_hopf SOURCES test_general_hopf.cpp RANKS 1 2 LIBS hopf_core)
 hopf_test(test_march SOURCES test_march.cpp RANKS 2 LIBS hopf_core)
@@ -41,6 +41,7 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_
 set_tests_properties(cli PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=${MPIEXEC_EXE}" TIMEOUT 1200)
 add_test(NAME sweep_restart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_restart.sh $<TARGET_FILE:hopf> ${PROJECT_SOURCE_DIR})
 set_tests_properties(sweep_restart PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=${MPIEXEC_EXE}" TIMEOUT 900)
+add_test(NAME levels COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_levels.sh $<TARGET_FILE:hopf> ${PROJECT_SOURCE_DIR})
 add_test(NAME bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input.sh $<TARGET_FILE:hopf> ${PROJECT_SOURCE_DIR})
 set_tests_properties(bad_input PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=${MPIEXEC_EXE}" TIMEOUT 1200)
 # hopf trace: the continuation in (Mach, Ubar) against the sweep, restart, ranks, bad input.

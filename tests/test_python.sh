@@ -86,6 +86,16 @@ sw = hopf.sweep("$case", level="vcoarse", mach=[0.5, 0.55])
 assert t["reached_end"] and list(t["mach"][t["station"]]) == [0.55] and t["mach"][-1] == 0.6, t
 assert abs(t["ubar"][t["station"]][0] / sw["ubar"][1] - 1) < 1e-8, (t["ubar"], sw["ubar"])
 assert np.all(np.diff(t["arclength"]) > 0) and t["folds"] == [], t["arclength"]
+lv = hopf.sweep_levels("$case", ["vcoarse", "coarse"], mach=[0.5, 0.55])  # the --levels band: the vcoarse level is the sweep
+assert lv["ubar"].shape == (2, 2) and np.allclose(lv["ubar"][:, 0], sw["ubar"], rtol=1e-9), (lv["ubar"], sw["ubar"])
+f1, f2 = lv["ubar"][:, 1], lv["ubar"][:, 0]
+assert np.allclose(lv["ubar_extrapolated"], f1 + (f1 - f2) / 3, rtol=1e-12) and np.allclose(lv["gci"], abs(f1 - f2), rtol=1e-12)
+assert lv["convergence"] == ["two levels"] * 2, lv["convergence"]
+try:
+    hopf.sweep_levels("$case", ["vcoarse", "medium"])
+    raise SystemExit("levels vcoarse, medium accepted")
+except hopf.Error as e:
+    assert "the next finer one" in str(e), e
 print("api ok")
 PY
 finish

@@ -17,7 +17,7 @@ struct Options {
   std::optional<std::string> level, mach_list;
   std::optional<double> mach, alpha_deg, ubar, shift, dt, period_omega;
   std::optional<int> cycles, count;
-  std::optional<std::string> bracket, check, check_mach, ubar_range, vg;
+  std::optional<std::string> bracket, check, check_mach, ubar_range, vg, levels;
   std::optional<int> modes;
   std::optional<double> margin;
   std::optional<double> from, to;  // hopf trace
@@ -43,6 +43,7 @@ int run_spectrum(const Options& o, const Comm& comm);
 int run_static(const Options& o, const Comm& comm);
 int run_export(const Options& o, const Comm& comm);
 int run_sweep(const Options& o, const Comm& comm);
+int run_sweep_levels(const Options& o, const Comm& comm);  // hopf sweep --levels
 int run_march(const Options& o, const Comm& comm);
 int run_vg(const Options& o, const Comm& comm);
 int run_check(const Options& o, const Comm& comm, const Case& c);  // hopf march --check

@@ -148,6 +148,8 @@ int main(int argc, char** argv) {
   sub["sweep"]->add_option("--vg", o.vg, "LO:HI:N: after the sweep, a damping diagram at each point over LO..HI times its Ubar");
   sub["sweep"]->add_option("--modes", o.modes, "with --vg: modes to follow (default 2)");
   sub["sweep"]->add_flag("--restart", o.restart, "continue after the last point of DIR/checkpoint.h5");
+  sub["sweep"]->add_option("--levels", o.levels, "L1,L2,...: every Mach number on each grid level (coarsest first, e.g. "
+                                                 "medium,fine,xfine), with the Richardson extrapolate and GCI band (DIR/convergence.csv)");
   sub["trace"]->add_option("--from", o.from, "the Mach number to start at (default: the first of sweep.mach)");
   sub["trace"]->add_option("--to", o.to, "the Mach number to end at (default: the last of sweep.mach)");
   sub["trace"]->add_option("--alpha", o.alpha_deg, "mean incidence in degrees (default: the case file's flow.alpha_deg)");
@@ -200,7 +202,7 @@ int main(int argc, char** argv) {
     if (o.command == "spectrum") return hopf::run_spectrum(o, comm);
     if (o.command == "static") return hopf::run_static(o, comm);
     if (o.command == "export") return hopf::run_export(o, comm);
-    if (o.command == "sweep") return hopf::run_sweep(o, comm);
+    if (o.command == "sweep") return o.levels ? hopf::run_sweep_levels(o, comm) : hopf::run_sweep(o, comm);
     if (o.command == "trace") return hopf::run_trace(o, comm);
     if (o.command == "march") return hopf::run_march(o, comm);
     if (o.command == "vg") return hopf::run_vg(o, comm);

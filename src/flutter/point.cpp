@@ -67,15 +67,14 @@ bool fail_injected(size_t level) {
   return k && std::atoi(k) == int(level) + 1;
 }
 
-// A global-order vector (4 per cell, then `tail` structural numbers) from coarse to fine, on rank 0.
+}  // namespace
+
 std::vector<double> prolong_global(const Layout& coarse, const Layout& fine, const std::vector<double>& g, size_t tail) {
   const size_t nc = size_t(4) * coarse.cells();
   std::vector<double> out = prolong_cells(coarse.blocks(), fine.blocks(), {g.begin(), g.begin() + nc}, 4);
   out.insert(out.end(), g.begin() + nc, g.begin() + nc + tail);
   return out;
 }
-
-}  // namespace
 
 SequencedPoint solve_point_sequenced(const ModelParams& p, const std::vector<std::shared_ptr<const Layout>>& levels,
                                      const Comm& comm, bool progress) {

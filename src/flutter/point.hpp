@@ -23,6 +23,10 @@ void print_hopf_step(const HopfStep& h);
 // progress: the start's and each Newton step's line on rank 0. Collective.
 HopfPoint solve_point(CoupledModel& m, bool progress = true);
 
+// A global-order vector (4 per cell, then `tail` structural numbers) from coarse to the grid with twice its
+// cells each way (blocks/prolong.hpp), on rank 0.
+std::vector<double> prolong_global(const Layout& coarse, const Layout& fine, const std::vector<double>& g, size_t tail);
+
 // Grid sequencing (hopf.sequenced): levels[0] is the coarsest grid, each next one has twice the cells
 // each way (the one before is every second point of it), the last is the grid wanted. The Hopf point is
 // solved on levels[0] with its own start and inverse power; on each finer level the steady solve starts

@@ -231,6 +231,36 @@ py::dict vg(const std::string& path, py::object ubar, std::optional<std::string>
   return out;
 }
 
+// hopf sweep --levels: every Mach number on each level, the Richardson extrapolate and the GCI band.
+py::dict sweep_levels(const std::string& path, const std::vector<std::string>& levels, py::object mach) {
+  check_level_list(levels, "hopf.sweep_levels: levels");
+  Overrides o;
+  if (py::isinstance<py::str>(mach)) o.mach_list = mach.cast<std::string>();
+  Case c = load(path, o);
+  if (!mach.is_none() && !o.mach_list) c.sweep.mach = mach.cast<std::vector<double>>(), check_mach_list(c.sweep.mach);
+  const Comm comm;
+  std::vector<std::shared_ptr<const Layout>> layouts;
+  for (const std::string& l : levels) {
+    Case cl = c;
+    cl.level = l;
+    layouts.push_back(make_layout(case_grid(cl), comm, c.partition));
+  }
+  const LevelSweeps s = run_level_sweeps(model_params(c), c.sweep, levels, layouts, comm);
+  const std::vector<ConvergencePoint> table = convergence_table(s);
+  std::vector<double> M, U, W, ext, order, gci, low, high;
+  py::list kind;
+  for (const ConvergencePoint& p : table) {
+    M.push_back(p.mach);
+    U.insert(U.end(), p.ubar.begin(), p.ubar.end()), W.insert(W.end(), p.omega.begin(), p.omega.end());
+    ext.push_back(p.ubar_band.extrapolated), order.push_back(p.ubar_band.observed_order), gci.push_back(p.ubar_band.gci);
+    low.push_back(p.ubar_band.low), high.push_back(p.ubar_band.high), kind.append(p.ubar_band.kind);
+  }
+  return py::dict(py::arg("levels") = levels, py::arg("mach") = array(M), py::arg("ubar") = array(U, M.size(), levels.size()),
+                  py::arg("omega") = array(W, M.size(), levels.size()), py::arg("ubar_extrapolated") = array(ext),
+                  py::arg("observed_order") = array(order), py::arg("gci") = array(gci), py::arg("ubar_low") = array(low),
+                  py::arg("ubar_high") = array(high), py::arg("convergence") = kind);
+}
+
 py::dict sweep(const std::string& path, std::optional<std::string> level, py::object mach, std::optional<double> alpha,
                bool lyapunov) {
   Overrides o;
@@ -354,6 +384,9 @@ PYBIND11_MODULE(hopf, mod) {
   mod.def("sweep", &sweep, "the flutter boundary over a Mach list (a list or '0.5:0.95:0.05'; default the case's)",
           py::arg("case"), py::arg("level") = py::none(), py::arg("mach") = py::none(), py::arg("alpha") = py::none(),
           py::arg("lyapunov") = false);
+  mod.def("sweep_levels", &sweep_levels, "the flutter boundary on each grid level (coarsest first) with the Richardson "
+          "extrapolate and the GCI band (hopf sweep --levels); ubar, omega: rows = Mach numbers, columns = levels",
+          py::arg("case"), py::arg("levels"), py::arg("mach") = py::none());
   mod.def("trace", &trace, "the flutter boundary followed by arclength in (Mach, Ubar) from mach_from to mach_to: points in "
           "trace order (station: at a sweep.mach number), folds", py::arg("case"), py::arg("mach_from"), py::arg("mach_to"),
           py::arg("level") = py::none(), py::arg("alpha") = py::none(), py::arg("progress") = false);
