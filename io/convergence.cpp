@@ -26,7 +26,7 @@ void write_convergence(const std::string& dir, const LevelSweeps& s, const std::
     f.precision(15);
     f << "mach";
     for (const std::string& l : s.levels) f << ",ubar_" << l;
-    f << ",ubar_extrapolated,observed_order,gci,gci_relative,ubar_low,ubar_high,convergence";
+    f << ",ubar_extrapolated,observed_order,gci,gci_relative,ubar_low,ubar_high,convergence,max_mach,formal_order";
     for (const std::string& l : s.levels) f << ",omega_" << l;
     f << ",omega_extrapolated,omega_gci\n";
     for (const ConvergencePoint& c : table) {
@@ -35,7 +35,7 @@ void write_convergence(const std::string& dir, const LevelSweeps& s, const std::
       f << c.mach;
       for (double x : c.ubar) f << "," << x;
       f << "," << u.extrapolated << "," << u.observed_order << "," << u.gci << "," << u.gci / finest << "," << u.low << ","
-        << u.high << "," << (u.kind == "two levels" ? "two_levels" : u.kind);
+        << u.high << "," << (u.kind == "two levels" ? "two_levels" : u.kind) << "," << c.max_mach << "," << c.formal_order;
       for (double x : c.omega) f << "," << x;
       f << "," << c.omega_band.extrapolated << "," << c.omega_band.gci << "\n";
     }
@@ -63,12 +63,13 @@ void write_convergence(const std::string& dir, const LevelSweeps& s, const std::
   for (const ConvergencePoint& c : table) {
     nlohmann::json u = nlohmann::json::object(), w = nlohmann::json::object();
     for (size_t l = 0; l < s.levels.size(); ++l) u[s.levels[l]] = number(c.ubar[l]), w[s.levels[l]] = number(c.omega[l]);
-    points.push_back({{"mach", c.mach}, {"ubar", u}, {"omega", w}, {"ubar_band", band_json(c.ubar_band)},
+    points.push_back({{"mach", c.mach}, {"ubar", u}, {"omega", w}, {"max_mach", number(c.max_mach)},
+                      {"formal_order", c.formal_order}, {"ubar_band", band_json(c.ubar_band)},
                       {"omega_band", band_json(c.omega_band)}});
   }
   nlohmann::json summary = extra;
   summary.update({{"command", "sweep --levels"}, {"levels", s.levels}, {"points", points},
-                  {"refinement_ratio", 2}, {"formal_order", 2},
+                  {"refinement_ratio", 2},
                   {"safety_factor", {{"three_levels", kGciSafetyThree}, {"two_levels", kGciSafetyTwo}}}});
   write_json((fs::path(dir) / "summary.json").string(), summary);
 }

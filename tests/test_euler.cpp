@@ -236,14 +236,16 @@ Field random_direction(const Euler& E, const Field& w, unsigned seed) {
 }  // namespace
 
 // The third case adds the shock dissipation (shock_dissipation.hpp) with the sensor's threshold so small
-// that on this smooth flow psi runs through its whole range: its derivative is exercised, not only its value.
+// that on this smooth flow psi runs through its whole range: its derivative is exercised, not only its value;
+// the fourth its Mach gate at 0.8, where the perturbed M = 0.8 flow's cells lie on the gate's slope.
 TEST(Euler, ExactJacobianAndJvpMatchFiniteDifferences) {
   const Comm comm;
   const Layout L(grid(4), comm.size());
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 4; ++k) {
     const double mach = k == 0 ? 0.5 : 0.8;
     FlowConfig cfg = config(mach, 1.0);
-    if (k == 2) cfg.shock.k2 = 1.0, cfg.shock.theta = 3e-3;
+    if (k >= 2) cfg.shock.k2 = 1.0, cfg.shock.theta = 3e-3;
+    if (k == 3) cfg.shock.mach_on = 0.8;
     Euler E(L, comm, cfg);
     Field w = E.make_field();
     perturbed_flow(E, L, w, 0.15);
@@ -252,7 +254,7 @@ TEST(Euler, ExactJacobianAndJvpMatchFiniteDifferences) {
     E.jacobian_exact(w, A);
     for (unsigned seed : {1u, 2u}) {
       const Field v = random_direction(E, w, seed);
-      EXPECT_LT(fd_error(E, w, A, v, seed == 1 ? &w : nullptr), 1e-6) << "M = " << mach << ", k2 = " << cfg.shock.k2;
+      EXPECT_LT(fd_error(E, w, A, v, seed == 1 ? &w : nullptr), 1e-6) << "M = " << mach << ", k2 = " << cfg.shock.k2 << ", gate " << cfg.shock.mach_on;
     }
   }
 }
@@ -279,6 +281,19 @@ TEST(Euler, ShockDissipationChangesTheResidual) {
       diff = std::max(diff, std::abs(R.data()[s] - R0.data()[s])), ref = std::max(ref, std::abs(R0.data()[s]));
     }
   EXPECT_GT(comm.max(diff), 1e-4 * comm.max(ref));
+  // its Mach gate far above the flow's local Mach numbers (about 0.6-1 here) keeps it off: (M / 2)^40 < 1e-12
+  cfg.shock.mach_on = 2.0;
+  Euler Eg(L, comm, cfg);
+  Field Rg = E.make_field();
+  Eg.residual(w, Rg);
+  double gated = 0;
+  for (int c = 0; c < E.local_cells(); ++c)
+    for (int k = 0; k < 4; ++k) {
+      const size_t s = E.cell_slot()[c] * 4 + k;
+      gated = std::max(gated, std::abs(Rg.data()[s] - R0.data()[s]));
+    }
+  EXPECT_LT(comm.max(gated), 1e-6 * comm.max(diff));
+  EXPECT_GT(comm.max(gated), 0.0);  // not switched off, only small: the gate is smooth
 }
 
 TEST(Euler, ModifiedJacobianIsTheExactOneForFirstOrderStates) {

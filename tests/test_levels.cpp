@@ -38,6 +38,17 @@ TEST(GridConvergence, AnOrderAboveTheFormalOneIsHeldAtIt) {
   EXPECT_TRUE(g.low <= 1.0 && 1.0 <= g.high);
 }
 
+TEST(GridConvergence, ShockedFlowsFormalOrderOneHoldsTheBandWider) {
+  const GridConvergence g = grid_convergence(power_law(1.0, 0.01, 1.5), 1.0);
+  EXPECT_NEAR(g.observed_order, 1.5, 1e-12);
+  const double e21 = 0.01 * (1.0 - std::pow(2.0, 1.5));
+  EXPECT_NEAR(g.extrapolated, 1.01 + e21, 1e-12);          // with 2^1 - 1
+  EXPECT_NEAR(g.gci, 1.25 * std::abs(e21), 1e-12);
+  const GridConvergence two = grid_convergence({1.04, 1.01}, 1.0);
+  EXPECT_NEAR(two.extrapolated, 0.98, 1e-12);               // 1.01 + (1.01 - 1.04) / 1
+  EXPECT_NEAR(two.gci, 0.09, 1e-12);                        // 3 |e21| / 1
+}
+
 TEST(GridConvergence, OscillatingOrDivergingLevelsGetTheSpreadAsBand) {
   const GridConvergence o = grid_convergence({1.0, 1.1, 1.05});
   EXPECT_EQ(o.kind, "oscillatory");

@@ -20,9 +20,9 @@ awk -F, 'NR == FNR { if (FNR > 1) u[$1] = $2; next }
          FNR > 1 { n++; d = $2 - u[$1]; if (d < 0) d = -d; if (!($1 in u) || d > 1e-7 * u[$1]) { print "M = " $1 ": " $2 " vs " u[$1]; bad = 1 } }
          END { exit bad || n != 2 }' "$work/plain/boundary.csv" "$work/lv/coarse/boundary.csv" \
   && ok || bad "the coarse level's boundary is not the plain coarse sweep's"
-# columns: mach, ubar_vcoarse, ubar_coarse, ubar_extrapolated, observed_order, gci, gci_relative, low, high, convergence
+# columns: mach, ubar_vcoarse, ubar_coarse, ubar_extrapolated, observed_order, gci, gci_relative, low, high, convergence, max_mach, formal_order (2: M 0.5 and 0.6 are shock-free)
 awk -F, 'FNR > 1 { n++; e = $3 + ($3 - $2) / 3; g = $3 - $2; if (g < 0) g = -g
-                   if ($4 - e > 1e-12 || e - $4 > 1e-12 || $6 - g > 1e-12 || g - $6 > 1e-12 || $10 != "two_levels" || $7 <= 0) { print; bad = 1 }
+                   if ($4 - e > 1e-12 || e - $4 > 1e-12 || $6 - g > 1e-12 || g - $6 > 1e-12 || $10 != "two_levels" || $7 <= 0 || $12 != 2 || !($11 > 0.5 && $11 < 1)) { print; bad = 1 }
                    if (!($8 <= $4 && $4 <= $9)) { print "extrapolate outside its band: " $0; bad = 1 } }
          END { exit bad || n != 2 }' "$work/lv/convergence.csv" && ok || bad "convergence.csv does not hold the two-level band"
 

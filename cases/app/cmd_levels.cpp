@@ -55,6 +55,7 @@ int run_sweep_levels(const Options& o, const Comm& comm) {
     ck[l].settings = restart_fingerprint(c);
     const std::string path = (fs::path(dirs[l]) / "checkpoint.h5").string();
     if (o.restart && fs::exists(path)) done[l] = ck[l].points = resume_checkpoint(path, ck[l].settings).points;
+    for (SweepPoint& p : done[l]) p.max_mach = max_local_mach(p.state, c.flow.gamma);  // not in the checkpoint
     layouts.push_back(make_layout(case_grid(c), comm, c.partition));
     cases.push_back(std::move(c));
   }

@@ -59,7 +59,7 @@ Cons<T> Euler::face_flux_at(const Face& f, const std::array<Cons<T>, 4>& w, cons
   if (f.type == kWallGhostRight) R = wall_mirror(L, n.nx, n.ny, n.wn);
   Cons<T> F = osher_flux(L, R, n.nx, n.ny, n.wn, cfg_.gamma, cfg_.contact_band);
   if (cfg_.shock.k2 > 0.0 && f.kind[1] == kCell && f.kind[2] == kCell) {
-    const T k = cfg_.shock.k2 * shock_dissipation_coefficient(q, n.nx, n.ny, n.wn, cfg_.gamma, cfg_.shock.theta);
+    const T k = cfg_.shock.k2 * shock_dissipation_coefficient(q, n.nx, n.ny, n.wn, cfg_.gamma, cfg_.shock.theta, cfg_.shock.mach_on);
     for (int v = 0; v < 4; ++v) F[v] -= k * (w[2][v] - w[1][v]);
   }
   for (auto& x : F) x *= f.S;

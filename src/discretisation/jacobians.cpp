@@ -141,7 +141,7 @@ void Euler::jacobian_modified(const Field& w, BlockMatrix<4>& A) const {
     else {
       // the shock dissipation's coefficient frozen: -k (w_2 - w_1)
       if (cfg_.shock.k2 > 0.0) {
-        const double k = cfg_.shock.k2 * f.S * shock_dissipation_coefficient(q, f.nx, f.ny, f.wn, g, cfg_.shock.theta);
+        const double k = cfg_.shock.k2 * f.S * shock_dissipation_coefficient(q, f.nx, f.ny, f.wn, g, cfg_.shock.theta, cfg_.shock.mach_on);
         DL += k * BlockMatrix<4>::Block::Identity(), DR -= k * BlockMatrix<4>::Block::Identity();
       }
       fbn.n = 2, fbn.slot[0] = f.slot[1], fbn.D[0] = DL, fbn.slot[1] = f.slot[2], fbn.D[1] = DR;

@@ -174,8 +174,10 @@ std::vector<ConvergencePoint> convergence_table(const LevelSweeps& s) {
       const SweepPoint* p = at_mach(level, first.mach);
       const bool ok = p && p->converged;
       c.ubar.push_back(ok ? p->ubar : NAN), c.omega.push_back(ok ? p->omega : NAN);
+      if (ok && std::isfinite(p->max_mach)) c.max_mach = p->max_mach;
     }
-    c.ubar_band = grid_convergence(c.ubar), c.omega_band = grid_convergence(c.omega);
+    c.formal_order = c.max_mach > 1.0 ? 1.0 : 2.0;
+    c.ubar_band = grid_convergence(c.ubar, c.formal_order), c.omega_band = grid_convergence(c.omega, c.formal_order);
     table.push_back(std::move(c));
   }
   return table;

@@ -15,9 +15,11 @@
 //                          GCI   = Fs |e21| / (r^p* - 1)       (Fs = 1.25)
 //   R < 0 (oscillatory) or R >= 1 (not converging): no extrapolate (f_ext = f1), GCI = Fs (max f - min f)
 //   two levels:            p* = p_formal, f_ext = f1 + e21 / (r^p* - 1), GCI = 3 |e21| / (r^p* - 1)
-// The band is f1 +- GCI (it holds f_ext, since Fs >= 1). p_formal = 2 (the MUSCL scheme's order in smooth flow);
-// p* is held at it where the observed order is higher, as Roache advises, so a band is never narrowed by a
-// lucky ratio.
+// The band is f1 +- GCI (it holds f_ext, since Fs >= 1). p_formal = 2 (the MUSCL scheme's order) in shock-free
+// flow, 1 where the finest level's steady flow is supersonic somewhere (a captured shock: integrated loads
+// converge at first order downstream of it whatever the scheme's order, Carpenter & Casper, AIAA J. 37(9),
+// 1999); p* is held at p_formal where the observed order is higher, as Roache advises, so a band is never
+// narrowed by a lucky ratio of three coarse levels.
 #include <string>
 #include <vector>
 
@@ -63,6 +65,8 @@ LevelSweeps run_level_sweeps(const ModelParams& base, const SweepParams& sweep, 
 // Per Mach number of the first level: each level's Ubar and omega (NaN where failed) and their convergence.
 struct ConvergencePoint {
   double mach = 0;
+  double max_mach = NAN;      // the finest converged level's largest local Mach number
+  double formal_order = 2.0;  // 1 where max_mach > 1 (a shock), else 2
   std::vector<double> ubar, omega;  // per level, coarsest first
   GridConvergence ubar_band, omega_band;
 };

@@ -21,6 +21,7 @@ FlowConfig flow_config(const FlowParams& flow, const SteadyParams& scheme) {
   f.contact_band = scheme.contact_band;
   f.shock.k2 = scheme.shock_dissipation;
   f.shock.theta = scheme.shock_sensor;
+  f.shock.mach_on = scheme.shock_sensor_mach;
   f.farfield_vortex = flow.farfield_vortex;
   return f;
 }

@@ -77,6 +77,17 @@ ModeMix mode_mix(const SweepPoint& p) {
   return m;
 }
 
+double max_local_mach(const std::vector<double>& state, double gamma) {
+  if (state.size() < 4) return NAN;
+  double m2 = 0;
+  for (size_t c = 0; c + 3 < state.size(); c += 4) {
+    const double rho = state[c], u = state[c + 1] / rho, v = state[c + 2] / rho;
+    const double p = (gamma - 1.0) * (state[c + 3] - 0.5 * rho * (u * u + v * v));
+    m2 = std::max(m2, (u * u + v * v) * rho / (gamma * p));
+  }
+  return std::sqrt(m2);
+}
+
 std::string SweepPoint::criticality() const {
   return has_lyapunov ? criticality_of(lyapunov_l1, lyapunov_step_sensitivity) : "";
 }
@@ -133,6 +144,7 @@ SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* g
     if (pt.converged) {
       pt.P1 = m.gather(st.P1), pt.P2 = m.gather(st.P2);
       pt.state = m.gather_w0();
+      pt.max_mach = comm.max(comm.root() ? max_local_mach(pt.state, p.flow.gamma) : 0.0);
       if (!m.symmetric) {
         pt.equilibrium.assign(m.ws0.data(), m.ws0.data() + 4);
         pt.static_margin = static_margin;

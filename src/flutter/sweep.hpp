@@ -37,7 +37,13 @@ struct SweepPoint {
   // step of the next prediction (a restart goes on with it); NaN for a sweep's points
   double arclength = NAN, trace_next_step = NAN;
   bool trace_station = false;  // solved at one of the case's sweep.mach (the comparison with a sweep)
+  // the steady state's largest local Mach number (every rank; NaN for a failed point or one read from a checkpoint
+  // before max_local_mach was applied to it): above 1, the flow has a shock (hopf sweep --levels' formal order)
+  double max_mach = NAN;
 };
+
+// The largest local Mach number of a global-layout state (4 conserved numbers per cell); NaN for an empty one.
+double max_local_mach(const std::vector<double>& state, double gamma);
 
 // The flutter mode's plunge against its pitch at a converged point, from the eigenvector's structural
 // part (P normalised to pitch = i): |h| / |alpha| (chords per radian) and the phase of h relative to alpha

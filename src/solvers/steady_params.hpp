@@ -20,6 +20,7 @@ struct SteadyParams {
   double contact_band = 0.0;      // Osher's contact path blended over |q*| < band a; 0: switched (experiment)
   double shock_dissipation = 0.0; // k2 of the sensor-switched shock dissipation (src/physics/shock_dissipation.hpp); 0: none
   double shock_sensor = 0.02;     // its sensor's threshold theta
+  double shock_sensor_mach = 0.0; // its Mach gate (experiment: docs/validation.md s15): on where a stencil cell's local Mach number exceeds about this; 0: off
   int first_order_steps = 0;      // steps with first-order fluxes before MUSCL is switched on
   bool newton_krylov = true;      // Krylov on the exact Jacobian, Abar only in the preconditioner
   Preconditioner preconditioner = Preconditioner::automatic;  // of the linear solves (src/linalg/multilevel.hpp)
@@ -51,6 +52,9 @@ void visit_keys(SteadyParams& p, V& v) {  // [solver]
          "k2 of the pressure-sensor shock dissipation that spreads a shock over several cells (docs/numerics.md); 0: none",
          closed(0, 4));
   v.real("shock_sensor", p.shock_sensor, "threshold theta of the shock dissipation's pressure sensor", open(0, 1));
+  v.real("shock_sensor_mach", p.shock_sensor_mach,
+         "experiment: the shock dissipation acts only where a stencil cell's local Mach number exceeds about this (a smooth step "
+         "(M / this)^40 / (1 + (M / this)^40)), so not at a subsonic stagnation point; 0: everywhere", closed(0, 1.5));
   v.integer("first_order_steps", p.first_order_steps, "steps with first-order fluxes before MUSCL", at_least(0, "must not be negative"));
   v.boolean("newton_krylov", p.newton_krylov, "Krylov on the exact Jacobian, the modified-order one preconditioning");
   v.choice("preconditioner", p.preconditioner,
