@@ -11,6 +11,8 @@ source bench/bench_lib.sh
 levels=medium,fine,xfine check=xxfine mach=0.5,0.8,0.85 out=bench/results/levels.json
 [ "${1:-}" = "--quick" ] && levels=vcoarse,coarse,medium check=fine mach=0.5,0.8 out=$work/levels.json
 sed -e '/^\[solver\]/a shock_dissipation = 1\nshock_sensor = 0.02' "$case_shipped" >"$work/sd1.toml"
+# the build as it starts (the commit it was built from, by the checkout)
+build="{\"commit\": \"$(git rev-parse HEAD 2>/dev/null || echo unknown)\", \"dirty\": $([ -z "$(git status --porcelain --untracked-files=no 2>/dev/null)" ] && echo false || echo true)}"
 t0=$(date +%s)
 mpirun -n 2 "$hopf" sweep "$work/sd1.toml" --levels "$levels" --mach "$mach" --out "$work/levels" >"$work/levels.log" 2>&1 \
   || { echo "study_levels: sweep --levels failed" >&2; tail -3 "$work/levels.log" >&2; exit 1; }
@@ -32,7 +34,6 @@ for M in $(tr , ' ' <<<"$mach"); do
   printf "%-6s%s | %11.6f %7.2f %6s %11.6f-%11.6f | %-7s %11.6f %s\n" "$M" "$(printf ' %.6f' $vals)" "$ext" "$p" "$pf" "$lo" "$hi" "$check" "$u" "$inside"
   rows+=("{\"mach\": $M, \"ubar_levels\": [$(join $vals)], \"extrapolated\": $ext, \"observed_order\": $p, \"formal_order\": $pf, \"low\": $lo, \"high\": $hi, \"convergence\": \"$kind\", \"check_ubar\": $u, \"check_in_band\": $inside, \"check_wall_s\": $point_s}")
 done
-build="{\"commit\": \"$(git rev-parse HEAD 2>/dev/null || echo unknown)\", \"dirty\": $([ -z "$(git status --porcelain --untracked-files=no 2>/dev/null)" ] && echo false || echo true)}"
 mkdir -p "$(dirname "$out")"
 echo "{\"benchmark\": \"levels\", \"levels\": \"$levels\", \"check_level\": \"$check\", \"ranks\": 2, \"levels_wall_s\": $levels_s, \"build\": $build, \"machine\": $(machine_json), \"points\": [$(join "${rows[@]}")]}" >"$out"
 echo "wrote $out"
