@@ -115,6 +115,51 @@ TEST(Osher, ContactBandBlendsOnlyNearZeroContactSpeed) {
   EXPECT_GT(std::abs(d3(0.0)), 5 * std::abs(d3_big(0.0)));                    // switched: grows like 1 / h
 }
 
+TEST(Osher, SonicBandSmoothsOnlyNearSonicPoints) {
+  // solver.sonic_band: consistent, and antisymmetric in the face's orientation to its quadrature's error; Osher's flux where no acoustic path's end
+  // has |lambda| within the band; C3 through a sonic point, where the switched flux is only C1
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1.5, 1.5), Pd(0.3, 2.0);
+  int outside = 0;
+  for (int n = 0; n < 200; ++n) {
+    const Prim<double> L{Pd(rng), U(rng), U(rng), Pd(rng)}, R{Pd(rng), U(rng), U(rng), Pd(rng)};
+    const double ang = U(rng) * 2, nx = std::cos(ang), ny = std::sin(ang), wn = 0.3 * U(rng);
+    const Cons<double> F = osher_flux(L, R, nx, ny, wn, g, 0.0, 0.05), G = osher_flux(R, L, -nx, -ny, -wn, g, 0.0, 0.05);
+    const Cons<double> S = osher_flux(L, R, nx, ny, wn, g), Q = osher_flux(L, L, nx, ny, wn, g, 0.0, 0.05);
+    const Cons<double> P = physical_flux(L, nx, ny, wn, g);
+    bool same = true;
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_NEAR(F[k], -G[k], 1e-10 * (1 + std::abs(F[k])));  // to the band's quadrature error
+      EXPECT_NEAR(Q[k], P[k], 1e-12 * (1 + std::abs(P[k])));
+      same = same && std::abs(F[k] - S[k]) <= 1e-12 * (1 + std::abs(S[k]));
+    }
+    outside += same;
+  }
+  EXPECT_GT(outside, 120);  // most random pairs have no path end within 5% of the sound speed of sonic
+  EXPECT_LT(outside, 200);  // and some do: the band is exercised
+  // L sonic (q - a = v, aL = 1) against a subsonic R: path 1's start passes through its sonic point. The mass
+  // flux: its second derivative jumps there (the momentum flux's does not: rho q is stationary at a sonic point)
+  auto flux_at = [&](double v, double band) {
+    return osher_flux(Prim<double>{1.0, 1.0 + v, 0.1, 1.0 / g}, Prim<double>{1.3, 0.7, 0.1, 1.5 / g}, 1.0, 0.0, 0.0, g,
+                      0.0, band)[0];
+  };
+  auto d3 = [&](double band, double h) {
+    return (flux_at(2 * h, band) - 2 * flux_at(h, band) + 2 * flux_at(-h, band) - flux_at(-2 * h, band)) / (2 * h * h * h);
+  };
+  EXPECT_NEAR(d3(0.05, 1e-4), d3(0.05, 1e-3), 1e-2 * (1 + std::abs(d3(0.05, 1e-3))));  // smooth: the same at both steps
+  EXPECT_GT(std::abs(d3(0.0, 1e-4)), 5 * std::abs(d3(0.0, 1e-3)));                    // switched: grows like 1 / h
+  // the same through path 3's end (R sonic, q + a = v, aR = 1)
+  auto flux3 = [&](double v, double band) {
+    return osher_flux(Prim<double>{1.3, -0.7, 0.1, 1.5 / g}, Prim<double>{1.0, -1.0 + v, 0.1, 1.0 / g}, 1.0, 0.0, 0.0, g,
+                      0.0, band)[0];
+  };
+  auto e3 = [&](double band, double h) {
+    return (flux3(2 * h, band) - 2 * flux3(h, band) + 2 * flux3(-h, band) - flux3(-2 * h, band)) / (2 * h * h * h);
+  };
+  EXPECT_NEAR(e3(0.05, 1e-4), e3(0.05, 1e-3), 1e-2 * (1 + std::abs(e3(0.05, 1e-3))));
+  EXPECT_GT(std::abs(e3(0.0, 1e-4)), 5 * std::abs(e3(0.0, 1e-3)));
+}
+
 TEST(Osher, DualDerivativesMatchFiniteDifferences) {
   const Prim<double> L{1.0, 0.6, 0.1, 0.9}, R{0.9, 0.4, -0.1, 0.8};
   const double nx = 0.6, ny = 0.8, wn = 0.05, h = 1e-6;
@@ -237,15 +282,18 @@ Field random_direction(const Euler& E, const Field& w, unsigned seed) {
 
 // The third case adds the shock dissipation (shock_dissipation.hpp) with the sensor's threshold so small
 // that on this smooth flow psi runs through its whole range: its derivative is exercised, not only its value;
-// the fourth its Mach gate at 0.8, where the perturbed M = 0.8 flow's cells lie on the gate's slope.
+// the fourth its Mach gate at 0.8, where the perturbed M = 0.8 flow's cells lie on the gate's slope; the
+// fifth the limiter switch (muscl.hpp) with its own sensor as open-and-shut and its gate on its slope too,
+// and Osher's contact and sonic switches blended.
 TEST(Euler, ExactJacobianAndJvpMatchFiniteDifferences) {
   const Comm comm;
   const Layout L(grid(4), comm.size());
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < 5; ++k) {
     const double mach = k == 0 ? 0.5 : 0.8;
     FlowConfig cfg = config(mach, 1.0);
     if (k >= 2) cfg.shock.k2 = 1.0, cfg.shock.theta = 3e-3;
     if (k == 3) cfg.shock.mach_on = 0.8;
+    if (k == 4) cfg.muscl.switch_theta = 3e-3, cfg.muscl.switch_mach = 0.8, cfg.sonic_band = 0.1, cfg.contact_band = 0.05;
     Euler E(L, comm, cfg);
     Field w = E.make_field();
     perturbed_flow(E, L, w, 0.15);
@@ -360,6 +408,28 @@ TEST(Muscl, ScaledLimiterKeepsSmoothExtremaAndLimitsJumps) {
   // a jump across one cell (a shock: d- = 0.5, d+ = 0) is limited to a small fraction of the slope
   EXPECT_LT(van_albada_increment(0.5, 0.0, 0.0, e[0]), 0.15 * 0.25 * 0.5);
   EXPECT_GT(van_albada_increment(0.5, 0.0, 0.0, e[0]), 0.0);
+}
+
+// The limiter switch: weight 1 (the limiter as it is) across a pressure jump, about (r / theta)^2 in smooth
+// flow, where the increment is then the unlimited kappa scheme's; nullptr leaves Van Albada's s to the bit.
+TEST(Muscl, LimiterSwitchActsAtAJumpAndNotInSmoothFlow) {
+  MusclParams m;
+  m.switch_theta = 0.02;
+  const Prim<double> a{1.0, 0.8, 0.0, 0.7}, jump{1.4, 0.5, 0.0, 1.1};
+  Prim<double> smooth1 = a, smooth2 = a, smooth3 = a;
+  smooth1[3] = 0.701, smooth2[3] = 0.7021, smooth3[3] = 0.7033;  // r = 1e-4 / 2.8: psi ~ 3e-6
+  EXPECT_GT(limiter_weight<double>({a, a, jump, jump}, m, g), 0.99);
+  const double w = limiter_weight<double>({a, smooth1, smooth2, smooth3}, m, g);
+  EXPECT_LT(w, 1e-5);
+  EXPECT_GT(w, 0.0);
+  const double eps = 1e-6, dm = 0.003, dp = -0.001, kappa = 1.0 / 3.0;
+  const double unlimited = 0.25 * ((1 - kappa) * dm + (1 + kappa) * dp);
+  const double zero = 0.0, one = 1.0;
+  EXPECT_NEAR(van_albada_increment(dm, dp, kappa, eps, &zero), unlimited, 1e-16);
+  EXPECT_DOUBLE_EQ(van_albada_increment(dm, dp, kappa, eps, &one), van_albada_increment(dm, dp, kappa, eps));
+  EXPECT_LT(van_albada_increment(dm, dp, kappa, eps), 0.0);  // the limiter itself reverses this slope
+  m.switch_theta = 0.0;
+  EXPECT_EQ(limiter_weight<double>({a, smooth1, smooth2, smooth3}, m, g), 1.0);
 }
 
 TEST(Euler, WallPressureIsExtrapolatedLinearlyToTheWall) {

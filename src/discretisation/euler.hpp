@@ -26,6 +26,7 @@ struct FlowConfig {
   bool farfield_vortex = false;
   double vortex_x = 0.25, vortex_y = 0.0;
   double contact_band = 0.0;  // Osher's contact path blended over |q*| < band a (0: switched; osher.hpp)
+  double sonic_band = 0.0;    // Osher's sonic switches smoothed over |lambda| < band a (0: switched; osher.hpp)
   ShockDissipationParams shock;  // the sensor-switched second-difference dissipation (shock_dissipation.hpp)
 };
 

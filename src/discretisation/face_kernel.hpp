@@ -53,11 +53,12 @@ Cons<T> Euler::face_flux_at(const Face& f, const std::array<Cons<T>, 4>& w, cons
   for (int p = 0; p < 4; ++p) q[p] = position_state(f, p, w[p], b);
   wall_ghosts(f, q, b);
   Prim<T> L, R;
-  muscl_face(q[0], q[1], q[2], q[3], cfg_.muscl, limiter_eps(cfg_.muscl, cfg_.inf, f.S), L, R);
+  muscl_face(q[0], q[1], q[2], q[3], cfg_.muscl, limiter_eps(cfg_.muscl, cfg_.inf, f.S), L, R,
+             limiter_weight(q, cfg_.muscl, cfg_.gamma));
   // slip wall: the state beyond it is the mirror of the interior face state
   if (f.type == kWallGhostLeft) L = wall_mirror(R, n.nx, n.ny, n.wn);
   if (f.type == kWallGhostRight) R = wall_mirror(L, n.nx, n.ny, n.wn);
-  Cons<T> F = osher_flux(L, R, n.nx, n.ny, n.wn, cfg_.gamma, cfg_.contact_band);
+  Cons<T> F = osher_flux(L, R, n.nx, n.ny, n.wn, cfg_.gamma, cfg_.contact_band, cfg_.sonic_band);
   if (cfg_.shock.k2 > 0.0 && f.kind[1] == kCell && f.kind[2] == kCell) {
     const T k = cfg_.shock.k2 * shock_dissipation_coefficient(q, n.nx, n.ny, n.wn, cfg_.gamma, cfg_.shock.theta, cfg_.shock.mach_on);
     for (int v = 0; v < 4; ++v) F[v] -= k * (w[2][v] - w[1][v]);

@@ -115,7 +115,8 @@ void Euler::jacobian_modified(const Field& w, BlockMatrix<4>& A) const {
     }
     wall_ghosts(f, q, bn);
     Prim<double> L, R;
-    muscl_face(q[0], q[1], q[2], q[3], cfg_.muscl, limiter_eps(cfg_.muscl, cfg_.inf, f.S), L, R);
+    muscl_face(q[0], q[1], q[2], q[3], cfg_.muscl, limiter_eps(cfg_.muscl, cfg_.inf, f.S), L, R,
+             limiter_weight(q, cfg_.muscl, cfg_.gamma));
     // seed the conserved face states: derivatives w.r.t. U_L (0..3) and U_R (4..7)
     const Cons<double> UL = to_cons(L, g), UR = to_cons(R, g);
     Cons<D8> uL, uR;
@@ -130,7 +131,7 @@ void Euler::jacobian_modified(const Field& w, BlockMatrix<4>& A) const {
       if (f.kind[1] == kFar) qL = farfield_state(qR, face_inf_[f.bface], nx, ny, wn, g);
       else qR = farfield_state(qL, face_inf_[f.bface], nx, ny, wn, g);
     }
-    const Cons<D8> F = osher_flux(qL, qR, f.nx, f.ny, f.wn, g, cfg_.contact_band);
+    const Cons<D8> F = osher_flux(qL, qR, f.nx, f.ny, f.wn, g, cfg_.contact_band, cfg_.sonic_band);
     BlockMatrix<4>::Block DL, DR;
     for (int a = 0; a < 4; ++a)
       for (int c = 0; c < 4; ++c) DL(a, c) = F[a].d[c] * f.S, DR(a, c) = F[a].d[4 + c] * f.S;

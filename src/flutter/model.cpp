@@ -18,7 +18,10 @@ FlowConfig flow_config(const FlowParams& flow, const SteadyParams& scheme) {
   f.inf = freestream(flow.mach, flow.alpha_deg * M_PI / 180.0, flow.gamma);
   f.muscl.kappa = scheme.muscl_kappa;
   f.muscl.limiter_k = scheme.limiter_k;
+  f.muscl.switch_theta = scheme.limiter_switch;
+  f.muscl.switch_mach = scheme.limiter_switch_mach;
   f.contact_band = scheme.contact_band;
+  f.sonic_band = scheme.sonic_band;
   f.shock.k2 = scheme.shock_dissipation;
   f.shock.theta = scheme.shock_sensor;
   f.shock.mach_on = scheme.shock_sensor_mach;

@@ -22,6 +22,36 @@ void add(std::array<T, 4>& f, const std::array<T, 4>& a, const std::array<T, 4>&
   for (int k = 0; k < 4; ++k) f[k] += a[k] - b[k];
 }
 
+// Sonic band. Along an acoustic path (an isentrope with one Riemann invariant fixed) the flux is a function
+// F(mu) of the path's eigenvalue mu, and the path from eigenvalue la to lb contributes
+// int_la^lb H(-mu) dF = Phi(lb) - Phi(la), H the step. The band replaces H(-mu) by the weight
+// w(mu) = 1 - S(u), u = (mu / eps + 1) / 2, S = 6u^5 - 15u^4 + 10u^3 (1 below -eps, 0 above +eps, C2 at both
+// ends), and then, integrating by parts from -eps,
+//   Phi(la) = F(la)                                    la <= -eps
+//           = w(b) F(b) - int_{-eps}^{b} w'(mu) F(mu) dmu,   b = min(la, eps), otherwise
+// (five-point Gauss-Legendre; w' F is smooth), C3 in la where Osher's is C1. f_end: F at la itself.
+template <class T, class Fn>
+std::array<T, 4> sonic_primitive(const T& la, const T& eps, const std::array<T, 4>& f_end, Fn&& F) {
+  if (la <= -eps) return f_end;
+  static constexpr double x[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
+  static constexpr double W[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
+                                  0.2369268850561891};
+  const bool inside = la < eps;
+  const T b = inside ? la : eps, half = 0.5 * (b + eps);
+  std::array<T, 4> out{};
+  if (inside) {
+    const T u = 0.5 * (b / eps + 1.0), S = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
+    for (int k = 0; k < 4; ++k) out[k] = (1.0 - S) * f_end[k];
+  }
+  for (int i = 0; i < 5; ++i) {
+    const T mu = -eps + half * (1.0 + x[i]), u = 0.5 * (mu / eps + 1.0), v = u * (1.0 - u);
+    const T dw = -15.0 * v * v / eps;  // w'(mu) = -S'(u) / (2 eps), S' = 30 u^2 (1 - u)^2
+    const std::array<T, 4> f = F(mu);
+    for (int k = 0; k < 4; ++k) out[k] -= W[i] * half * dw * f[k];
+  }
+  return out;
+}
+
 }  // namespace osher_detail
 
 // Flux through a face per unit length (multiply by the face length): mass, x-momentum,
@@ -30,9 +60,13 @@ void add(std::array<T, 4>& f, const std::array<T, 4>& a, const std::array<T, 4>&
 // instead of switched (an experiment: the switch makes the flux C1 but not C2 where q* = 0 at rest;
 // docs/validation.md s10); 0, the default, is the switch. N: the face geometry's number type (double;
 // Dual<N> for derivatives with respect to the face's normal and speed, Euler::geometry_jvp).
+// sonic_band > 0: the acoustic paths' sonic switches smoothed as well (docs/validation.md s15): the
+// upwinding step H(-lambda) of a path blended over |lambda| < sonic_band (aL + aR) / 2 (sonic_primitive),
+// so that the flux is C3 through a sonic point instead of C1. It is Osher's flux wherever no path's end
+// has |lambda| within the band, and consistent (L = R: nothing is added).
 template <class T, class N = double>
 Cons<T> osher_flux(const Prim<T>& L, const Prim<T>& R, const N& nx, const N& ny, const N& wn, double g,
-                   double contact_band = 0.0) {
+                   double contact_band = 0.0, double sonic_band = 0.0) {
   using namespace osher_detail;
   using std::pow;
   using std::sqrt;
@@ -55,9 +89,19 @@ Cons<T> osher_flux(const Prim<T>& L, const Prim<T>& R, const N& nx, const N& ny,
   const auto f13 = flux1d(rho13, qs, rL, ps, g), f23 = flux1d(rho23, qs, rR, ps, g);
   auto f = fL;  // F = F(L) + integral of A^- dU along L -> U13 -> U23 -> R
 
+  const T band = sonic_band * 0.5 * (aL + aR);
   // path 1, eigenvalue q - a
   const T l1a = qL - aL, l1b = qs - a13;
-  if (l1a <= 0.0 && l1b <= 0.0) add(f, f13, fL);
+  if (sonic_band > 0.0) {
+    // the state on L's isentrope with q + g1 a = qL + g1 aL and eigenvalue q - a = m
+    const T J = qL + g1 * aL;
+    auto F1 = [&](const T& m) {
+      const T a = (J - m) / (g1 + 1.0), p = L[3] * pow(a / aL, 1.0 / z);
+      return flux1d(g * p / (a * a), m + a, rL, p, g);
+    };
+    if (l1a < band || l1b < band)  // both ends above the band: nothing (Phi(la) = Phi(lb))
+      add(f, sonic_primitive(l1b, band, f13, F1), sonic_primitive(l1a, band, fL, F1));
+  } else if (l1a <= 0.0 && l1b <= 0.0) add(f, f13, fL);
   else if (l1a < 0.0 || l1b < 0.0) {  // sonic point: q = a with L's invariant and entropy
     const T as = (qL + g1 * aL) / (g1 + 1.0);
     const T pss = L[3] * pow(as / aL, 1.0 / z);
@@ -75,7 +119,15 @@ Cons<T> osher_flux(const Prim<T>& L, const Prim<T>& R, const N& nx, const N& ny,
   }
   // path 3, eigenvalue q + a
   const T l3a = qs + a23, l3b = qR + aR;
-  if (l3a <= 0.0 && l3b <= 0.0) add(f, fR, f23);
+  if (sonic_band > 0.0) {
+    // the state on R's isentrope with q - g1 a = qR - g1 aR and eigenvalue q + a = m
+    const T K = qR - g1 * aR;
+    auto F3 = [&](const T& m) {
+      const T a = (m - K) / (g1 + 1.0), p = R[3] * pow(a / aR, 1.0 / z);
+      return flux1d(g * p / (a * a), m - a, rR, p, g);
+    };
+    if (l3a < band || l3b < band) add(f, sonic_primitive(l3b, band, fR, F3), sonic_primitive(l3a, band, f23, F3));
+  } else if (l3a <= 0.0 && l3b <= 0.0) add(f, fR, f23);
   else if (l3a < 0.0 || l3b < 0.0) {  // sonic point: q = -a with R's invariant and entropy
     const T as = -(qR - g1 * aR) / (g1 + 1.0);
     const T pss = R[3] * pow(as / aR, 1.0 / z);

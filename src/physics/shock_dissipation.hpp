@@ -12,13 +12,12 @@
 //   g     = 1 - prod_k 1 / (1 + (M_k / M_on)^40)                         (Mach gate over the 4 stencil cells)
 //   F_d   = -k2 g (psi_1 + psi_2) / 2 lambda (w_2 - w_1)                  (per unit face length)
 // along the grid direction of the face (stencil p0, p1 | p2, p3 as MUSCL's). The gate keeps the term off in
-// subsonic flow, where the pressure sensor would still act at the stagnation point (g = 0.009 / 0.31 / 0.69 / 0.985
-// for a cell at M / M_on = 0.89 / 0.98 / 1.02 / 1.11; 1e-7 at 0.67). Off by default (M_on = 0): an experiment,
+// subsonic flow, where the pressure sensor would still act at the stagnation point (sensor.hpp). Off by default (M_on = 0): an experiment,
 // docs/validation.md s15. A uniform flow carries none:
 // free-stream preservation holds; the flux is antisymmetric in the two cells: conservative.
 #include <array>
 
-#include "src/physics/gas.hpp"
+#include "src/physics/sensor.hpp"
 
 namespace hopf {
 
@@ -34,23 +33,10 @@ template <class T, class N>
 T shock_dissipation_coefficient(const std::array<Prim<T>, 4>& q, const N& nx, const N& ny, const N& wn, double gamma,
                                 double theta, double mach_on = 0.0) {
   using std::sqrt;
-  auto psi = [theta](const T& a, const T& b, const T& c) {
-    const T r = (c - 2.0 * b + a) / (c + 2.0 * b + a);
-    return r * r / (r * r + theta * theta);
-  };
-  const T s = 0.5 * (psi(q[0][3], q[1][3], q[2][3]) + psi(q[1][3], q[2][3], q[3][3]));
+  const T s = 0.5 * (pressure_sensor(q[0][3], q[1][3], q[2][3], theta) + pressure_sensor(q[1][3], q[2][3], q[3][3], theta));
   const T qn = 0.5 * ((q[1][1] + q[2][1]) * nx + (q[1][2] + q[2][2]) * ny) - wn;
   const T c = 0.5 * (sqrt(gamma * q[1][3] / q[1][0]) + sqrt(gamma * q[2][3] / q[2][0]));
-  T gate = T(1.0);
-  if (mach_on > 0.0) {  // 1 - prod_k 1 / (1 + (M_k / mach_on)^40): on where any stencil cell is near sonic or above
-    T off = T(1.0);
-    for (const Prim<T>& x : q) {
-      const T z = (x[1] * x[1] + x[2] * x[2]) * x[0] / (gamma * x[3] * mach_on * mach_on);  // (M / mach_on)^2
-      const T z4 = (z * z) * (z * z), z16 = (z4 * z4) * (z4 * z4);
-      off = off / (1.0 + z16 * z4);
-    }
-    gate = 1.0 - off;
-  }
+  const T gate = mach_gate(q, gamma, mach_on);
   return gate * s * (c + sqrt(qn * qn + 0.01 * c * c));
 }
 

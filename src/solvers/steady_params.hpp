@@ -18,9 +18,12 @@ struct SteadyParams {
   double muscl_kappa = 1.0 / 3.0; // 1/3 (third-order upwind-biased, the default: README) or 0 (Fromm)
   double limiter_k = 5.0;         // Van Albada eps = (limiter_k h)^3 q_ref^2 per face; 0: fixed eps 1e-6
   double contact_band = 0.0;      // Osher's contact path blended over |q*| < band a; 0: switched (experiment)
+  double sonic_band = 0.0;        // Osher's sonic switches smoothed over |lambda| < band a; 0: switched (experiment)
   double shock_dissipation = 0.0; // k2 of the sensor-switched shock dissipation (src/physics/shock_dissipation.hpp); 0: none
   double shock_sensor = 0.02;     // its sensor's threshold theta
   double shock_sensor_mach = 0.0; // its Mach gate (experiment: docs/validation.md s15): on where a stencil cell's local Mach number exceeds about this; 0: off
+  double limiter_switch = 0.0;    // theta of the limiter switch's pressure sensor (src/physics/muscl.hpp): the limiter acts at shocks only; 0: everywhere
+  double limiter_switch_mach = 0.0;  // its Mach gate; 0: none
   int first_order_steps = 0;      // steps with first-order fluxes before MUSCL is switched on
   bool newton_krylov = true;      // Krylov on the exact Jacobian, Abar only in the preconditioner
   Preconditioner preconditioner = Preconditioner::automatic;  // of the linear solves (src/linalg/multilevel.hpp)
@@ -48,6 +51,9 @@ void visit_keys(SteadyParams& p, V& v) {  // [solver]
   v.real("contact_band", p.contact_band,
          "experiment: Osher's contact path blended over |q*| < band a instead of switched; 0: switched (docs/validation.md s10)",
          closed(0, 0.5));
+  v.real("sonic_band", p.sonic_band,
+         "experiment: Osher's sonic switches (an acoustic path's eigenvalue through zero) smoothed over |lambda| < band a, the flux "
+         "C3 there instead of C1 (docs/validation.md s15); 0: switched", closed(0, 0.5));
   v.real("shock_dissipation", p.shock_dissipation,
          "k2 of the pressure-sensor shock dissipation that spreads a shock over several cells (docs/numerics.md); 0: none",
          closed(0, 4));
@@ -55,6 +61,12 @@ void visit_keys(SteadyParams& p, V& v) {  // [solver]
   v.real("shock_sensor_mach", p.shock_sensor_mach,
          "experiment: the shock dissipation acts only where a stencil cell's local Mach number exceeds about this (a smooth step "
          "(M / this)^40 / (1 + (M / this)^40)), so not at a subsonic stagnation point; 0: everywhere", closed(0, 1.5));
+  v.real("limiter_switch", p.limiter_switch,
+         "experiment: Van Albada's limiter acts only where a pressure sensor with this threshold sees a shock, smooth flow is "
+         "reconstructed unlimited (docs/validation.md s15); 0: the limiter acts everywhere", closed(0, 1));
+  v.real("limiter_switch_mach", p.limiter_switch_mach,
+         "experiment: the limiter switch's Mach gate, on where a stencil cell's local Mach number exceeds about this; 0: none",
+         closed(0, 1.5));
   v.integer("first_order_steps", p.first_order_steps, "steps with first-order fluxes before MUSCL", at_least(0, "must not be negative"));
   v.boolean("newton_krylov", p.newton_krylov, "Krylov on the exact Jacobian, the modified-order one preconditioning");
   v.choice("preconditioner", p.preconditioner,
