@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The transonic dip's discretisation noise (issue 47): the light-case boundary every 0.0025 in Mach over
 # M 0.78-0.88 (41 points, `hopf sweep`, 2 ranks, the shipped case otherwise), with the paper's scheme
-# (solver.shock_dissipation = 0) and with the shock dissipation (k2 = 1, theta = 0.02), on medium and fine (and xfine
+# (solver.shock_dissipation = 0), with the shock dissipation (k2 = 1, theta = 0.02: sd1) and with it and Osher's contact
+# and sonic switches blended as well (contact_band = sonic_band = 0.05: smooth), on medium and fine (and xfine
 # with --xfine). Per run: the roughness (RMS and largest normalised second difference of Ubar over the
 # interior points, as ../shared/tools/roughness.py; also over M 0.78-0.85 alone, below the boundary's
 # physical peak near M 0.855), the wall time, and each level's largest difference from the next finer
@@ -15,6 +16,7 @@ levels="medium fine" mach=0.78:0.88:0.0025 out=bench/results/transonic.json
 [ "${1:-}" = "--quick" ] && levels="coarse" mach=0.80:0.81:0.0025 out=$work/transonic.json
 sed -e '/^\[solver\]/a shock_dissipation = 0' "$case_shipped" >"$work/paper.toml"
 sed -e '/^\[solver\]/a shock_dissipation = 1\nshock_sensor = 0.02' "$case_shipped" >"$work/sd1.toml"
+sed -e '/^\[solver\]/a shock_dissipation = 1\nshock_sensor = 0.02\ncontact_band = 0.05\nsonic_band = 0.05' "$case_shipped" >"$work/smooth.toml"
 # roughness FILE [MACH_MAX]: "rms largest points" of the converged points' Ubar up to MACH_MAX
 roughness() {
   awk -F, -v mmax="${2:-9}" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
@@ -33,7 +35,7 @@ echo "Transonic dip, light case, M $mach, 2 ranks: roughness of Ubar in % (rms /
 printf "%-6s %-7s %6s | %8s %8s | %8s %8s | %9s | %s\n" scheme level points rms largest rms_085 lrg_085 wall_s \
   "max |diff| to next finer level, %"
 rows=()
-for s in paper sd1; do
+for s in paper sd1 smooth; do
   prev=""
   for L in $levels; do
     d=$work/${s}_$L
