@@ -76,27 +76,40 @@ TEST(Osher, ConservativeAntisymmetryAndUpwinding) {
   for (int k = 0; k < 4; ++k) EXPECT_NEAR(F[k], P[k], 1e-13);
 }
 
-TEST(Osher, ContactBandBlendsOnlyNearZeroContactSpeed) {
-  // solver.contact_band: consistent and conservative for any band; equal to the switched flux where
-  // |q*| is above the band; C2 through q* = 0 (the second difference of the flux in the normal velocity
-  // is smooth there, while the switched flux's jumps)
-  std::mt19937 rng(5);
+namespace {
+
+// 200 random face states and orientations through Osher's flux with the given bands: consistent (L = L gives
+// the physical flux to 1e-12) and antisymmetric in the face's orientation to antisym_tol; returns how many
+// pairs give the switched flux to same_tol (the band not reached).
+int banded_flux_pairs(unsigned seed, double contact_band, double sonic_band, double antisym_tol, double same_tol) {
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> U(-1.5, 1.5), Pd(0.3, 2.0);
   int outside = 0;
   for (int n = 0; n < 200; ++n) {
     const Prim<double> L{Pd(rng), U(rng), U(rng), Pd(rng)}, R{Pd(rng), U(rng), U(rng), Pd(rng)};
     const double ang = U(rng) * 2, nx = std::cos(ang), ny = std::sin(ang), wn = 0.3 * U(rng);
-    const Cons<double> F = osher_flux(L, R, nx, ny, wn, g, 0.05), G = osher_flux(R, L, -nx, -ny, -wn, g, 0.05);
-    const Cons<double> S = osher_flux(L, R, nx, ny, wn, g), Q = osher_flux(L, L, nx, ny, wn, g, 0.05);
+    const Cons<double> F = osher_flux(L, R, nx, ny, wn, g, contact_band, sonic_band);
+    const Cons<double> G = osher_flux(R, L, -nx, -ny, -wn, g, contact_band, sonic_band);
+    const Cons<double> S = osher_flux(L, R, nx, ny, wn, g), Q = osher_flux(L, L, nx, ny, wn, g, contact_band, sonic_band);
     const Cons<double> P = physical_flux(L, nx, ny, wn, g);
     bool same = true;
     for (int k = 0; k < 4; ++k) {
-      EXPECT_NEAR(F[k], -G[k], 1e-12 * (1 + std::abs(F[k])));
+      EXPECT_NEAR(F[k], -G[k], antisym_tol * (1 + std::abs(F[k])));
       EXPECT_NEAR(Q[k], P[k], 1e-12 * (1 + std::abs(P[k])));
-      same = same && std::abs(F[k] - S[k]) <= 1e-13 * (1 + std::abs(S[k]));
+      same = same && std::abs(F[k] - S[k]) <= same_tol * (1 + std::abs(S[k]));
     }
     outside += same;
   }
+  return outside;
+}
+
+}  // namespace
+
+TEST(Osher, ContactBandBlendsOnlyNearZeroContactSpeed) {
+  // solver.contact_band: consistent and conservative for any band; equal to the switched flux where
+  // |q*| is above the band; C2 through q* = 0 (the second difference of the flux in the normal velocity
+  // is smooth there, while the switched flux's jumps)
+  const int outside = banded_flux_pairs(5, 0.05, 0.0, 1e-12, 1e-13);
   EXPECT_GT(outside, 150);  // most random pairs have |q*| above 5% of the sound speed
   // along a perturbation v that gives the face a normal velocity and a density and shear jump at once
   // (a contact at rest, as at the symmetric wake cut): the switched mass flux has a v |v| term
@@ -116,25 +129,10 @@ TEST(Osher, ContactBandBlendsOnlyNearZeroContactSpeed) {
 }
 
 TEST(Osher, SonicBandSmoothsOnlyNearSonicPoints) {
-  // solver.sonic_band: consistent, and antisymmetric in the face's orientation to its quadrature's error; Osher's flux where no acoustic path's end
-  // has |lambda| within the band; C3 through a sonic point, where the switched flux is only C1
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> U(-1.5, 1.5), Pd(0.3, 2.0);
-  int outside = 0;
-  for (int n = 0; n < 200; ++n) {
-    const Prim<double> L{Pd(rng), U(rng), U(rng), Pd(rng)}, R{Pd(rng), U(rng), U(rng), Pd(rng)};
-    const double ang = U(rng) * 2, nx = std::cos(ang), ny = std::sin(ang), wn = 0.3 * U(rng);
-    const Cons<double> F = osher_flux(L, R, nx, ny, wn, g, 0.0, 0.05), G = osher_flux(R, L, -nx, -ny, -wn, g, 0.0, 0.05);
-    const Cons<double> S = osher_flux(L, R, nx, ny, wn, g), Q = osher_flux(L, L, nx, ny, wn, g, 0.0, 0.05);
-    const Cons<double> P = physical_flux(L, nx, ny, wn, g);
-    bool same = true;
-    for (int k = 0; k < 4; ++k) {
-      EXPECT_NEAR(F[k], -G[k], 1e-10 * (1 + std::abs(F[k])));  // to the band's quadrature error
-      EXPECT_NEAR(Q[k], P[k], 1e-12 * (1 + std::abs(P[k])));
-      same = same && std::abs(F[k] - S[k]) <= 1e-12 * (1 + std::abs(S[k]));
-    }
-    outside += same;
-  }
+  // solver.sonic_band: consistent, and antisymmetric in the face's orientation to its quadrature's error;
+  // Osher's flux where no acoustic path's end has |lambda| within the band; C3 through a sonic point, where
+  // the switched flux is only C1
+  const int outside = banded_flux_pairs(7, 0.0, 0.05, 1e-10, 1e-12);  // antisymmetric to the band's quadrature error
   EXPECT_GT(outside, 120);  // most random pairs have no path end within 5% of the sound speed of sonic
   EXPECT_LT(outside, 200);  // and some do: the band is exercised
   // L sonic (q - a = v, aL = 1) against a subsonic R: path 1's start passes through its sonic point. The mass
