@@ -7,7 +7,7 @@
 namespace hopf {
 
 Agglomeration::Agglomeration(const Layout& layout, int levels) : layout_(layout) {
-  if (levels < 1) throw Error("agglomeration: at least one level (the cells), got " + std::to_string(levels));
+  if (levels < 1) throw InternalError("agglomeration: at least one level (the cells), got " + std::to_string(levels));
   const auto& subs = layout.subs();
   for (int L = 0; L < levels; ++L) {
     const int w = 1 << L;

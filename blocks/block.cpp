@@ -15,7 +15,7 @@ const char* face_name(Face f) {
 
 Block Block::coarsened(int k) const {
   if (k < 1 || (ni - 1) % k || (nj - 1) % k)
-    throw Error("cannot coarsen a " + std::to_string(ni) + " x " + std::to_string(nj) + " block by " +
+    throw InputError("cannot coarsen a " + std::to_string(ni) + " x " + std::to_string(nj) + " block by " +
                 std::to_string(k) + ": point counts must be k*m + 1");
   Block b((ni - 1) / k + 1, (nj - 1) / k + 1);
   for (int j = 0; j < b.nj; ++j)

@@ -14,7 +14,7 @@ int level_stride(const std::string& level) {
   if (level == "medium") return 2;
   if (level == "coarse") return 4;
   if (level == "vcoarse") return 8;
-  throw Error("unknown grid level '" + level + "' (allowed: " + kLevelNames + ")");
+  throw InputError("unknown grid level '" + level + "' (allowed: " + kLevelNames + ")");
 }
 
 MeshParams refined(const MeshParams& p) {
@@ -72,7 +72,7 @@ std::vector<Vec2> normal_line(Vec2 p0, Vec2 n0, Vec2 p1, Vec2 n1, int n, double 
 
 void check(const MeshParams& p) {
   auto need = [](bool ok, const std::string& what) {
-    if (!ok) throw Error("mesh: " + what);
+    if (!ok) throw InputError("mesh: " + what);
   };
   need(p.points_airfoil >= 17 && (p.points_airfoil - 1) % 16 == 0, "points_airfoil must be 16k + 1 (e.g. 193)");
   need(p.points_wake >= 9 && (p.points_wake - 1) % 8 == 0, "points_wake must be 8k + 1 (e.g. 33)");

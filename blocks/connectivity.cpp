@@ -38,6 +38,43 @@ struct Edge {
 
 bool same(Vec2 a, Vec2 b, double tol) { return std::abs(a[0] - b[0]) <= tol && std::abs(a[1] - b[1]) <= tol; }
 
+std::string where(const Edge& e) {
+  std::ostringstream m;
+  m << "block " << e.f.block + 1 << " face " << face_name(e.f.face) << " cell face " << e.t << " (" << e.p[0] << ", "
+    << e.p[1] << ") - (" << e.q[0] << ", " << e.q[1] << ")";
+  return m.str();
+}
+
+// Blocks that should meet and do not (a grid file written with an offset or a wrong point count on one
+// side): two unmatched cell faces whose midpoints lie within a tenth of their length, their ends apart by
+// more than the matching tolerance; and, with more than one block, a block that shares no face with any
+// other. Edges sorted by mid_x.
+void check_blocks_meet(const std::vector<Block>& blocks, const std::vector<Edge>& edges, const std::vector<int>& partner) {
+  for (size_t k = 0; k < edges.size(); ++k) {
+    if (partner[k] >= 0) continue;
+    const Edge& e = edges[k];
+    const double len = std::hypot(e.q[0] - e.p[0], e.q[1] - e.p[1]), tol = 0.1 * len;
+    for (size_t l = k + 1; l < edges.size() && edges[l].mid_x - e.mid_x <= tol; ++l) {
+      const Edge& o = edges[l];
+      if (partner[l] >= 0 || same(e.p, o.p, 1e-6 * len) || same(e.p, o.q, 1e-6 * len) || same(e.q, o.p, 1e-6 * len) ||
+          same(e.q, o.q, 1e-6 * len))
+        continue;  // neighbours along a boundary (the two wall faces at a sharp trailing edge)
+      const double dy = 0.5 * (o.p[1] + o.q[1]) - 0.5 * (e.p[1] + e.q[1]), dx = o.mid_x - e.mid_x;
+      if (std::hypot(dx, dy) <= tol)
+        throw InputError("grid: " + where(e) + " and " + where(o) + " nearly coincide but their ends differ by more than 1e-6 of "
+                         "the face's length: the blocks do not meet there (a shifted block, or a different point count on each side)");
+    }
+  }
+  if (blocks.size() < 2) return;
+  std::vector<int> touches(blocks.size(), 0);
+  for (size_t k = 0; k < edges.size(); ++k)
+    if (partner[k] >= 0 && edges[partner[k]].f.block != edges[k].f.block) touches[edges[k].f.block] = 1;
+  for (size_t b = 0; b < blocks.size(); ++b)
+    if (!touches[b])
+      throw InputError("grid: block " + std::to_string(b + 1) + " of " + std::to_string(blocks.size()) +
+                       " shares no cell face with any other block: the blocks do not meet");
+}
+
 }  // namespace
 
 Connectivity Connectivity::from_points(const std::vector<Block>& blocks) {
@@ -67,19 +104,20 @@ Connectivity Connectivity::from_points(const std::vector<Block>& blocks) {
       std::ostringstream m;
       m << "grid: block " << e.f.block + 1 << " face " << face_name(e.f.face) << " cell face " << e.t
         << " has zero length (collapsed face)";
-      throw Error(m.str());
+      throw InputError(m.str());
     }
     for (size_t l = k + 1; l < edges.size() && edges[l].mid_x - e.mid_x <= tol; ++l) {
       const Edge& o = edges[l];
       const bool fwd = same(e.p, o.p, tol) && same(e.q, o.q, tol);
       const bool rev = same(e.p, o.q, tol) && same(e.q, o.p, tol);
       if (!fwd && !rev) continue;
-      if (partner[k] >= 0 || partner[l] >= 0) throw Error("grid: a cell face is shared by more than two blocks");
+      if (partner[k] >= 0 || partner[l] >= 0) throw InputError("grid: a cell face is shared by more than two blocks");
       partner[k] = int(l);
       partner[l] = int(k);
       reversed[k] = reversed[l] = rev;
     }
   }
+  check_blocks_meet(blocks, edges, partner);
   // Group runs of consecutive cell faces with one mapping into patches. Order by (block, face, t).
   std::vector<size_t> order(edges.size());
   for (size_t k = 0; k < order.size(); ++k) order[k] = k;

@@ -85,7 +85,7 @@ struct RangeCheck : KeyVisitor {
     if (!r.allows(double(x))) {
       std::ostringstream m;
       m << section << "." << key << " = " << x << ": " << r.rule();
-      throw Error(m.str());
+      throw InputError(m.str());
     }
   }
   void real(const char* key, double& x, const char*, Range r = {}, unsigned = 0) { test(key, x, r); }

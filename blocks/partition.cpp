@@ -11,7 +11,7 @@
 namespace hopf {
 
 std::vector<SubBlock> split_blocks(const std::vector<Block>& blocks, int ranks, const PartitionParams& p) {
-  if (ranks < 1) throw Error("partition: need at least one rank");
+  if (ranks < 1) throw InternalError("partition: need at least one rank");
   int total = 0;
   for (const Block& b : blocks) total += b.cells();
   const double target = double(total) / (double(ranks) * std::max(1, p.subblocks_per_rank));
@@ -59,7 +59,7 @@ double imbalance(const std::vector<SubBlock>& subs, const std::vector<idx_t>& pa
 
 void map_to_ranks(std::vector<SubBlock>& subs, const SubGraph& g, int ranks) {
   if (int(subs.size()) < ranks)
-    throw Error("partition: " + std::to_string(subs.size()) + " sub-blocks cannot fill " + std::to_string(ranks) +
+    throw InputError("partition: " + std::to_string(subs.size()) + " sub-blocks cannot fill " + std::to_string(ranks) +
                 " ranks; use fewer ranks or a finer grid");
   if (ranks == 1) {
     for (auto& s : subs) s.rank = 0;
@@ -78,14 +78,14 @@ void map_to_ranks(std::vector<SubBlock>& subs, const SubGraph& g, int ranks) {
                                 nullptr, nullptr, opts, &cut, kway.data());
   int st2 = METIS_PartGraphRecursive(&n, &ncon, xadj.data(), adj.data(), vw.data(), nullptr, wgt.data(), &nparts,
                                      nullptr, nullptr, opts, &cut, rb.data());
-  if (st1 != METIS_OK && st2 != METIS_OK) throw Error("partition: METIS failed");
+  if (st1 != METIS_OK && st2 != METIS_OK) throw InternalError("partition: METIS failed");
   const double e1 = st1 == METIS_OK ? imbalance(subs, kway, ranks) : 1e300;
   const double e2 = st2 == METIS_OK ? imbalance(subs, rb, ranks) : 1e300;
   const std::vector<idx_t>& part = e1 <= e2 ? kway : rb;
   std::vector<int> used(ranks, 0);
   for (idx_t k = 0; k < n; ++k) subs[k].rank = int(part[k]), used[part[k]] = 1;
   if (std::accumulate(used.begin(), used.end(), 0) != ranks)
-    throw Error("partition: METIS left a rank without cells; use fewer ranks or more sub-blocks per rank");
+    throw InputError("partition: METIS left a rank without cells; use fewer ranks or more sub-blocks per rank");
 }
 
 }  // namespace hopf

@@ -9,17 +9,17 @@ namespace hopf {
 std::vector<double> prolong_cells(const std::vector<Block>& coarse, const std::vector<Block>& fine,
                                   const std::vector<double>& v, int per_cell) {
   if (coarse.size() != fine.size())
-    throw Error("prolongation: " + std::to_string(coarse.size()) + " coarse blocks, " + std::to_string(fine.size()) + " fine");
+    throw InternalError("prolongation: " + std::to_string(coarse.size()) + " coarse blocks, " + std::to_string(fine.size()) + " fine");
   size_t nc = 0, nf = 0;
   for (size_t b = 0; b < coarse.size(); ++b) {
     if (fine[b].nci() != 2 * coarse[b].nci() || fine[b].ncj() != 2 * coarse[b].ncj())
-      throw Error("prolongation: block " + std::to_string(b) + " has " + std::to_string(fine[b].nci()) + " x " +
+      throw InternalError("prolongation: block " + std::to_string(b) + " has " + std::to_string(fine[b].nci()) + " x " +
                   std::to_string(fine[b].ncj()) + " cells, not twice " + std::to_string(coarse[b].nci()) + " x " +
                   std::to_string(coarse[b].ncj()));
     nc += size_t(coarse[b].cells()), nf += size_t(fine[b].cells());
   }
   if (v.size() != nc * size_t(per_cell))
-    throw Error("prolongation: " + std::to_string(v.size()) + " numbers for " + std::to_string(nc) + " coarse cells");
+    throw InternalError("prolongation: " + std::to_string(v.size()) + " numbers for " + std::to_string(nc) + " coarse cells");
   std::vector<double> out(nf * size_t(per_cell), 0.0);
   size_t c0 = 0, f0 = 0;  // first cell of the block in each order
   for (size_t b = 0; b < coarse.size(); ++b) {

@@ -37,7 +37,7 @@ std::vector<double> vinokur(int n, double d0, double d1) {
 }  // namespace
 
 std::vector<double> geometric_distribution(int n, double d0, double L) {
-  if (n < 1 || d0 <= 0.0 || L <= 0.0) throw Error("geometric_distribution: needs n >= 1, d0 > 0, L > 0");
+  if (n < 1 || d0 <= 0.0 || L <= 0.0) throw InternalError("geometric_distribution: needs n >= 1, d0 > 0, L > 0");
   auto length = [&](double r) {
     double sum = 0.0, d = d0;
     for (int k = 0; k < n; ++k, d *= r) sum += d;
@@ -52,7 +52,7 @@ std::vector<double> geometric_distribution(int n, double d0, double L) {
 }
 
 std::vector<double> two_sided_distribution(int n, double d0, double d1, double L) {
-  if (n < 2 || d0 <= 0.0 || d1 <= 0.0 || d0 + d1 >= L) throw Error("two_sided_distribution: bad spacings");
+  if (n < 2 || d0 <= 0.0 || d1 <= 0.0 || d0 + d1 >= L) throw InputError("two_sided_distribution: bad spacings");
   double a = d0 / L, b = d1 / L;
   std::vector<double> s;
   for (int it = 0; it < 50; ++it) {  // correct the derivative-based end slopes to the discrete spacings

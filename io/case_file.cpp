@@ -34,7 +34,7 @@ class Reader {
   Reader(const toml::table& root, std::string file) : root_(root), file_(std::move(file)) {}
 
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw Error("case file '" + file_ + "': " + key + ": " + what);
+    throw InputError("case file '" + file_ + "': " + key + ": " + what);
   }
   const toml::node* find(const std::string& sec, const std::string& key, bool required) {
     known_[sec].insert(key);
@@ -147,8 +147,8 @@ class Reader {
 
 Case read_case(const std::string& path) {
   namespace fs = std::filesystem;
-  if (!fs::exists(path)) throw Error("case file '" + path + "': no such file");
-  if (fs::is_directory(path)) throw Error("case file '" + path + "': is a folder, not a file");
+  if (!fs::exists(path)) throw InputError("case file '" + path + "': no such file");
+  if (fs::is_directory(path)) throw InputError("case file '" + path + "': is a folder, not a file");
   toml::table root;
   try {
     root = toml::parse_file(path);
@@ -156,7 +156,7 @@ Case read_case(const std::string& path) {
     std::ostringstream m;
     m << "case file '" << path << "': line " << e.source().begin.line << ", column " << e.source().begin.column
       << ": malformed TOML: " << e.description();
-    throw Error(m.str());
+    throw InputError(m.str());
   }
   Case c;
   c.path = path;
@@ -170,7 +170,7 @@ Case read_case(const std::string& path) {
   try {
     check_case(c);
   } catch (const Error& e) {
-    throw Error("case file '" + path + "': " + e.what());
+    throw InputError("case file '" + path + "': " + e.what());
   }
   return c;
 }
@@ -187,12 +187,12 @@ void check_case(const Case& c) {
   check(c.march);
   check_keys(c.trace, "trace");
   if (c.trace.min_step > c.trace.max_step)
-    throw Error("trace.min_step " + std::to_string(c.trace.min_step) + " is above trace.max_step " + std::to_string(c.trace.max_step));
+    throw InputError("trace.min_step " + std::to_string(c.trace.min_step) + " is above trace.max_step " + std::to_string(c.trace.max_step));
 }
 
 void apply_overrides(Case& c, const Overrides& o, const std::string& where, const std::string& prefix) {
   auto fail = [&](const char* name, const std::string& value, const std::string& what) {
-    throw Error(where + prefix + name + " " + value + ": " + what);
+    throw InputError(where + prefix + name + " " + value + ": " + what);
   };
   auto apply = [&](const char* name, const std::string& value, const std::function<void()>& set) {
     set();
@@ -226,7 +226,7 @@ void check_value(const std::string& name, double v, const Range& r, const std::s
   if (r.allows(v)) return;
   std::ostringstream m;
   m << where << name << " " << v << ": " << r.rule();
-  throw Error(m.str());
+  throw InputError(m.str());
 }
 
 ModelParams model_params(const Case& c) { return ModelParams{c.flow, c.structure, c.solver, c.hopf}; }

@@ -70,7 +70,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   const std::string tmp = path + ".tmp";
   {
     h5::Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-    if (!file.ok()) throw Error("checkpoint '" + tmp + "': cannot create it");
+    if (!file.ok()) throw InternalError("checkpoint '" + tmp + "': cannot create it");
     h5::write_attr(file, "format", std::string(kFormat));
     h5::write_attr(file, "points", double(c.points.size()));
     {
@@ -114,26 +114,26 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
       if (!p.residual_history.empty()) h5::write(g, "residual_history", p.residual_history, {hsize_t(p.residual_history.size())});
       if (n + 1 == c.points.size()) maybe_die(count);
     }
-    if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) throw Error("checkpoint '" + tmp + "': flush failed");
+    if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) throw InternalError("checkpoint '" + tmp + "': flush failed");
   }
   const int fd = ::open(tmp.c_str(), O_RDONLY);
   if (fd >= 0) ::fsync(fd), ::close(fd);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error("checkpoint: cannot rename '" + tmp + "' to '" + path + "'");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InternalError("checkpoint: cannot rename '" + tmp + "' to '" + path + "'");
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw Error("checkpoint '" + path + "': no such file (nothing to restart from)");
+  if (!std::filesystem::exists(path)) throw InputError("checkpoint '" + path + "': no such file (nothing to restart from)");
   H5Eset_auto2(H5E_DEFAULT, silent, nullptr);  // our own messages instead of HDF5's stack dumps
   h5::Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!file.ok()) throw Error("checkpoint '" + path + "': not a readable HDF5 file (truncated or corrupt)");
+  if (!file.ok()) throw InputError("checkpoint '" + path + "': not a readable HDF5 file (truncated or corrupt)");
   Checkpoint c;
   const std::string format = h5::read_attr_string(file, "format", path);
   if (format != kFormat)
-    throw Error("checkpoint '" + path + "': format '" + format + "' is not '" + kFormat + "' (not this version's sweep checkpoint)");
+    throw InputError("checkpoint '" + path + "': format '" + format + "' is not '" + kFormat + "' (not this version's sweep checkpoint)");
   const int n = int(h5::read_attr(file, "points", path));
   {
     h5::Handle s(H5Gopen2(file, "settings", H5P_DEFAULT), H5Gclose);
-    if (!s.ok()) throw Error("checkpoint '" + path + "': no settings group (corrupt)");
+    if (!s.ok()) throw InputError("checkpoint '" + path + "': no settings group (corrupt)");
     H5O_info_t info;
     H5Oget_info2(s, &info, H5O_INFO_NUM_ATTRS);
     for (hsize_t k = 0; k < info.num_attrs; ++k) {
@@ -144,7 +144,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   }
   if (H5Lexists(file, "folds", H5P_DEFAULT) > 0) {
     const std::vector<double> f = h5::read(file, "folds", path);
-    if (f.size() % 8 != 0) throw Error("checkpoint '" + path + "': 'folds' holds " + std::to_string(f.size()) + " numbers, not 8 per fold (corrupt)");
+    if (f.size() % 8 != 0) throw InputError("checkpoint '" + path + "': 'folds' holds " + std::to_string(f.size()) + " numbers, not 8 per fold (corrupt)");
     for (size_t k = 0; k < f.size(); k += 8) {
       CurveFold x;
       x.nu = f[k], x.mu = f[k + 1], x.omega = f[k + 2], x.located = f[k + 3] != 0, x.solves = int(f[k + 4]);
@@ -157,7 +157,7 @@ Checkpoint read_checkpoint(const std::string& path) {
     char name[32];
     std::snprintf(name, sizeof name, "point_%04d", k);
     h5::Handle g(H5Gopen2(file, name, H5P_DEFAULT), H5Gclose);
-    if (!g.ok()) throw Error("checkpoint '" + path + "': point " + std::to_string(k) + " is missing (corrupt)");
+    if (!g.ok()) throw InputError("checkpoint '" + path + "': point " + std::to_string(k) + " is missing (corrupt)");
     SweepPoint p;
     p.mach = h5::read_attr(g, "mach", path);
     p.ubar = h5::read_attr(g, "ubar", path);
@@ -179,31 +179,31 @@ Checkpoint read_checkpoint(const std::string& path) {
     if (H5Lexists(g, "equilibrium", H5P_DEFAULT) > 0) {
       p.equilibrium = h5::read(g, "equilibrium", path);
       if (p.equilibrium.size() != 4)
-        throw Error("checkpoint '" + path + "': point " + std::to_string(k) + ": 'equilibrium' holds " +
+        throw InputError("checkpoint '" + path + "': point " + std::to_string(k) + ": 'equilibrium' holds " +
                     std::to_string(p.equilibrium.size()) + " numbers, not 4");
     }
     if (H5Lexists(g, "static_margin", H5P_DEFAULT) > 0) {
       const std::vector<double> s = h5::read(g, "static_margin", path);
-      if (s.size() != 1) throw Error("checkpoint '" + path + "': point " + std::to_string(k) + ": 'static_margin' holds " +
+      if (s.size() != 1) throw InputError("checkpoint '" + path + "': point " + std::to_string(k) + ": 'static_margin' holds " +
                                      std::to_string(s.size()) + " numbers, not 1");
       p.static_margin = s[0];
     }
     if (H5Lexists(g, "trace", H5P_DEFAULT) > 0) {
       const std::vector<double> t = h5::read(g, "trace", path);
-      if (t.size() != 3) throw Error("checkpoint '" + path + "': point " + std::to_string(k) + ": 'trace' holds " +
+      if (t.size() != 3) throw InputError("checkpoint '" + path + "': point " + std::to_string(k) + ": 'trace' holds " +
                                      std::to_string(t.size()) + " numbers, not 3 (corrupt)");
       p.arclength = t[0], p.trace_next_step = t[1], p.trace_station = t[2] != 0;
     }
     if (H5Lexists(g, "lyapunov", H5P_DEFAULT) > 0) {
       const std::vector<double> l = h5::read(g, "lyapunov", path);
-      if (l.size() != 6) throw Error("checkpoint '" + path + "': point " + std::to_string(k) + ": 'lyapunov' holds " +
+      if (l.size() != 6) throw InputError("checkpoint '" + path + "': point " + std::to_string(k) + ": 'lyapunov' holds " +
                                      std::to_string(l.size()) + " numbers, not 6 (corrupt)");
       p.has_lyapunov = true;
       p.lyapunov_l1 = l[0], p.lyapunov_step_sensitivity = l[1], p.dreal_dubar = l[2];
       p.lco_pitch_amplitude_coefficient = l[3], p.lco_plunge_amplitude_coefficient = l[4], p.lyapunov_wall_s = l[5];
     }
     if (h5::read_attr_string(g, "checksum", path) != checksum(p))
-      throw Error("checkpoint '" + path + "': point " + std::to_string(k) + " (M = " + std::to_string(p.mach) +
+      throw InputError("checkpoint '" + path + "': point " + std::to_string(k) + " (M = " + std::to_string(p.mach) +
                   ") fails its checksum (corrupt)");
     c.points.push_back(std::move(p));
   }

@@ -10,7 +10,7 @@ namespace hopf {
 std::vector<Block> fine_grid(const Case& c) {
   if (!c.plot3d.empty()) {
     if (c.level == "xfine" || c.level == "xxfine")
-      throw Error("grid level '" + c.level + "' is generated; it cannot be taken from a Plot3D file");
+      throw InputError("grid level '" + c.level + "' is generated; it cannot be taken from a Plot3D file");
     return read_plot3d(c.plot3d);
   }
   const Airfoil af = c.coordinates.empty() ? Airfoil::naca4(c.airfoil) : Airfoil::from_file(c.coordinates);
@@ -22,7 +22,7 @@ std::vector<Block> case_grid(const Case& c) {
   try {
     return coarsen(fine, level_stride(c.level));
   } catch (const Error& e) {
-    throw Error("grid level '" + c.level + "': " + e.what());
+    throw InputError("grid level '" + c.level + "': " + e.what());
   }
 }
 
@@ -35,7 +35,7 @@ std::vector<std::vector<Block>> sequence_grids(const Case& c) {
     try {
       g = coarsen(fine, k * stride);
     } catch (const Error& e) {
-      if (out.size() == 1) throw Error("hopf.sequenced: no grid with half the cells of level '" + c.level + "': " + e.what());
+      if (out.size() == 1) throw InputError("hopf.sequenced: no grid with half the cells of level '" + c.level + "': " + e.what());
       break;
     }
     int cells = 0;
@@ -54,7 +54,7 @@ std::vector<std::vector<Block>> point_grids(const Case& c) {
   if (c.hopf.sequenced == Sequencing::off || cells < kSequencedFromCells) return one;
   try {
     return sequence_grids(c);
-  } catch (const Error&) {  // no coarser grid (a Plot3D grid's odd point counts): the point on its own grid
+  } catch (const InputError&) {  // no coarser grid (a Plot3D grid's odd point counts): the point on its own grid
     return one;
   }
 }

@@ -1,9 +1,12 @@
 #include "io/output.hpp"
 
 #include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -17,17 +20,42 @@
 namespace hopf {
 namespace fs = std::filesystem;
 
+namespace {
+
+// Runs a program found on PATH with stdout and stderr into log; its exit status, -1 when it cannot be
+// started. Not std::system: that ignores SIGINT in this process while the child runs, so an interrupt
+// arriving while a plot is drawn would be lost (io/run_guard.hpp).
+int run_program(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) return -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+}  // namespace
+
 void prepare_output_dir(const std::string& dir, bool overwrite) {
   std::error_code ec;
   for (const char* f : {"summary.json", "checkpoint.h5"})
     if (!overwrite && fs::exists(fs::path(dir) / f))
-      throw Error("output folder '" + dir + "' already holds results (" + f +
+      throw InputError("output folder '" + dir + "' already holds results (" + f +
                   "): choose another --out, or pass --overwrite to replace them");
   fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw Error("output folder '" + dir + "': cannot create it (" + ec.message() + ")");
+  if (ec || !fs::is_directory(dir)) throw InputError("output folder '" + dir + "': cannot create it (" + ec.message() + ")");
   const std::string probe = (fs::path(dir) / ".hopf-write-test").string();
   std::ofstream t(probe);
-  if (!t) throw Error("output folder '" + dir + "': not writable");
+  if (!t) throw InputError("output folder '" + dir + "': not writable");
   t.close();
   fs::remove(probe, ec);
 }
@@ -36,17 +64,17 @@ void write_file_atomic(const std::string& path, const std::function<void(std::os
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error("cannot write '" + tmp + "'");
+    if (!out) throw InternalError("cannot write '" + tmp + "'");
     write(out);
     out.flush();
-    if (!out) throw Error("writing '" + tmp + "' failed (disk full?)");
+    if (!out) throw InternalError("writing '" + tmp + "' failed (disk full?)");
   }
   const int fd = ::open(tmp.c_str(), O_RDONLY);
   if (fd >= 0) {
     ::fsync(fd);
     ::close(fd);
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error("cannot rename '" + tmp + "' to '" + path + "'");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InternalError("cannot rename '" + tmp + "' to '" + path + "'");
 }
 
 void write_json(const std::string& path, const nlohmann::json& j) {
@@ -91,13 +119,14 @@ bool plot_png(const std::string& png_path, const std::vector<PlotSpec>& panels) 
     }
     if (panels.size() > 1) o << "unset multiplot\n";
   });
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+  // gnuplot's own notices (e.g. "empty x range" while a sweep has one point) go to a log, not the console
+  const std::string log = script + ".log";
+  const int status = run_program({"gnuplot", script}, log);
+  if (status == -1) {
     std::cerr << "hopf: warning: gnuplot not found, " << png_path << " not drawn (data in " << data << ")\n";
     return false;
   }
-  // gnuplot's own notices (e.g. "empty x range" while a sweep has one point) go to a log, not the console
-  const std::string log = script + ".log", cmd = "gnuplot '" + script + "' >'" + log + "' 2>&1";
-  if (std::system(cmd.c_str()) != 0) {
+  if (status != 0) {
     std::cerr << "hopf: warning: gnuplot failed on " << script << " (its messages: " << log << ")\n";
     return false;
   }

@@ -22,8 +22,8 @@ void write_plot3d(const std::string& path, const std::vector<Block>& blocks) {
 
 std::vector<Block> read_plot3d(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw Error("Plot3D file '" + path + "': cannot open it");
-  auto fail = [&](const std::string& what) -> void { throw Error("Plot3D file '" + path + "': " + what); };
+  if (!in) throw InputError("Plot3D file '" + path + "': cannot open it");
+  auto fail = [&](const std::string& what) -> void { throw InputError("Plot3D file '" + path + "': " + what); };
   long long nb = 0;
   if (!(in >> nb)) fail("cannot read the block count on the first line");
   if (nb < 1 || nb > 100000) fail("block count " + std::to_string(nb) + " is not plausible");

@@ -169,7 +169,7 @@ nlohmann::json write_vg(const std::string& base, const VgDiagram& d, const std::
 
 std::vector<BoundaryPoint> read_boundary(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw Error("--check '" + path + "': cannot open");
+  if (!in) throw InputError("--check '" + path + "': cannot open");
   std::string line;
   std::getline(in, line);
   std::vector<std::string> cols;
@@ -180,7 +180,7 @@ std::vector<BoundaryPoint> read_boundary(const std::string& path) {
   auto col = [&](const char* name) {
     for (size_t k = 0; k < cols.size(); ++k)
       if (cols[k] == name) return int(k);
-    throw Error("--check '" + path + "': no column '" + name + "' (not a hopf sweep boundary.csv)");
+    throw InputError("--check '" + path + "': no column '" + name + "' (not a hopf sweep boundary.csv)");
   };
   const int cm = col("mach"), cu = col("ubar"), co = col("omega"), cc = col("converged");
   std::vector<BoundaryPoint> pts;
@@ -190,7 +190,7 @@ std::vector<BoundaryPoint> read_boundary(const std::string& path) {
     for (std::string f; std::getline(r, f, ',');) fields.push_back(f);
     if (line.size() > 0 && line.back() == ',') fields.emplace_back();
     if (int(fields.size()) != int(cols.size()))
-      throw Error("--check '" + path + "': line " + std::to_string(row) + " has " + std::to_string(fields.size()) +
+      throw InputError("--check '" + path + "': line " + std::to_string(row) + " has " + std::to_string(fields.size()) +
                   " fields, the header " + std::to_string(cols.size()));
     // the columns used are numbers; others may be words (outcome, criticality)
     auto number = [&](int k) {
@@ -200,12 +200,12 @@ std::vector<BoundaryPoint> read_boundary(const std::string& path) {
         if (used == fields[k].size()) return x;
       } catch (...) {
       }
-      throw Error("--check '" + path + "': line " + std::to_string(row) + ": '" + fields[k] + "' is not a number");
+      throw InputError("--check '" + path + "': line " + std::to_string(row) + ": '" + fields[k] + "' is not a number");
     };
     const double m = number(cm), u = number(cu), o = number(co), conv = number(cc);
     if (conv == 1 && u > 0 && o > 0) pts.push_back({m, u, o});
   }
-  if (pts.empty()) throw Error("--check '" + path + "': no converged point");
+  if (pts.empty()) throw InputError("--check '" + path + "': no converged point");
   return pts;
 }
 

@@ -28,7 +28,7 @@ void write_fields(const std::string& dir, const std::string& name, const std::ve
   const std::string h5path = (fs::path(dir) / (name + ".h5")).string(), tmp = h5path + ".tmp";
   {
     h5::Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-    if (!file.ok()) throw Error("cannot create '" + tmp + "'");
+    if (!file.ok()) throw InternalError("cannot create '" + tmp + "'");
     for (const auto& [k, v] : attrs) h5::write_attr(file, k, v);
     size_t offset = 0;
     for (size_t b = 0; b < blocks.size(); ++b) {
@@ -49,7 +49,7 @@ void write_fields(const std::string& dir, const std::string& name, const std::ve
     }
     H5Fflush(file, H5F_SCOPE_GLOBAL);
   }
-  if (std::rename(tmp.c_str(), h5path.c_str()) != 0) throw Error("cannot rename '" + tmp + "'");
+  if (std::rename(tmp.c_str(), h5path.c_str()) != 0) throw InternalError("cannot rename '" + tmp + "'");
   write_file_atomic((fs::path(dir) / (name + ".xdmf")).string(), [&](std::ostream& o) {
     o << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
       << "  <Grid Name=\"" << name << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n";

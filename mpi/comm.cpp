@@ -113,6 +113,25 @@ bool Comm::any(bool flag) const {
   return out != 0;
 }
 
+void Comm::rethrow_if_any(const std::exception_ptr& failure, const std::string& elsewhere) const {
+  int kind = -1;
+  std::string what;
+  if (failure) {
+    try {
+      std::rethrow_exception(failure);
+    } catch (const Error& e) {
+      kind = int(e.kind()), what = e.what();
+    } catch (const std::exception& e) {
+      kind = int(ErrorKind::internal), what = std::string("internal error: ") + e.what();
+    } catch (...) {
+      kind = int(ErrorKind::internal), what = "internal error: an exception that is no std::exception";
+    }
+  }
+  int worst = -1;
+  collective([&] { MPI_Allreduce(&kind, &worst, 1, MPI_INT, MPI_MAX, comm_); });
+  if (worst >= 0) throw_as(ErrorKind(worst), what.empty() ? elsewhere : what);
+}
+
 void Comm::abort(const std::string& message, int code) const {
   if (size_ > 1) std::fprintf(stderr, "hopf: rank %d: %s\n", rank_, message.c_str());
   else std::fprintf(stderr, "hopf: %s\n", message.c_str());

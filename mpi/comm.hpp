@@ -2,8 +2,12 @@
 // The communicator the rest of the code sees: rank, size, reductions, and a prompt whole-job abort.
 #include <mpi.h>
 
+#include <exception>
+
 #include <string>
 #include <vector>
+
+#include "blocks/error.hpp"
 
 namespace hopf {
 
@@ -59,6 +63,11 @@ class Comm {
   std::vector<double> gather_all(const std::vector<double>& local) const;
   // True on every rank when any rank passes true (to agree on a failure before acting on it).
   bool any(bool flag) const;
+  // For work one rank did alone (rank 0 writing a file, rank 0's dense eigensolve): `failure` is what that
+  // rank caught (null elsewhere). When any rank holds one, every rank throws it with its class (an
+  // InternalError for an exception that is not a hopf::Error), the message on the ranks that have one and
+  // `elsewhere` on the others. Collective.
+  void rethrow_if_any(const std::exception_ptr& failure, const std::string& elsewhere) const;
 
   // A barrier that gives up: true when every rank has reached it within `seconds`. For the error path
   // (is this failure shared by all ranks, or is some rank still busy elsewhere?).

@@ -58,6 +58,9 @@ if(TARGET hopf_python)
                                     ${Python_EXECUTABLE} ${PROJECT_BINARY_DIR}/python)
   set_tests_properties(python PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=${MPIEXEC_EXE}" TIMEOUT 600)
 endif()
+add_test(NAME errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_errors.sh $<TARGET_FILE:hopf> ${PROJECT_SOURCE_DIR}
+                                  $<$<TARGET_EXISTS:hopf_python>:${Python_EXECUTABLE}> $<$<TARGET_EXISTS:hopf_python>:${PROJECT_BINARY_DIR}/python>)
+set_tests_properties(errors PROPERTIES ENVIRONMENT "${HOPF_MPI_ENV};MPIEXEC=${MPIEXEC_EXE}" TIMEOUT 900)
 # A wrong-way include fails the build: the include check on a planted one.
 add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_layers.sh ${CMAKE_COMMAND} ${PROJECT_SOURCE_DIR})
 # The C++ example (cases/example_point.cpp): the Hopf point, and its eigenvalue decaying below, growing above.

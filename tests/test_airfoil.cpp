@@ -83,6 +83,57 @@ TEST(Airfoil, CoordinateFileReproducesTheSection) {
   std::remove(path.c_str());
 }
 
+// Each kind of broken coordinate file refused with an InputError naming the file and the line of the point.
+TEST(Airfoil, BrokenCoordinateFilesNameThePoint) {
+  const Airfoil ref = Airfoil::naca4("naca0012");
+  std::vector<Vec2> loop;  // Selig: upper TE -> LE -> lower TE, 41 points
+  for (int k = 20; k >= 0; --k) loop.push_back(ref.at(1, ref.length(1) * (1 - std::cos(M_PI * k / 20)) / 2));
+  for (int k = 1; k <= 20; ++k) loop.push_back(ref.at(-1, ref.length(-1) * (1 - std::cos(M_PI * k / 20)) / 2));
+  const std::string path = testing::TempDir() + "/broken.dat";
+  // refused(points, text): the file of these points (one header line: point k is on line k + 2) is refused with text
+  auto refused = [&](std::vector<Vec2> pts, const std::string& text) {
+    {
+      std::ofstream f(path);
+      f.precision(12);
+      f << "header\n";
+      for (const Vec2& p : pts) f << p[0] << " " << p[1] << "\n";
+    }
+    try {
+      Airfoil::from_file(path);
+      ADD_FAILURE() << "accepted; expected '" << text << "'";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+    }
+  };
+  {  // the good file is accepted (so each refusal below is the change's)
+    std::ofstream f(path);
+    f.precision(12);
+    for (const Vec2& p : loop) f << p[0] << " " << p[1] << "\n";
+  }
+  EXPECT_NO_THROW(Airfoil::from_file(path));
+  std::vector<Vec2> p = loop;
+  p.insert(p.begin() + 10, p[10]);
+  refused(p, "line 12 (");                        // point 11 repeated: lines 12 and 13
+  refused(p, "the point of line 13 again (a repeated point)");
+  p = loop;
+  std::swap(p[5], p[7]);                          // upper surface out of order
+  refused(p, "x falls back");
+  p = loop;
+  p[30][1] = 0.2;                                 // a lower point above the upper surface
+  refused(p, "line 32 (");
+  refused(p, "the surfaces cross");
+  p = loop;
+  p.front()[1] += 0.03, p.back()[1] -= 0.03;      // a blunt trailing edge, 6% of the chord
+  refused(p, "trailing-edge gap of 0.06");
+  p = loop;
+  p.resize(30);                                   // the lower surface stops at mid-chord
+  refused(p, "short of the trailing edge");
+  p.resize(8);
+  refused(p, "fewer than 10 coordinate lines");
+  std::remove(path.c_str());
+}
+
 TEST(Airfoil, SparseCoordinateFileKeepsASmoothNose) {
   // NACA0012 written at the 26 x stations a side of NACA Report 903's tables (the NACA 64A010 file's):
   // the first station lies at x = 0.005, a third of the leading-edge radius (1.1019 t^2 = 0.0159) away.

@@ -22,7 +22,7 @@ expect() {
   "$hopf" sweep "$@" >"$work/out" 2>"$work/err"; local rc=$?
   local lines; lines=$(grep -c . "$work/err")
   if [ $rc -eq 0 ]; then bad "$name: exit 0"; return; fi
-  if [ $rc -gt 2 ]; then bad "$name: exit $rc (a crash?)"; cat "$work/err"; return; fi
+  if [ $rc -ne 2 ]; then bad "$name: exit $rc (bad input is exit 2)"; cat "$work/err"; return; fi
   if [ "$lines" -ne 1 ]; then bad "$name: $lines stderr lines:"; cat "$work/err"; return; fi
   if ! grep -qF -- "$pattern" "$work/err"; then bad "$name: stderr lacks '$pattern':"; cat "$work/err"; return; fi
   local now; now=$(snapshot)

@@ -295,7 +295,7 @@ TEST(Multilevel, TheShiftedCycleOnTheFourByFourBlocksIsTheEightByEightOne) {
     diff = comm.max(diff), size = comm.max(size);
     if (comm.root()) std::printf("d = %g%+gi: the 4x4 shifted cycle against the 8x8 one: %.3e of %.3e (max norm)\n", d.real(), d.imag(), diff, size);
     EXPECT_LT(diff, 1e-12 * size);
-    EXPECT_THROW(m4.apply(r.data(), z4.data()), std::logic_error);  // its values are the shifted ones
+    EXPECT_THROW(m4.apply(r.data(), z4.data()), InternalError);  // its values are the shifted ones
   }
 }
 

@@ -39,6 +39,37 @@ TEST(Plot3D, RoundTripGivesTheSameBlocksConnectivityAndBoundaries) {
   EXPECT_EQ(c1.describe(), c2.describe());
 }
 
+// Blocks that should meet and do not: one block shifted by 1e-4 chord (its interface faces nearly coincide
+// with the next block's), or moved away altogether. The grid as generated, and with every block moved
+// alike, is accepted.
+TEST(Plot3D, BlocksThatDoNotMeetAreRefused) {
+  const auto g = coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), 4);
+  ASSERT_GT(g.size(), 1u);
+  EXPECT_NO_THROW(Connectivity::from_points(g));
+  auto moved = [&](size_t which, double dx, double dy) {
+    auto h = g;
+    for (size_t b = 0; b < h.size(); ++b)
+      if (which == h.size() || b == which)
+        for (size_t k = 0; k < h[b].x.size(); ++k) h[b].x[k] += dx, h[b].y[k] += dy;
+    return h;
+  };
+  auto error_of_grid = [](const std::vector<Block>& h) {
+    try {
+      Connectivity::from_points(h);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NO_THROW(Connectivity::from_points(moved(g.size(), 1e-4, 0)));  // all blocks alike
+  const std::string shifted = error_of_grid(moved(0, 0, 1e-4));
+  EXPECT_NE(shifted.find("block 1 face"), std::string::npos) << shifted;
+  EXPECT_NE(shifted.find("the blocks do not meet there"), std::string::npos) << shifted;
+  const std::string away = error_of_grid(moved(0, 100, 0));
+  EXPECT_NE(away.find("block 1 of"), std::string::npos) << away;
+  EXPECT_NE(away.find("shares no cell face with any other block"), std::string::npos) << away;
+}
+
 TEST(Plot3D, TruncatedFileNamesFileAndBlock) {
   const auto g = coarsen(make_cmesh(Airfoil::naca4("naca0012"), MeshParams{}), 8);
   const std::string full = tmp("full.xyz"), cut = tmp("cut.xyz");

@@ -23,7 +23,7 @@ int run_check(const Options& o, const Comm& comm, const Case& c) {
   if (o.check_mach) {
     for (double mach : parse_mach_list(*o.check_mach)) {
       auto it = std::find_if(all.begin(), all.end(), [&](const BoundaryPoint& p) { return std::abs(p.mach - mach) < 1e-9; });
-      if (it == all.end()) throw Error("--check-mach: M = " + std::to_string(mach) + " is not a converged point of " + *o.check);
+      if (it == all.end()) throw InputError("--check-mach: M = " + std::to_string(mach) + " is not a converged point of " + *o.check);
       at.push_back(*it);
     }
   } else {  // five of the boundary's points, evenly spread

@@ -37,8 +37,8 @@ std::vector<std::string> parse_levels(const std::string& text) {
 int run_sweep_levels(const Options& o, const Comm& comm) {
   namespace fs = std::filesystem;
   const auto t0 = std::chrono::steady_clock::now();
-  if (o.level) throw Error("command line: --level with --levels: give the levels in --levels alone");
-  if (o.vg) throw Error("command line: --vg with --levels is not available (run hopf sweep --vg on one level)");
+  if (o.level) throw InputError("command line: --level with --levels: give the levels in --levels alone");
+  if (o.vg) throw InputError("command line: --vg with --levels is not available (run hopf sweep --vg on one level)");
   const std::vector<std::string> levels = parse_levels(*o.levels);
   const Case base = load_case(o);
   if (comm.root()) std::cout << base.echo() << std::flush;
@@ -90,6 +90,8 @@ int run_sweep_levels(const Options& o, const Comm& comm) {
       write_boundary(dirs[l], ck[l].points, info_of(l));
       write_convergence(o.out, partial, section, extra());
     });
+    note_kept(o, levels[l] + "/checkpoint.h5 keeps " + std::to_string(points.size()) + " point" + (points.size() == 1 ? "" : "s") +
+                     " of that level");
   });
   int ok = 0, total = 0;
   for (const std::vector<SweepPoint>& pts : s.sweeps)

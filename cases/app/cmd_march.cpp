@@ -19,7 +19,7 @@ int run_march(const Options& o, const Comm& comm) {
   const auto t0 = std::chrono::steady_clock::now();
   const Case c = load_case(o);
   if (o.check) {
-    if (o.bracket || o.ubar) throw Error("--check runs its own Ubar values: leave out --ubar and --bracket");
+    if (o.bracket || o.ubar) throw InputError("--check runs its own Ubar values: leave out --ubar and --bracket");
     return run_check(o, comm, c);
   }
   double lo = 0, hi = 0;
@@ -27,9 +27,9 @@ int run_march(const Options& o, const Comm& comm) {
     char comma = 0;
     std::istringstream in(*o.bracket);
     if (!(in >> lo >> comma >> hi) || comma != ',' || !(in >> std::ws).eof() || !(lo > 0) || !(hi > lo) || !std::isfinite(hi))
-      throw Error("--bracket '" + *o.bracket + "': expected LO,HI with 0 < LO < HI");
+      throw InputError("--bracket '" + *o.bracket + "': expected LO,HI with 0 < LO < HI");
   } else if (!o.ubar) {
-    throw Error("--ubar must be given (or --bracket LO,HI)");
+    throw InputError("--ubar must be given (or --bracket LO,HI)");
   }
   const int per_cycle = steps_per_cycle(c.march, c.march.period_omega > 0 ? c.march.period_omega : c.hopf.omega_start);
   const int steps = per_cycle * c.march.cycles;

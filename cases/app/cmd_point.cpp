@@ -90,13 +90,14 @@ int run_point(const Options& o, const Comm& comm) {
                 cr.lyapunov.l1, cr.lyapunov.l1_check, 100 * cr.lyapunov.step_sensitivity, cr.lyapunov.criticality.c_str(),
                 cr.lyapunov.dlambda_dubar.real(),
                 cr.pitch_amplitude_coefficient * 180 / M_PI, cr.wall_s);
+  if (!r.converged) std::fprintf(stderr, "hopf point: the Hopf point did not converge: %s\n", r.reason.c_str());
   return r.converged ? 0 : 1;
 }
 
 int run_spectrum(const Options& o, const Comm& comm) {
   const auto t0 = std::chrono::steady_clock::now();
   const Case c = load_case(o);
-  if (!o.ubar) throw Error("--ubar is required");
+  if (!o.ubar) throw InputError("--ubar is required");
   const int count = o.count.value_or(10);
   if (comm.root()) std::cout << c.echo() << std::flush;
   prepare_output(o, comm);

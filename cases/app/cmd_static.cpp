@@ -20,7 +20,7 @@ namespace hopf {
 int run_static(const Options& o, const Comm& comm) {
   const auto t0 = std::chrono::steady_clock::now();
   const Case c = load_case(o);
-  if (!o.ubar) throw Error("--ubar is required");
+  if (!o.ubar) throw InputError("--ubar is required");
   if (comm.root()) std::cout << c.echo() << std::flush;
   const std::vector<Block> grid = case_grid(c);
   std::shared_ptr<const Layout> layout = make_layout(grid, comm, c.partition);

@@ -92,6 +92,7 @@ int run_steady(const Options& o, const Comm& comm) {
                 "solution.h5, solution.xdmf\n",
                 res.reason.c_str(), res.steps, res.drop_orders(), res.linear_iterations, L.CL, L.CD, L.CM, wall_s,
                 o.out.c_str());
+    if (!res.converged) std::fprintf(stderr, "hopf steady: the steady state did not converge: %s\n", res.reason.c_str());
   }
   return res.converged ? 0 : 1;
 }

@@ -20,12 +20,12 @@ Checkpoint resume_checkpoint(const std::string& path, const std::map<std::string
   for (const auto& [k, v] : settings) {
     auto it = old.settings.find(k);
     if (it == old.settings.end() || it->second != v)
-      throw Error("checkpoint '" + path + "' was made with other settings: " + k + " there is '" +
+      throw InputError("checkpoint '" + path + "' was made with other settings: " + k + " there is '" +
                   (it == old.settings.end() ? std::string("(missing)") : it->second) + "', here '" + v + "'");
   }
   for (const auto& [k, v] : old.settings)
     if (!settings.count(k))
-      throw Error("checkpoint '" + path + "' was made with other settings: " + k + " there is '" + v + "', here (missing)");
+      throw InputError("checkpoint '" + path + "' was made with other settings: " + k + " there is '" + v + "', here (missing)");
   return old;
 }
 
@@ -92,6 +92,8 @@ int run_sweep(const Options& o, const Comm& comm) {
       write_checkpoint(ckpath, ck);
       write_boundary(o.out, ck.points, info);
     });
+    note_kept(o, "checkpoint.h5 keeps " + std::to_string(points.size()) + " point" + (points.size() == 1 ? "" : "s") +
+                     " (boundary.csv has them)");
   });
   if (o.vg) write_sweep_vg(o, c, ck.points, layout, comm);
   info.wall_s = seconds_since(t0);

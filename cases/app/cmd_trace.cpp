@@ -21,7 +21,7 @@ int run_trace(const Options& o, const Comm& comm) {
   const Case c = load_case(o);
   const double from = o.from.value_or(c.sweep.mach.front()), to = o.to.value_or(c.sweep.mach.back());
   if (from == to)
-    throw Error("hopf trace: --from and --to are both " + std::to_string(from) + " (the case's sweep.mach has one number): give --from and --to");
+    throw InputError("hopf trace: --from and --to are both " + std::to_string(from) + " (the case's sweep.mach has one number): give --from and --to");
   if (comm.root()) std::cout << c.echo() << std::flush;
   const std::string ckpath = (fs::path(o.out) / "checkpoint.h5").string();
   Checkpoint ck;
@@ -57,6 +57,8 @@ int run_trace(const Options& o, const Comm& comm) {
       write_checkpoint(ckpath, ck);
       write_boundary(o.out, ck.points, info);
     });
+    note_kept(o, "checkpoint.h5 keeps " + std::to_string(t.points.size()) + " traced point" + (t.points.size() == 1 ? "" : "s") +
+                     " (boundary.csv has them)");
   };
   TraceParams tp = c.trace;
   tp.stations = c.sweep.mach;  // points at the sweep's Mach numbers too, for the comparison

@@ -17,7 +17,7 @@ namespace hopf {
 int run_vg(const Options& o, const Comm& comm) {
   const auto t0 = std::chrono::steady_clock::now();
   const Case c = load_case(o);
-  if (!o.ubar_range) throw Error("--ubar LO:HI:N is required");
+  if (!o.ubar_range) throw InputError("--ubar LO:HI:N is required");
   const std::vector<double> ubar = parse_range(*o.ubar_range, "command line: --ubar");
   const int modes = o.modes.value_or(2);
   if (comm.root()) std::cout << c.echo() << std::flush;

@@ -22,15 +22,21 @@ struct Options {
   std::optional<double> margin;
   std::optional<double> from, to;  // hopf trace
   bool restart = false, overwrite = false, lyapunov = false;
+  std::string command_line;  // as typed (io/run_guard.hpp: the lock's holder line, the interrupt note)
+  std::string restart_line;  // the command that continues it: --restart in place of --overwrite
 };
 
 // Reads the case file and applies the command-line overrides, each checked as its case-file key is
 // (the error names the option); throws hopf::Error.
 Case load_case(const Options& o);
 
-// prepare_output_dir on rank 0 (o.out; o.overwrite), the outcome agreed by every rank: throws
-// hopf::Error on all of them (the message on rank 0) when it fails. Collective.
+// On rank 0: the lock on o.out (claim_output_dir), prepare_output_dir (o.overwrite), the holder's line;
+// the outcome agreed by every rank: throws the error on all of them (the message on rank 0) when it
+// fails. The interrupt note then says the folder holds nothing of this run yet. Collective.
 void prepare_output(const Options& o, const Comm& comm, bool overwrite_ok = false);
+
+// The interrupt note once `kept` (e.g. "checkpoint.h5 keeps 4 points") is in o.out: how to go on.
+void note_kept(const Options& o, const std::string& kept);
 
 // Runs work on rank 0; an exception there is thrown as hopf::Error on every rank (the text on rank 0).
 // For files rank 0 writes between collective steps: no rank is left waiting when a write fails.

@@ -1,6 +1,6 @@
 // hopf: direct flutter (Hopf bifurcation) analysis of a pitch-plunge airfoil in Euler flow.
 // Command-line contract: DESIGN.md section 10. Exit codes: 0 done, 1 a solve failed, 2 bad input,
-// 3 command not built yet.
+// 130 / 143 interrupted (SIGINT / SIGTERM), 3 anything else (blocks/error.hpp).
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -17,6 +17,7 @@
 #include "cases/app/commands.hpp"
 #include "src/discretisation/euler.hpp"
 #include "io/output.hpp"
+#include "io/run_guard.hpp"
 #include "src/flutter/sweep_params.hpp"
 #include "src/flutter/vg.hpp"
 
@@ -31,12 +32,12 @@ Case load_case(const Options& o) {
   if (o.ubar_range) parse_range(*o.ubar_range, "command line: --ubar");
   if (o.ubar) check_value("--ubar", *o.ubar, positive("must be a positive number"), where);
   if (c.flow.alpha_deg != 0 && (o.vg || o.check || o.lyapunov || c.sweep.lyapunov))
-    throw Error("flow.alpha_deg = " + std::to_string(c.flow.alpha_deg) + ": hopf " + o.command + (o.lyapunov ? " --lyapunov" : "") +
+    throw InputError("flow.alpha_deg = " + std::to_string(c.flow.alpha_deg) + ": hopf " + o.command + (o.lyapunov ? " --lyapunov" : "") +
                 (o.check ? " --check" : "") + (o.vg ? " --vg" : "") +
                 " at mean incidence is not available yet (static, point, sweep, march, spectrum and vg are)");
   if (o.from) check_value("--from", *o.from, open(0.0, 1.0, "must be a Mach number in (0, 1)"), where);
   if (o.to) check_value("--to", *o.to, open(0.0, 1.0, "must be a Mach number in (0, 1)"), where);
-  if (o.from && o.to && *o.from == *o.to) throw Error("command line: --from and --to are both " + std::to_string(*o.to) + ": nothing to trace");
+  if (o.from && o.to && *o.from == *o.to) throw InputError("command line: --from and --to are both " + std::to_string(*o.to) + ": nothing to trace");
   if (o.shift) check_value("--shift", *o.shift, positive("must be a positive number"), where);
   if (o.margin) check_value("--margin", *o.margin, open(0.0, 0.5), where);
   if (o.count) check_value("--count", *o.count, at_least(1), where);
@@ -45,26 +46,44 @@ Case load_case(const Options& o) {
 }
 
 void on_root(const Comm& comm, const std::function<void()>& work) {
-  std::string err;
+  std::exception_ptr failure;
   if (comm.root()) {
     try {
       work();
-    } catch (const std::exception& e) {
-      err = e.what();
-      if (err.empty()) err = "unknown error";
+    } catch (...) {
+      failure = std::current_exception();
     }
   }
-  if (comm.any(!err.empty())) throw Error(err);  // reported by rank 0 only
+  comm.rethrow_if_any(failure, "failed on rank 0");  // reported by rank 0 only
 }
 
 void prepare_output(const Options& o, const Comm& comm, bool overwrite_ok) {
-  on_root(comm, [&] { prepare_output_dir(o.out, o.overwrite || overwrite_ok); });
+  on_root(comm, [&] {
+    claim_output_dir(o.out);
+    prepare_output_dir(o.out, o.overwrite || overwrite_ok);
+    hold_output_dir(o.command_line);
+  });
+  set_interrupt_note(o.out + " holds nothing complete of this run yet; run it again: " + o.command_line);
+}
+
+void note_kept(const Options& o, const std::string& kept) {
+  set_interrupt_note(o.out + "/" + kept + "; continue with: " + o.restart_line);
 }
 
 // Input errors are found identically on every rank before any collective work, and the solvers agree
 // on a failure before they throw: then every rank arrives here, rank 0 says it once and all return.
 // An error on some ranks only (a file rank 0 cannot write, an internal fault) leaves the others in a
 // collective: after a short wait the rank that failed says what and where, and ends the whole job.
+int exit_code(ErrorKind k) {
+  switch (k) {
+    case ErrorKind::input: return 2;
+    case ErrorKind::solve: return 1;
+    case ErrorKind::interrupted: return 143;  // the signal's own code, where one was caught (interrupt.hpp)
+    case ErrorKind::internal: break;
+  }
+  return 3;
+}
+
 int fail(const Comm& comm, const std::string& command, const std::string& what, int code) {
   if (comm.size() == 1 || comm.all_arrive_within(5.0)) {
     if (comm.root()) std::cerr << "hopf " << command << ": " << what << "\n";
@@ -122,6 +141,7 @@ int main(int argc, char** argv) {
   hopf::MpiSession mpi(argc, argv);
   inject_faults_from_environment();
   const hopf::Comm comm;
+  hopf::install_interrupt_handlers(comm.root());
   CLI::App app{"hopf: flutter boundaries as Hopf bifurcation points of the coupled Euler / pitch-plunge system"};
   app.require_subcommand(1);
   CLI::App* keys = app.add_subcommand("keys", "The case-file keys with their defaults, ranges and meaning (Markdown)");
@@ -188,6 +208,21 @@ int main(int argc, char** argv) {
     if (sub[c.name]->parsed()) o.command = c.name;
   if (o.out.empty())
     o.out = "out/" + std::filesystem::path(o.case_path).stem().string() + "_" + o.command;
+  {
+    const std::string ranks = comm.size() > 1 ? "mpirun -n " + std::to_string(comm.size()) + " " : "";
+    o.command_line = ranks + hopf::shell_command(argc, argv);
+    std::vector<char*> again;
+    bool has_restart = false;
+    for (int k = 0; k < argc; ++k) {
+      if (std::string(argv[k]) == "--overwrite") continue;
+      has_restart = has_restart || std::string(argv[k]) == "--restart";
+      again.push_back(argv[k]);
+    }
+    static char restart_flag[] = "--restart";
+    if (!has_restart) again.push_back(restart_flag);
+    o.restart_line = ranks + hopf::shell_command(int(again.size()), again.data());
+    hopf::set_interrupt_note("nothing was written; run it again: " + o.command_line);
+  }
   for (const Command& c : kCommands)
     if (o.command == c.name && c.issue) {
       if (comm.root())
@@ -207,9 +242,9 @@ int main(int argc, char** argv) {
     if (o.command == "march") return hopf::run_march(o, comm);
     if (o.command == "vg") return hopf::run_vg(o, comm);
   } catch (const hopf::Error& e) {
-    return hopf::fail(comm, o.command, e.what(), 2);
+    return hopf::fail(comm, o.command, e.what(), hopf::exit_code(e.kind()));
   } catch (const std::exception& e) {
-    return hopf::fail(comm, o.command, std::string("internal error: ") + e.what(), 1);
+    return hopf::fail(comm, o.command, std::string("internal error: ") + e.what(), hopf::exit_code(hopf::ErrorKind::internal));
   }
   return 3;
 }

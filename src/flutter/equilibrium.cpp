@@ -42,7 +42,7 @@ bool MovingEquilibrium::settle(double mu) {
     m_.statics = solve_static(m_, mu, false, false);
     m_.euler->gather(*m_.w0, w0_.data());
     if (comm().root()) w0_.tail(4) = m_.ws0;
-  } catch (const Error&) {  // every rank throws alike (the static solve's tests are collective)
+  } catch (const SolveError&) {  // every rank throws alike (the static solve's tests are collective)
     ok = false;
   }
   rebuild_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -65,7 +65,7 @@ VectorXd MovingEquilibrium::residual_at(double mu, const VectorXd& d, double t) 
 
 void MovingEquilibrium::set_nu(double mach) {
   if (m_.params.flow.farfield_vortex)
-    throw Error("flow.farfield_vortex = true: the far-field vortex is not followed in Mach (hopf trace needs it off)");
+    throw InputError("flow.farfield_vortex = true: the far-field vortex is not followed in Mach (hopf trace needs it off)");
   m_.params.flow.mach = mach;
   m_.euler->set_freestream(flow_config(m_.params.flow, m_.params.solver).inf);
 }

@@ -59,11 +59,11 @@ void check_level_list(const std::vector<std::string>& levels, const std::string&
   static const std::vector<std::string> order{"vcoarse", "coarse", "medium", "fine", "xfine", "xxfine"};
   for (const std::string& l : levels)
     if (std::find(order.begin(), order.end(), l) == order.end())
-      throw Error(where + ": unknown grid level '" + l + "' (allowed: " + kLevelNames + ")");
-  if (levels.size() < 2) throw Error(where + ": give two or more levels, e.g. medium,fine,xfine");
+      throw InputError(where + ": unknown grid level '" + l + "' (allowed: " + kLevelNames + ")");
+  if (levels.size() < 2) throw InputError(where + ": give two or more levels, e.g. medium,fine,xfine");
   for (size_t k = 1; k < levels.size(); ++k)
     if (std::find(order.begin(), order.end(), levels[k]) != std::find(order.begin(), order.end(), levels[k - 1]) + 1)
-      throw Error(where + ": '" + levels[k] + "' after '" + levels[k - 1] + "': the levels must run coarsest first, each the next "
+      throw InputError(where + ": '" + levels[k] + "' after '" + levels[k - 1] + "': the levels must run coarsest first, each the next "
                   "finer one (" + kLevelNames + ")");
 }
 
@@ -125,7 +125,7 @@ SweepPoint level_point(const ModelParams& base, const SweepParams& sweep, const 
 LevelSweeps run_level_sweeps(const ModelParams& base, const SweepParams& sweep, const std::vector<std::string>& levels,
                              const std::vector<std::shared_ptr<const Layout>>& layouts, const Comm& comm,
                              std::vector<std::vector<SweepPoint>> done, const LevelCallback& on_point) {
-  if (levels.size() != layouts.size() || levels.empty()) throw Error("run_level_sweeps: one layout per level");
+  if (levels.size() != layouts.size() || levels.empty()) throw InternalError("run_level_sweeps: one layout per level");
   done.resize(levels.size());
   LevelSweeps out;
   out.levels = levels;

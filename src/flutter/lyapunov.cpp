@@ -124,7 +124,7 @@ Lyapunov first_lyapunov(HopfNonlinearity& s, double omega_guess) {
         p = left[0].v / std::conj(left[0].v.dot(q)), L.residual_p = left[0].residual;  // p^H q = 1
     }
   }
-  if (comm.any(!err.empty())) throw Error(root ? err : "first Lyapunov coefficient failed on rank 0");
+  if (comm.any(!err.empty())) throw SolveError(root ? err : "first Lyapunov coefficient failed on rank 0");
   // l1 at the step h and at 3 h (the check): the forms at both steps, then the solves with A and with
   // 2 i omega I - A for both (one factorisation held at a time), then the outer B's
   const double steps[2] = {s.step(), 3 * s.step()};

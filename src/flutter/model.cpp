@@ -85,7 +85,7 @@ CoupledModel build_model(const ModelParams& p, std::shared_ptr<const Layout> lay
   }
   if (!initial_state || !m.steady.converged) m.steady = solve_steady(*m.euler, *m.w0, sp, monitor);
   if (!m.steady.converged)
-    throw Error("steady state at M = " + std::to_string(p.flow.mach) + " did not converge: " + m.steady.reason);
+    throw SolveError("steady state at M = " + std::to_string(p.flow.mach) + " did not converge: " + m.steady.reason);
   const double alpha_inf = p.flow.alpha_deg * M_PI / 180.0;
   const auto tp = std::chrono::steady_clock::now();
   rebuild_problem(m);
@@ -114,13 +114,13 @@ CoupledModel static_model(const ModelParams& p, std::shared_ptr<const Layout> la
 double equilibrium_start_ubar(const ModelParams& p) {
   if (p.hopf.ubar_start > 0) return p.hopf.ubar_start;
   const LinearEstimate e = linear_flutter_estimate(StructureModel(p.structure), p.flow.mach);
-  if (!e.found) throw Error("no Ubar for the static equilibrium: linear theory finds no flutter point; give hopf.ubar_start");
+  if (!e.found) throw SolveError("no Ubar for the static equilibrium: linear theory finds no flutter point; give hopf.ubar_start");
   return e.ubar;
 }
 
 void require_symmetric(const CoupledModel& m, const std::string& what) {
   if (!m.symmetric)
-    throw Error(what + " at flow.alpha_deg = " + std::to_string(m.params.flow.alpha_deg) +
+    throw InputError(what + " at flow.alpha_deg = " + std::to_string(m.params.flow.alpha_deg) +
                 " (a deflected equilibrium) is not available yet (static, point, sweep, march, spectrum and vg are)");
 }
 

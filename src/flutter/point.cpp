@@ -95,9 +95,9 @@ SequencedPoint solve_point_sequenced(const ModelParams& p, const std::vector<std
     // built again without the prolonged start on the last; only the last level's own failure is the point's.
     CoupledModel m;
     try {
-      if (s.sequenced && fail_injected(l)) throw Error("HOPF_FAIL_SEQUENCED_LEVEL: the model's build from the prolonged start fails");
+      if (s.sequenced && fail_injected(l)) throw SolveError("HOPF_FAIL_SEQUENCED_LEVEL: the model's build from the prolonged start fails");
       m = s.sequenced ? build_model(pl, levels[l], comm, progress, &w0, eq) : build_model(pl, levels[l], comm, progress);
-    } catch (const Error& e) {
+    } catch (const SolveError& e) {
       if (last && !s.sequenced) throw;
       if (say) std::printf("grid sequencing: level %zu: %s; %s\n", l + 1, e.what(), last ? "again without the prolonged start" : "the next level starts afresh");
       s.sequenced = false;

@@ -10,9 +10,9 @@
 namespace hopf {
 
 int steps_per_cycle(const MarchParams& march, double omega) {
-  if (!(omega > 0)) throw Error("march.period_omega and hopf.omega_start are 0: one of them sets the cycle length");
+  if (!(omega > 0)) throw InputError("march.period_omega and hopf.omega_start are 0: one of them sets the cycle length");
   const int per_cycle = int(std::lround(2 * M_PI / omega / march.dt));
-  if (per_cycle < 8) throw Error("march.dt = " + std::to_string(march.dt) + ": fewer than 8 steps per cycle");
+  if (per_cycle < 8) throw InputError("march.dt = " + std::to_string(march.dt) + ": fewer than 8 steps per cycle");
   return per_cycle;
 }
 

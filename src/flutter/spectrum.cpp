@@ -51,7 +51,7 @@ std::vector<Eigenvalue> eigen_near(const Comm& comm, const Eigen::SparseMatrix<d
       if (e.lambda.imag() >= 0) flat.insert(flat.end(), {e.lambda.real(), e.lambda.imag()});
   }
   std::vector<Eigenvalue> ev = share(comm, flat);
-  if (ev.empty()) throw Error("shift-invert Arnoldi about " + std::to_string(shift) + " i did not converge");
+  if (ev.empty()) throw SolveError("shift-invert Arnoldi about " + std::to_string(shift) + " i did not converge");
   return ev;
 }
 

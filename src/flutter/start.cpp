@@ -16,7 +16,7 @@ HopfState hopf_start(CoupledModel& m, PowerResult* power_out, bool progress) {
   double ubar = p.hopf.ubar_start, omega = p.hopf.omega_start;
   if (ubar <= 0 || omega <= 0) {
     const LinearEstimate e = linear_flutter_estimate(StructureModel(p.structure), p.flow.mach);
-    if (!e.found) throw Error("no start: linear theory finds no flutter point; give hopf.ubar_start and hopf.omega_start");
+    if (!e.found) throw SolveError("no start: linear theory finds no flutter point; give hopf.ubar_start and hopf.omega_start");
     if (ubar <= 0) ubar = e.ubar;
     if (omega <= 0) omega = e.omega;
     if (say) std::printf("start from linear quasi-steady theory: Ubar = %.5g, omega = %.5g\n", e.ubar, e.omega);
@@ -91,7 +91,7 @@ HopfState spectral_start(CoupledModel& m, double ubar, PowerResult* chosen) {
   Probe cur = probe_at(m, u);
   while (cur.re > 0 && u > 0.02 * ubar) cur = probe_at(m, u /= 1.25);
   if (!(cur.re < 0 && cur.re != -1e300))
-    throw Error("spectral restart: no stable Ubar found between " + std::to_string(0.02 * ubar) + " and " +
+    throw SolveError("spectral restart: no stable Ubar found between " + std::to_string(0.02 * ubar) + " and " +
                 std::to_string(0.6 * ubar));
   double last = u;  // the last Ubar whose static equilibrium was found (at incidence)
   for (Probe prev = cur; (u *= 1.05) < 2.0 * ubar; prev = cur) {
@@ -102,7 +102,7 @@ HopfState spectral_start(CoupledModel& m, double ubar, PowerResult* chosen) {
         try {
           set_equilibrium_ubar(m, u, false, true);
           break;
-        } catch (const Error& e) {
+        } catch (const SolveError& e) {
           if (halving == 3)
             throw NoOnset("spectral restart: every probe stable up to Ubar " + std::to_string(last) +
                           ", and the static equilibrium cannot be followed beyond it: " + e.what());

@@ -28,9 +28,9 @@ constexpr double kScanMaxIncidenceDeg = 20.0;
 // The scan's own outcomes that say there is no flutter onset to start from (no crossing in its range,
 // static divergence first, the equilibrium beyond the incidence limit or not to be followed): a result
 // about the section, not a failure of the solver, so a sweep records the point and does not halve its step.
-class NoOnset : public Error {
+class NoOnset : public SolveError {
  public:
-  using Error::Error;
+  using SolveError::SolveError;
 };
 HopfState spectral_start(CoupledModel& m, double ubar, PowerResult* chosen = nullptr);
 

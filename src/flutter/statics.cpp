@@ -63,7 +63,7 @@ namespace {
 StaticResult solve_static_once(CoupledModel& m, double ubar, bool progress, bool stiffness) {
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  if (!(ubar > 0) || !std::isfinite(ubar)) throw Error("static equilibrium: Ubar = " + std::to_string(ubar) + " must be positive");
+  if (!(ubar > 0) || !std::isfinite(ubar)) throw SolveError("static equilibrium: Ubar = " + std::to_string(ubar) + " must be positive (a Newton iterate or a continuation step left the positive speeds)");
   const ModelParams& p = m.params;
   const Comm& comm = m.comm();
   const bool say = progress && comm.root();
@@ -99,7 +99,7 @@ StaticResult solve_static_once(CoupledModel& m, double ubar, bool progress, bool
     }
     last = *m.w0;
     if (!st.converged)
-      throw Error("static equilibrium at Ubar = " + std::to_string(ubar) + ", iteration " + std::to_string(it) +
+      throw SolveError("static equilibrium at Ubar = " + std::to_string(ubar) + ", iteration " + std::to_string(it) +
                   ": the steady solve at alpha = " + std::to_string(ws[kAlpha] * 180 / M_PI) + " deg did not converge: " + st.reason);
     m.steady = st;
     m.ws0 = ws;
@@ -149,7 +149,7 @@ StaticResult solve_static_once(CoupledModel& m, double ubar, bool progress, bool
                   it, step.h, step.alpha * 180 / M_PI, step.structure_residual, step.cl, step.cm, step.steady_steps, kr.iterations,
                   step.update, step.wall_s);
     if (!std::isfinite(step.update) || (it > 4 && step.update > 0.5 * res.history[res.history.size() - 2].update))
-      throw Error("static equilibrium at Ubar = " + std::to_string(ubar) + ": Newton does not converge (iteration " +
+      throw SolveError("static equilibrium at Ubar = " + std::to_string(ubar) + ": Newton does not converge (iteration " +
                   std::to_string(it) + ", update " + std::to_string(step.update) + ", alpha " +
                   std::to_string(ws[kAlpha] * 180 / M_PI) + " deg): beyond the static divergence speed, or a flow the steady solver cannot hold");
     ws[kH] += scale * dws[kH], ws[kAlpha] += scale * dws[kAlpha];
@@ -161,7 +161,7 @@ StaticResult solve_static_once(CoupledModel& m, double ubar, bool progress, bool
     if (physical(E, trial)) *m.w0 = trial;
   }
   if (!res.converged)
-    throw Error("static equilibrium at Ubar = " + std::to_string(ubar) + ": no convergence in " + std::to_string(max_iterations) +
+    throw SolveError("static equilibrium at Ubar = " + std::to_string(ubar) + ": no convergence in " + std::to_string(max_iterations) +
                 " Newton steps (last update " + std::to_string(res.history.back().update) + ")");
   res.ws = ws;
   m.equilibrium_ubar = ubar;
@@ -204,16 +204,16 @@ StaticResult solve_static(CoupledModel& m, double ubar, bool progress, bool stif
   StaticResult direct;
   try {
     direct = solve_static_once(m, ubar, progress, stiffness);
-  } catch (const Error& first) {
+  } catch (const SolveError& first) {
     // Newton from here can head for the wrong side (the linearisation about a small deflection already
     // beyond divergence while the deflected flow is stiffer)
     if (say) std::printf("static equilibrium: %s; continuation in Ubar from %.6g\n", first.what(), 0.5 * ubar);
     restore();
     try {
       return by_continuation();
-    } catch (const Error& second) {
+    } catch (const SolveError& second) {
       restore();
-      throw Error(std::string(first.what()) + "; continuation in Ubar from " + std::to_string(0.5 * ubar) + " failed too: " + second.what());
+      throw SolveError(std::string(first.what()) + "; continuation in Ubar from " + std::to_string(0.5 * ubar) + " failed too: " + second.what());
     }
   }
   if (!stiffness || direct.margin > 0) return direct;
@@ -228,7 +228,7 @@ StaticResult solve_static(CoupledModel& m, double ubar, bool progress, bool stif
     StaticResult cont = by_continuation();
     if (cont.margin > 0) return cont;
     why = "it is statically unstable too (margin " + std::to_string(cont.margin) + ")";
-  } catch (const Error& e) {
+  } catch (const SolveError& e) {
     why = std::string("it failed: ") + e.what();
   }
   // both unstable (past divergence) or continuation failing: the direct solve's equilibrium

@@ -59,7 +59,7 @@ void add_criticality(CoupledModel& m, SweepPoint& pt) {
       std::printf("sweep M = %.4f: l1 = %+.6e (%s; %.1f%% from the step to 3 steps), pitch amplitude %.4g deg x "
                   "sqrt(Ubar - Ubar*) (%.1f s)\n", pt.mach, pt.lyapunov_l1, pt.criticality().c_str(),
                   100 * pt.lyapunov_step_sensitivity, pt.lco_pitch_amplitude_coefficient * 180 / M_PI, c.wall_s);
-  } catch (const Error& e) {
+  } catch (const SolveError& e) {
     pt.reason += "; first Lyapunov coefficient failed: " + std::string(e.what());
   }
 }
@@ -156,7 +156,7 @@ SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* g
     pt.converged = false;
     pt.no_onset = true;
     pt.reason = e.what();
-  } catch (const Error& e) {
+  } catch (const SolveError& e) {  // an input or internal error ends the sweep
     pt.converged = false;
     pt.reason = e.what();
   }
@@ -167,7 +167,7 @@ SweepPoint sweep_point(const ModelParams& base, double mach, const SweepPoint* g
 std::vector<SweepPoint> run_sweep(const ModelParams& base, const SweepParams& sweep, std::shared_ptr<const Layout> layout,
                                   const Comm& comm, std::vector<SweepPoint> points, const SweepCallback& on_point) {
   if (base.flow.alpha_deg != 0 && sweep.lyapunov)
-    throw Error("flow.alpha_deg = " + std::to_string(base.flow.alpha_deg) + ": sweep.lyapunov at mean incidence is not available yet");
+    throw InputError("flow.alpha_deg = " + std::to_string(base.flow.alpha_deg) + ": sweep.lyapunov at mean incidence is not available yet");
   const SweepPoint* last_good = nullptr;
   double last_done = -1.0;
   for (const SweepPoint& p : points) {

@@ -64,7 +64,7 @@ FlutterTrace run_trace(const ModelParams& base, const TraceParams& tp, double ma
   const auto t0 = std::chrono::steady_clock::now();
   const bool say = progress && comm.root();
   if (base.flow.farfield_vortex)
-    throw Error("flow.farfield_vortex = true: hopf trace follows the free stream in Mach without the far-field vortex");
+    throw InputError("flow.farfield_vortex = true: hopf trace follows the free stream in Mach without the far-field vortex");
   ModelParams p = base;
   p.hopf.system = HopfSystem::general;  // the equilibrium moves with Mach at any incidence
   std::vector<CurvePoint> start;
@@ -77,7 +77,7 @@ FlutterTrace run_trace(const ModelParams& base, const TraceParams& tp, double ma
     m = build_model(p, layout, comm, progress);
     HopfPoint hp = solve_point(m, progress);
     if (!hp.converged())
-      throw Error("hopf trace: the first point at M = " + std::to_string(mach_from) + " did not converge: " + hp.newton.reason);
+      throw SolveError("hopf trace: the first point at M = " + std::to_string(mach_from) + " did not converge: " + hp.newton.reason);
     CurvePoint c;
     c.state = hp.state, c.state.nu = mach_from, c.newton = hp.newton;
     MovingEquilibrium here(m);
@@ -90,7 +90,7 @@ FlutterTrace run_trace(const ModelParams& base, const TraceParams& tp, double ma
     const SweepPoint& last = out.points.back();
     for (const SweepPoint& q : out.points)
       if (!q.converged || q.P1.empty() || !std::isfinite(q.arclength))
-        throw Error("hopf trace --restart: the checkpoint holds a point that is not a converged traced point (M = " +
+        throw InputError("hopf trace --restart: the checkpoint holds a point that is not a converged traced point (M = " +
                     std::to_string(q.mach) + ")");
     p.flow.mach = last.mach;
     EquilibriumStart es;

@@ -79,7 +79,7 @@ std::vector<Eigenpair> first_modes(const SparseA& A, const StructureParams& sp, 
     Eigen::VectorXcd start = Eigen::VectorXcd::Zero(A.rows());
     start[A.rows() - 4 + which] = 1;
     std::vector<Eigenpair> near = pairs_near(A, ShiftInvert(A, Complex(0, s), 4), 8, start, 80);
-    if (near.empty()) throw Error("shift-invert Arnoldi about " + std::to_string(s) + " i did not converge");
+    if (near.empty()) throw SolveError("shift-invert Arnoldi about " + std::to_string(s) + " i did not converge");
     std::sort(near.begin(), near.end(),
               [](const Eigenpair& a, const Eigenpair& b) { return structural_share(a.v) > structural_share(b.v); });
     for (const Eigenpair& p : near) {  // the most structural one not chosen yet (omega_r = 1: both shifts agree)
@@ -91,7 +91,7 @@ std::vector<Eigenpair> first_modes(const SparseA& A, const StructureParams& sp, 
     }
     add_unique(pool, near);
   }
-  if (int(chosen.size()) < std::min(modes, 2)) throw Error("damping diagram: fewer than two structural modes found at Ubar " + std::to_string(ubar));
+  if (int(chosen.size()) < std::min(modes, 2)) throw SolveError("damping diagram: fewer than two structural modes found at Ubar " + std::to_string(ubar));
   std::sort(pool.begin(), pool.end(), [](const Eigenpair& a, const Eigenpair& b) { return a.lambda.real() > b.lambda.real(); });
   for (const Eigenpair& p : pool) {  // the least stable other oscillating eigenvalues
     if (int(chosen.size()) >= modes) break;
@@ -119,7 +119,7 @@ std::vector<std::pair<Eigenpair, double>> match(const std::vector<Eigenpair>& pr
     mode_done[bk] = used[bc] = true;
     out[bk] = {pool[bc], best};
   }
-  if (pool.size() < K) throw Error("damping diagram: fewer eigenpairs found than modes to follow");
+  if (pool.size() < K) throw SolveError("damping diagram: fewer eigenpairs found than modes to follow");
   return out;
 }
 
@@ -167,8 +167,8 @@ std::vector<VgCrossing> find_crossings(const std::vector<VgMode>& modes) {
 
 VgDiagram damping_diagram(CoupledModel& m, const std::vector<double>& ubar, int modes, bool progress) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (ubar.size() < 2) throw Error("damping diagram: at least two Ubar values are needed");
-  if (modes < 1) throw Error("damping diagram: at least one mode is needed");
+  if (ubar.size() < 2) throw InputError("damping diagram: at least two Ubar values are needed");
+  if (modes < 1) throw InputError("damping diagram: at least one mode is needed");
   VgDiagram d;
   d.ubar = ubar;
   std::vector<Eigenpair> last;   // rank 0: each mode's last eigenpair
@@ -183,7 +183,7 @@ VgDiagram damping_diagram(CoupledModel& m, const std::vector<double>& ubar, int 
     }
     const SparseA A = coupled_jacobian(m, ubar[j]);
     std::vector<double> flat;  // per mode: re, im, overlap, pitch fraction
-    std::string err;
+    std::exception_ptr failure;
     if (m.comm().root()) {
       try {
         std::vector<std::pair<Eigenpair, double>> now;
@@ -199,7 +199,7 @@ VgDiagram damping_diagram(CoupledModel& m, const std::vector<double>& ubar, int 
             if (near.empty()) {
               std::ostringstream s;
               s << "shift-invert Arnoldi about " << sigma << " (mode " << k + 1 << ") did not converge";
-              throw Error(s.str());
+              throw SolveError(s.str());
             }
             add_unique(pool, std::move(near));
           }
@@ -212,11 +212,11 @@ VgDiagram damping_diagram(CoupledModel& m, const std::vector<double>& ubar, int 
           flat.insert(flat.end(), {p.lambda.real(), p.lambda.imag(), overlap, pitch_fraction(p.v)});
           last.push_back(p);
         }
-      } catch (const std::exception& e) {
-        err = e.what();
+      } catch (...) {
+        failure = std::current_exception();
       }
     }
-    if (m.comm().any(!err.empty())) throw Error(m.comm().root() ? err : "damping diagram failed on rank 0");
+    m.comm().rethrow_if_any(failure, "damping diagram failed on rank 0");
     std::vector<double> size{double(flat.size())};
     m.comm().broadcast(size);
     flat.resize(size_t(size[0]));
@@ -268,7 +268,7 @@ std::vector<double> parse_range(const std::string& text, const std::string& what
   char c1 = 0, c2 = 0;
   const bool ok = bool(in >> lo >> c1 >> hi >> c2 >> n) && c1 == ':' && c2 == ':' && (in >> std::ws).eof();
   if (!ok || !std::isfinite(lo) || !std::isfinite(hi) || !(lo > 0) || !(hi > 0) || lo == hi || n < 2 || n > 100000)
-    throw Error(what + " '" + text + "': expected LO:HI:N with positive LO != HI and 2 <= N");
+    throw InputError(what + " '" + text + "': expected LO:HI:N with positive LO != HI and 2 <= N");
   std::vector<double> v(static_cast<size_t>(n));
   for (long k = 0; k < n; ++k) v[size_t(k)] = lo + (hi - lo) * double(k) / double(n - 1);
   return v;

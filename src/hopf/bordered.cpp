@@ -77,7 +77,7 @@ BorderedSystem::BorderedSystem(HopfProblem& pb, double mu, double omega, const V
     size_t k = 0;
     while (all[2 * k] == 0.0) ++k;
     const int row = int(all[2 * k + 1]);
-    throw Error("bordered Hopf system: BILU(0) pivot block singular on rank " + std::to_string(k) +
+    throw SolveError("bordered Hopf system: BILU(0) pivot block singular on rank " + std::to_string(k) +
                 (row >= 0 ? ", its local row " + std::to_string(row) : ", level " + std::to_string(-1 - row) + " of the multilevel cycle"));
   }
   // Schur complement of the border: S = C_bb - C_bf ILU^-1 C_fb, factorised on every rank

@@ -1,3 +1,4 @@
+#include "blocks/error.hpp"
 #include "src/hopf/continuation.hpp"
 
 #include <algorithm>
@@ -326,8 +327,8 @@ class Tracer {
 
   TraceResult run(std::vector<CurvePoint> pts, double nu_end, double nu_begin) {
     TraceResult out;
-    if (pts.empty()) throw std::invalid_argument("trace_hopf_curve: no start point");
-    if (!pb_.has_nu()) throw std::invalid_argument("trace_hopf_curve: the problem has no second parameter");
+    if (pts.empty()) throw InternalError("trace_hopf_curve: no start point");
+    if (!pb_.has_nu()) throw InternalError("trace_hopf_curve: the problem has no second parameter");
     const double nu_first = std::isfinite(nu_begin) ? nu_begin : pts.front().state.nu;
     const double dir = nu_end >= nu_first ? 1.0 : -1.0;
     auto beyond_end = [&](double nu) { return (nu - nu_end) * dir > -1e-12; };

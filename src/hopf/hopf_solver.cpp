@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "blocks/error.hpp"
 #include "src/hopf/bordered.hpp"
 #include "src/linalg/krylov.hpp"
 #include "src/linalg/step_control.hpp"
@@ -362,7 +363,7 @@ HopfResult solve_hopf_on_line(EquilibriumProblem& pb, HopfState& s, const Parame
                               const HopfMonitor& monitor) {
   const double n2 = line.dnu * line.dnu + line.dmu * line.dmu;
   if (!(n2 > 0) || ((line.dnu != 0 || line.tnu != 0) && !pb.has_nu()))
-    throw std::invalid_argument("solve_hopf_on_line: a line with no direction, or along a nu the problem does not have");
+    throw InternalError("solve_hopf_on_line: a line with no direction, or along a nu the problem does not have");
   // the start projected onto the line (on a plane: taken as on it)
   const double sigma = ((s.nu - line.nu0) * line.dnu + (s.mu - line.mu0) * line.dmu) / n2;
   const double nu = line.plane() ? s.nu : line.nu0 + sigma * line.dnu, mu = line.plane() ? s.mu : line.mu0 + sigma * line.dmu;

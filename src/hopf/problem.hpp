@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "blocks/error.hpp"
 #include "mpi/comm.hpp"
 #include "blocks/layout.hpp"
 #include "src/linalg/block_matrix.hpp"
@@ -49,7 +50,7 @@ class HopfProblem {
   virtual bool has_A_ff() const { return false; }
   virtual void apply_A_ff(double mu, const double* xf, double* yf) {
     (void)mu, (void)xf, (void)yf;
-    throw std::logic_error("HopfProblem::apply_A_ff: not given by this problem (has_A_ff is false)");
+    throw InternalError("HopfProblem::apply_A_ff: not given by this problem (has_A_ff is false)");
   }
 
   // The same two blocks on a real-form pair, the bordered systems' layout: per fluid cell (fluid_size() / 4

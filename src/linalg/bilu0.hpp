@@ -10,14 +10,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "blocks/error.hpp"
 #include "src/linalg/block_matrix.hpp"
 
 namespace hopf {
 
 // Thrown by the factorisation when a pivot block is singular: the local row where it happened.
-struct SingularPivot : std::runtime_error {
+struct SingularPivot : SolveError {
   explicit SingularPivot(int r, const std::string& what = "")
-      : std::runtime_error(what.empty() ? "BILU0: singular pivot block at local row " + std::to_string(r) : what), row(r) {}
+      : SolveError(what.empty() ? "BILU0: singular pivot block at local row " + std::to_string(r) : what), row(r) {}
   int row;
 };
 
@@ -50,7 +51,7 @@ class BILU0 {
       for (int k = row_ptr_[r]; k < row_ptr_[r + 1]; ++k)
         if (col_[k] == r) diag_[r] = k;
     for (int i = 0; i < n_; ++i) {
-      if (diag_[i] < 0) throw std::runtime_error("BILU0: row " + std::to_string(i) + " has no diagonal block");
+      if (diag_[i] < 0) throw InternalError("BILU0: row " + std::to_string(i) + " has no diagonal block");
       for (int p = row_ptr_[i]; p < diag_[i]; ++p) {
         const int k = col_[p];
         val_[p] = val_[p].lazyProduct(val_[diag_[k]]).eval();  // A_ik D_k^-1 (D_k stored inverted); eval: aliasing
@@ -92,7 +93,7 @@ class BILU0 {
   const Block& block(int i, int j) const {
     for (int p = row_ptr_[i]; p < row_ptr_[i + 1]; ++p)
       if (col_[p] == j) return val_[p];
-    throw std::runtime_error("BILU0: no block there");
+    throw InternalError("BILU0: no block there");
   }
   int rows() const { return n_; }
   // The factors' structure and blocks (row by row, local columns sorted; D^-1 at diag(i)).

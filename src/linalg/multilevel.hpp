@@ -27,6 +27,7 @@
 #include <utility>
 #include <vector>
 
+#include "blocks/error.hpp"
 #include "blocks/agglomerate.hpp"
 #include "mpi/index_halo.hpp"
 #include "src/linalg/bilu0.hpp"
@@ -169,7 +170,7 @@ class Multilevel {
 
   // z = M^-1 r over this rank's fine rows (B values each). Collective (halo exchanges on every level).
   void apply(const double* r, double* z) const {
-    if (shifted_) throw std::logic_error("Multilevel::apply after update_shifted: apply_pair");
+    if (shifted_) throw InternalError("Multilevel::apply after update_shifted: apply_pair");
     Level& top = *levels_[0];
     std::copy(r, r + size_t(top.n) * B, top.one.r.begin());
     cycle<false>(0);
@@ -178,7 +179,7 @@ class Multilevel {
   // The same for the real form of the shifted matrices on pairs (2 B values a row, x1 then x2), after
   // update_shifted. Collective.
   void apply_pair(const double* r, double* z) const {
-    if (!shifted_) throw std::logic_error("Multilevel::apply_pair without update_shifted");
+    if (!shifted_) throw InternalError("Multilevel::apply_pair without update_shifted");
     Level& top = *levels_[0];
     std::copy(r, r + size_t(top.n) * 2 * B, top.pair.r.begin());
     cycle<true>(0);

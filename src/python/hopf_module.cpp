@@ -301,7 +301,7 @@ py::dict trace(const std::string& path, double mach_from, double mach_to, std::o
   const Case c = load(path, o);
   check_value("mach_from", mach_from, open(0.0, 1.0, "must be a Mach number in (0, 1)"));
   check_value("mach_to", mach_to, open(0.0, 1.0, "must be a Mach number in (0, 1)"));
-  if (mach_from == mach_to) throw Error("mach_from and mach_to are both " + std::to_string(mach_to) + ": nothing to trace");
+  if (mach_from == mach_to) throw InputError("mach_from and mach_to are both " + std::to_string(mach_to) + ": nothing to trace");
   const Comm comm;
   TraceParams tp = c.trace;
   tp.stations = c.sweep.mach;
@@ -354,12 +354,25 @@ PYBIND11_MODULE(hopf, mod) {
       if (!done) MPI_Finalize();
     }));
   }
-  static py::exception<Error> error(mod, "Error", PyExc_ValueError);
+  // The error classes of blocks/error.hpp: hopf.Error and below it hopf.InputError (also a ValueError),
+  // hopf.SolveError, hopf.Interrupted (also a KeyboardInterrupt) and hopf.InternalError.
+  static PyObject* classes[4] = {};
+  auto add = [&](const char* name, PyObject* bases) {
+    PyObject* t = PyErr_NewException((std::string("hopf.") + name).c_str(), bases, nullptr);
+    mod.add_object(name, py::handle(t));
+    return t;
+  };
+  PyObject* error = add("Error", PyExc_Exception);
+  classes[int(ErrorKind::input)] = add("InputError", py::make_tuple(py::handle(error), py::handle(PyExc_ValueError)).release().ptr());
+  classes[int(ErrorKind::solve)] = add("SolveError", error);
+  classes[int(ErrorKind::interrupted)] =
+      add("Interrupted", py::make_tuple(py::handle(error), py::handle(PyExc_KeyboardInterrupt)).release().ptr());
+  classes[int(ErrorKind::internal)] = add("InternalError", error);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const Error& e) {
-      error(e.what());
+      PyErr_SetString(classes[int(e.kind())], e.what());
     }
   });
   mod.def("rank", [] { return Comm().rank(); }, "this process's MPI rank");
