@@ -69,9 +69,6 @@ class InternalError : public Error {
   throw InternalError(what);
 }
 
-// The more severe of two classes (internal > interrupted > solve > input): a wrap of two failures.
-inline ErrorKind worse(ErrorKind a, ErrorKind b) { return int(a) >= int(b) ? a : b; }
-
 // "section.key = value: what is allowed", for impossible parameter values.
 template <class T>
 [[noreturn]] void param_error(const char* section, const char* key, const T& value, const char* allowed) {

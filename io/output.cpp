@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "blocks/error.hpp"
+#include "io/run_guard.hpp"
 #include "mpi/comm.hpp"
 
 namespace hopf {
@@ -46,13 +47,12 @@ int run_program(const std::vector<std::string>& args, const std::string& log) {
 }  // namespace
 
 void prepare_output_dir(const std::string& dir, bool overwrite) {
+  claim_output_dir(dir);  // creates it; refuses a folder another run holds before anything else is said of it
   std::error_code ec;
   for (const char* f : {"summary.json", "checkpoint.h5"})
     if (!overwrite && fs::exists(fs::path(dir) / f))
       throw InputError("output folder '" + dir + "' already holds results (" + f +
                   "): choose another --out, or pass --overwrite to replace them");
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw InputError("output folder '" + dir + "': cannot create it (" + ec.message() + ")");
   const std::string probe = (fs::path(dir) / ".hopf-write-test").string();
   std::ofstream t(probe);
   if (!t) throw InputError("output folder '" + dir + "': not writable");

@@ -10,7 +10,8 @@
 
 namespace hopf {
 
-// Creates the folder (and parents) if needed; throws naming the folder if it cannot be written, or if
+// Creates the folder (and parents) if needed and locks it for this process (io/run_guard.hpp:
+// claim_output_dir); throws naming the folder if another run holds it, if it cannot be written, or if
 // it already holds results (a summary.json or checkpoint.h5) and overwrite is false.
 void prepare_output_dir(const std::string& dir, bool overwrite);
 

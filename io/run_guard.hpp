@@ -20,7 +20,8 @@ namespace hopf {
 std::string shell_command(int argc, char** argv);
 
 // Locks dir (created if needed) for this process; throws InputError naming the folder and the holder when
-// another live run holds it. Writes the holder's line only once the run goes on (hold_output_dir).
+// another live run holds it. Called by prepare_output_dir (io/output.hpp) before its checks; the holder's
+// line is written only once the run goes on (hold_output_dir).
 void claim_output_dir(const std::string& dir);
 // After the run's input checks: writes dir/.hopf.lock (host, process id, command), saying so when it
 // takes over a stale one; removed at exit and by the interrupt handler.

@@ -30,7 +30,7 @@ struct Options {
 // (the error names the option); throws hopf::Error.
 Case load_case(const Options& o);
 
-// On rank 0: the lock on o.out (claim_output_dir), prepare_output_dir (o.overwrite), the holder's line;
+// On rank 0: prepare_output_dir (o.out's lock, o.overwrite), then the holder's line (hold_output_dir);
 // the outcome agreed by every rank: throws the error on all of them (the message on rank 0) when it
 // fails. The interrupt note then says the folder holds nothing of this run yet. Collective.
 void prepare_output(const Options& o, const Comm& comm, bool overwrite_ok = false);

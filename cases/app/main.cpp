@@ -12,6 +12,8 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "blocks/error.hpp"
 #include "cases/app/commands.hpp"
@@ -59,8 +61,7 @@ void on_root(const Comm& comm, const std::function<void()>& work) {
 
 void prepare_output(const Options& o, const Comm& comm, bool overwrite_ok) {
   on_root(comm, [&] {
-    claim_output_dir(o.out);
-    prepare_output_dir(o.out, o.overwrite || overwrite_ok);
+    prepare_output_dir(o.out, o.overwrite || overwrite_ok);  // takes the folder's lock first
     hold_output_dir(o.command_line);
   });
   set_interrupt_note(o.out + " holds nothing complete of this run yet; run it again: " + o.command_line);
@@ -78,7 +79,7 @@ int exit_code(ErrorKind k) {
   switch (k) {
     case ErrorKind::input: return 2;
     case ErrorKind::solve: return 1;
-    case ErrorKind::interrupted: return 143;  // the signal's own code, where one was caught (interrupt.hpp)
+    case ErrorKind::interrupted: return 143;  // an interrupt caught by the handler exits with its own signal's code (io/run_guard.hpp)
     case ErrorKind::internal: break;
   }
   return 3;
@@ -133,6 +134,20 @@ void inject_faults_from_environment() {
     f.throw_instead = true;
   }
   hopf::inject_faults(f);
+}
+
+// The command line that continues this one: --restart in place of --overwrite.
+std::string restart_command(int argc, char** argv) {
+  std::vector<char*> again;
+  bool has_restart = false;
+  for (int k = 0; k < argc; ++k) {
+    if (std::string(argv[k]) == "--overwrite") continue;
+    has_restart = has_restart || std::string(argv[k]) == "--restart";
+    again.push_back(argv[k]);
+  }
+  static char restart_flag[] = "--restart";
+  if (!has_restart) again.push_back(restart_flag);
+  return hopf::shell_command(int(again.size()), again.data());
 }
 
 }  // namespace
@@ -208,21 +223,10 @@ int main(int argc, char** argv) {
     if (sub[c.name]->parsed()) o.command = c.name;
   if (o.out.empty())
     o.out = "out/" + std::filesystem::path(o.case_path).stem().string() + "_" + o.command;
-  {
-    const std::string ranks = comm.size() > 1 ? "mpirun -n " + std::to_string(comm.size()) + " " : "";
-    o.command_line = ranks + hopf::shell_command(argc, argv);
-    std::vector<char*> again;
-    bool has_restart = false;
-    for (int k = 0; k < argc; ++k) {
-      if (std::string(argv[k]) == "--overwrite") continue;
-      has_restart = has_restart || std::string(argv[k]) == "--restart";
-      again.push_back(argv[k]);
-    }
-    static char restart_flag[] = "--restart";
-    if (!has_restart) again.push_back(restart_flag);
-    o.restart_line = ranks + hopf::shell_command(int(again.size()), again.data());
-    hopf::set_interrupt_note("nothing was written; run it again: " + o.command_line);
-  }
+  const std::string ranks = comm.size() > 1 ? "mpirun -n " + std::to_string(comm.size()) + " " : "";
+  o.command_line = ranks + hopf::shell_command(argc, argv);
+  o.restart_line = ranks + restart_command(argc, argv);
+  hopf::set_interrupt_note("nothing was written; run it again: " + o.command_line);
   for (const Command& c : kCommands)
     if (o.command == c.name && c.issue) {
       if (comm.root())
